@@ -1,0 +1,10 @@
+# core: the math and the data, with no GL (see README, "The one rule").
+file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(twinlight_core STATIC ${core_sources})
+target_include_directories(twinlight_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(twinlight_core PUBLIC glm::glm nlohmann_json::nlohmann_json
+                      PRIVATE PkgConfig::OIIO)
+# core must never see a GL header: fail the build if a source includes one.
+add_custom_target(core_has_no_gl ALL
+  COMMAND ! grep -rnE "include[[:space:]]*[<\"](GL|EGL|GLES|glad|KHR)/" ${CMAKE_CURRENT_SOURCE_DIR}
+  COMMENT "checking that core includes no GL header" VERBATIM)

@@ -1,0 +1,137 @@
+// builtin:default, made in code: a corner of floor and two walls, stairs on columns, a crate, a
+// ball, the figure `Hero`, and a box room open toward the camera (the indoor area that the
+// ambient-volume issue darkens). Every part is a closed mesh so later issues can ray-cast it.
+// About 3k triangles: lean like a Wii level (the legacy path sets up ~1M triangles/s here).
+#include "core/builtin_scene.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/mesh_builder.hpp"
+
+namespace core {
+namespace {
+
+glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
+
+class Builder {
+ public:
+  explicit Builder(Scene& s) : s_(s) {}
+  int material(const std::string& name, glm::vec3 albedo) {
+    s_.materials.push_back({name, albedo});
+    return static_cast<int>(s_.materials.size() - 1);
+  }
+  void object(const std::string& name, Mesh mesh, int material, const glm::mat4& world) {
+    mesh.name = name;
+    s_.meshes.push_back(std::move(mesh));
+    s_.objects.push_back({name, static_cast<int>(s_.meshes.size() - 1), material, world});
+  }
+
+ private:
+  Scene& s_;
+};
+
+Mesh stairs_mesh(int steps) {
+  // Floating slabs rising along +X, each held up by two columns: shadows fall between them.
+  Mesh m;
+  for (int i = 0; i < steps; ++i) {
+    const float top = 0.35f * (i + 1);
+    append_mesh(m, make_box({0.6f, 0.12f, 1.6f}), at({0.6f * i, top - 0.06f, 0.0f}));
+  }
+  return m;
+}
+
+Mesh columns_mesh(int steps) {
+  Mesh m;
+  for (int i = 0; i < steps; ++i) {
+    const float h = 0.35f * (i + 1) - 0.12f;
+    for (float z : {-0.6f, 0.6f}) append_mesh(m, make_cylinder(0.07f, h, 10), at({0.6f * i, 0, z}));
+  }
+  return m;
+}
+
+Mesh hero_mesh() {
+  // A toy-sized figure, 1.3 m tall: legs, torso, arms, head. Feet at y = 0.
+  Mesh m;
+  for (float x : {-0.11f, 0.11f}) append_mesh(m, make_box({0.16f, 0.55f, 0.18f}), at({x, 0.275f, 0}));
+  append_mesh(m, make_box({0.44f, 0.5f, 0.26f}), at({0, 0.8f, 0}));
+  for (float x : {-0.3f, 0.3f}) append_mesh(m, make_box({0.12f, 0.46f, 0.14f}), at({x, 0.8f, 0}));
+  append_mesh(m, make_uv_sphere(0.17f, 16, 10), at({0, 1.2f, 0}));
+  return m;
+}
+
+Mesh room_mesh() {
+  // A 4 x 2.6 x 4 m room with walls 0.15 m thick and a roof; its +Z side is open.
+  Mesh m;
+  const float w = 4.0f, h = 2.6f, d = 4.0f, t = 0.15f;
+  append_mesh(m, make_box({w, h, t}), at({0, h / 2, -d / 2 + t / 2}));                 // back
+  append_mesh(m, make_box({t, h, d}), at({-w / 2 + t / 2, h / 2, 0}));                 // left
+  append_mesh(m, make_box({t, h, d}), at({w / 2 - t / 2, h / 2, 0}));                  // right
+  append_mesh(m, make_box({w, t, d}), at({0, h + t / 2, 0}));                          // roof
+  return m;
+}
+
+Scene default_scene() {
+  Scene s;
+  s.source = "builtin:default";
+  Builder b(s);
+  const int floor = b.material("floor", {0.55f, 0.47f, 0.38f});
+  const int wall = b.material("wall", {0.75f, 0.72f, 0.66f});
+  const int wood = b.material("stairs", {0.62f, 0.36f, 0.24f});
+  const int stone = b.material("columns", {0.70f, 0.70f, 0.72f});
+  const int crate = b.material("crate", {0.80f, 0.56f, 0.22f});
+  const int ball = b.material("ball", {0.80f, 0.14f, 0.10f});
+  const int hero = b.material("hero", {0.22f, 0.36f, 0.78f});
+  const int room = b.material("room", {0.60f, 0.66f, 0.56f});
+
+  b.object("Floor", make_box({20.0f, 0.2f, 20.0f}), floor, at({0, -0.1f, 0}));
+  b.object("Wall_North", make_box({16.0f, 4.0f, 0.3f}), wall, at({0, 2.0f, -6.15f}));
+  b.object("Wall_West", make_box({0.3f, 4.0f, 14.0f}), wall, at({-8.15f, 2.0f, 0.7f}));
+  b.object("Stairs", stairs_mesh(6), wood, at({-6.5f, 0, -4.6f}));
+  b.object("Columns", columns_mesh(6), stone, at({-6.5f, 0, -4.6f}));
+  b.object("Crate", make_box({1.0f, 1.0f, 1.0f}),
+           crate, glm::rotate(at({-3.0f, 0.5f, 0.8f}), glm::radians(25.0f), glm::vec3(0, 1, 0)));
+  b.object("Ball", make_uv_sphere(0.6f, 32, 20), ball, at({-0.2f, 0.6f, 1.8f}));
+  b.object("Hero", hero_mesh(), hero,
+           glm::rotate(at({-1.6f, 0, 2.6f}), glm::radians(20.0f), glm::vec3(0, 1, 0)));
+  b.object("Room", room_mesh(), room, at({3.5f, 0, -3.0f}));
+
+  s.camera.position = {5.5f, 4.2f, 10.5f};
+  s.camera.target = {-0.8f, 1.0f, -1.0f};
+  s.camera.fov_y_deg = 55.0f;
+  s.camera.near = 0.1f;
+  s.camera.far = 100.0f;
+
+  s.sun = {glm::normalize(glm::vec3(0.45f, 0.8f, 0.35f)), {1.0f, 0.94f, 0.84f}, 1.5f};
+
+  // The light rig: a blue sky above, warm bounce from the sides, and a NEGATIVE light from
+  // below (-y), as the talk's artists used to darken the undersides.
+  RigDesc& l = s.light_rig;
+  l.axes[RigDesc::kPosY] = {0.42f, 0.48f, 0.62f};
+  l.axes[RigDesc::kNegY] = {-0.10f, -0.09f, -0.08f};
+  l.axes[RigDesc::kPosX] = {0.22f, 0.19f, 0.16f};
+  l.axes[RigDesc::kNegX] = {0.16f, 0.16f, 0.18f};
+  l.axes[RigDesc::kPosZ] = {0.20f, 0.18f, 0.16f};
+  l.axes[RigDesc::kNegZ] = {0.14f, 0.15f, 0.18f};
+  l.lights.push_back({glm::normalize(glm::vec3(-0.5f, 0.3f, 0.8f)), {1.0f, 0.85f, 0.7f}, 0.15f});
+  // The dark rig (indoors): dim, evaluated from its first 4 coefficients only.
+  RigDesc& d = s.dark_rig;
+  d.axes[RigDesc::kPosY] = {0.05f, 0.05f, 0.08f};
+  d.axes[RigDesc::kPosX] = {0.03f, 0.03f, 0.03f};
+  d.axes[RigDesc::kNegX] = {0.03f, 0.03f, 0.03f};
+  d.axes[RigDesc::kPosZ] = {0.03f, 0.03f, 0.03f};
+  d.axes[RigDesc::kNegZ] = {0.03f, 0.03f, 0.03f};
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> builtin_scene_names() { return {"default"}; }
+
+Result<Scene> make_builtin_scene(const std::string& name) {
+  if (name == "default") return default_scene();
+  std::string known;
+  for (const std::string& n : builtin_scene_names()) known += (known.empty() ? "" : ", ") + n;
+  return bad_input("builtin:" + name + ": no such builtin scene (known: " + known + ")");
+}
+
+}  // namespace core

@@ -1,0 +1,87 @@
+// scene.hpp: the scene model every loader fills and plan_frame reads. Geometry is flattened to
+// meshes placed by world matrices (glTF's node hierarchy is resolved at load time). Conventions
+// are glTF's: right-handed, +Y up, metres, the camera looks down -Z.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace core {
+
+struct Bounds {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+  glm::vec3 center() const { return 0.5f * (min + max); }
+};
+
+struct Mesh {
+  std::string name;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;  // unit, one per position
+  std::vector<uint32_t> indices;   // triangles
+  Bounds bounds;                   // of positions, in the mesh's own space
+};
+
+struct Material {
+  std::string name;
+  glm::vec3 base_color{0.8f};  // linear RGB albedo
+};
+
+// One placed mesh: what a draw call draws.
+struct Object {
+  std::string name;
+  int mesh = 0;
+  int material = 0;
+  glm::mat4 world{1.0f};
+};
+
+struct Camera {
+  glm::vec3 position{0.0f, 1.6f, 6.0f};
+  glm::vec3 target{0.0f, 1.0f, 0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fov_y_deg = 60.0f;
+  float near = 0.1f;
+  float far = 200.0f;
+};
+
+// A directional light; `from` points toward the light (unit), colour is linear RGB.
+struct DirectionalLight {
+  glm::vec3 from{0.0f, 1.0f, 0.0f};
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;
+};
+
+// A light rig as the artists wrote it: one directional light along each axis (colour times
+// intensity, negative allowed), extra lights, or precomputed radiance SH (sh9_radiance).
+struct RigDesc {
+  enum Axis { kPosX, kNegX, kPosY, kNegY, kPosZ, kNegZ };
+  std::array<glm::vec3, 6> axes{};  // radiance-weighted colour of each axis light
+  std::vector<DirectionalLight> lights;
+  std::optional<std::array<glm::vec3, 9>> sh9_radiance;  // Ramamoorthi-Hanrahan order
+};
+
+struct RenderSettings {
+  float exposure = 1.0f;  // linear multiplier before the tone map (core/tone_map.hpp)
+};
+
+struct Scene {
+  std::string source;  // file path or builtin:NAME, for messages
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Object> objects;
+  Camera camera;
+  DirectionalLight sun{glm::normalize(glm::vec3(0.4f, 0.8f, 0.3f)), glm::vec3(1.0f), 2.0f};
+  RigDesc light_rig;
+  RigDesc dark_rig;
+  RenderSettings settings;
+  uint64_t geometry_revision = 1;  // bumped when meshes change, so backends re-upload
+
+  int find_object(const std::string& name) const;
+  size_t triangle_count() const;
+};
+
+}  // namespace core

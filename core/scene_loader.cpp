@@ -1,0 +1,70 @@
+#include "core/scene_loader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+
+#include "core/builtin_scene.hpp"
+#include "core/gltf_loader.hpp"
+#include "core/scene_file.hpp"
+
+namespace core {
+namespace {
+
+constexpr std::string_view kBuiltinPrefix = "builtin:";
+
+bool ends_with_ci(const std::string& s, std::string_view suffix) {
+  if (s.size() < suffix.size()) return false;
+  return std::equal(suffix.begin(), suffix.end(), s.end() - suffix.size(), [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+  });
+}
+
+}  // namespace
+
+Result<Scene> load_scene(const std::string& spec) {
+  if (spec.rfind(kBuiltinPrefix, 0) == 0) return make_builtin_scene(spec.substr(kBuiltinPrefix.size()));
+  if (ends_with_ci(spec, ".json")) return load_scene_file(spec);
+  if (ends_with_ci(spec, ".gltf") || ends_with_ci(spec, ".glb")) return load_gltf(spec);
+  return bad_input(spec +
+                   ": unknown kind of scene; expected builtin:NAME, a .json scene file, "
+                   "a .gltf or a .glb");
+}
+
+Bounds scene_bounds(const Scene& scene) {
+  Bounds b{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  bool any = false;
+  for (const Object& o : scene.objects) {
+    const Mesh& mesh = scene.meshes[o.mesh];
+    if (mesh.positions.empty()) continue;
+    for (int corner = 0; corner < 8; ++corner) {
+      glm::vec3 local((corner & 1) ? mesh.bounds.max.x : mesh.bounds.min.x,
+                      (corner & 2) ? mesh.bounds.max.y : mesh.bounds.min.y,
+                      (corner & 4) ? mesh.bounds.max.z : mesh.bounds.min.z);
+      glm::vec3 world = glm::vec3(o.world * glm::vec4(local, 1.0f));
+      b.min = glm::min(b.min, world);
+      b.max = glm::max(b.max, world);
+    }
+    any = true;
+  }
+  return any ? b : Bounds{};
+}
+
+// The bounding sphere of `b` fills the vertical field of view less a 10% margin; near and far
+// bracket the sphere with room to spare (far / near stays below ~100 for any fov).
+Camera frame_bounds(const Bounds& b, float fov_y_deg) {
+  const float fov = std::clamp(fov_y_deg, 1.0f, 179.0f);
+  const float radius = std::max(0.5f * glm::length(b.max - b.min), 1e-3f);
+  const float dist = 1.1f * radius / std::sin(glm::radians(0.5f * fov));
+  Camera cam;
+  cam.target = b.center();
+  cam.position = cam.target + glm::normalize(glm::vec3(0.6f, 0.45f, 1.0f)) * dist;
+  cam.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  cam.fov_y_deg = fov;
+  cam.near = 0.5f * (dist - radius);
+  cam.far = 2.0f * (dist + radius);
+  return cam;
+}
+
+}  // namespace core

@@ -1,0 +1,63 @@
+#include "core/sphere_lut.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace core {
+namespace {
+
+std::vector<glm::vec3> eval_texels(const Sh9& sh, int size) {
+  std::vector<glm::vec3> v(static_cast<size_t>(size) * size);
+  for (int j = 0; j < size; ++j) {
+    for (int i = 0; i < size; ++i) {
+      const float s = (i + 0.5f) / size, t = (j + 0.5f) / size;
+      v[static_cast<size_t>(j) * size + i] = sh_eval(sh, sphere_lut_normal(s, t));
+    }
+  }
+  return v;
+}
+
+uint8_t quantise(float x) { return static_cast<uint8_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255.0f)); }
+
+SphereLut encode(const std::vector<glm::vec3>& v, int size, glm::vec3 lo, glm::vec3 scale) {
+  SphereLut lut;
+  lut.size = size;
+  lut.lo = lo;
+  lut.scale = scale;
+  lut.rgba.resize(v.size() * 4);
+  for (size_t k = 0; k < v.size(); ++k) {
+    const glm::vec3 e = (v[k] - lo) / scale;
+    lut.rgba[4 * k + 0] = quantise(e.r);
+    lut.rgba[4 * k + 1] = quantise(e.g);
+    lut.rgba[4 * k + 2] = quantise(e.b);
+    lut.rgba[4 * k + 3] = 255;
+  }
+  return lut;
+}
+
+}  // namespace
+
+glm::vec3 sphere_lut_normal(float s, float t) {
+  glm::vec2 xy(2.0f * s - 1.0f, 2.0f * t - 1.0f);
+  const float r2 = glm::dot(xy, xy);
+  if (r2 >= 1.0f) return glm::vec3(xy / std::sqrt(r2), 0.0f);
+  return glm::vec3(xy, std::sqrt(1.0f - r2));
+}
+
+SphereLut bake_sphere_lut_range(const Sh9& view_sh, int size) {
+  const std::vector<glm::vec3> v = eval_texels(view_sh, size);
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& a : v) {
+    lo = glm::min(lo, a);
+    hi = glm::max(hi, a);
+  }
+  // A flat channel still needs a non-zero scale; 1e-4 keeps its decode exact to 8 bits.
+  const glm::vec3 scale = glm::max(hi - lo, glm::vec3(1e-4f));
+  return encode(v, size, lo, scale);
+}
+
+SphereLut bake_sphere_lut_gain(const Sh9& view_sh, int size, float gain) {
+  return encode(eval_texels(view_sh, size), size, glm::vec3(0.0f), glm::vec3(1.0f / gain));
+}
+
+}  // namespace core

@@ -1,0 +1,22 @@
+// tone_map.hpp: the one tone map of twinlight, written once here and mirrored by the modern
+// shader (shaders/forward.frag) and the legacy readback table.
+//
+//   display = srgb_oetf(clamp(exposure * linear, 0, 1))
+//
+// A plain exposure-and-clip: the fixed-function path can apply the exposure and the clip in its
+// combiners, so both backends give the same picture; only the sRGB curve is applied after the
+// legacy path's 8-bit readback, by a 256-entry table (the role of the GameCube/Wii copy-out gamma).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace core {
+
+float srgb_oetf(float linear01);
+float srgb_eotf(float encoded01);
+uint8_t tone_map_to_srgb8(float linear, float exposure);
+// linear 8-bit value (already exposed and clipped) -> sRGB 8-bit
+const std::array<uint8_t, 256>& linear8_to_srgb8_table();
+
+}  // namespace core
