@@ -84,7 +84,7 @@ Scene default_scene() {
   const int room = b.material("room", {0.60f, 0.66f, 0.56f});
 
   b.object("Floor", make_box({20.0f, 0.2f, 20.0f}), floor, at({0, -0.1f, 0}));
-  b.object("Wall_North", make_box({16.0f, 4.0f, 0.3f}), wall, at({0, 2.0f, -6.15f}));
+  b.object("Wall_North", make_box({18.0f, 4.0f, 0.3f}), wall, at({1.0f, 2.0f, -6.15f}));
   b.object("Wall_West", make_box({0.3f, 4.0f, 14.0f}), wall, at({-8.15f, 2.0f, 0.7f}));
   b.object("Stairs", stairs_mesh(6), wood, at({-6.5f, 0, -4.6f}));
   b.object("Columns", columns_mesh(6), stone, at({-6.5f, 0, -4.6f}));
@@ -95,13 +95,14 @@ Scene default_scene() {
            glm::rotate(at({-1.6f, 0, 2.6f}), glm::radians(20.0f), glm::vec3(0, 1, 0)));
   b.object("Room", room_mesh(), room, at({3.5f, 0, -3.0f}));
 
-  s.camera.position = {5.5f, 4.2f, 10.5f};
-  s.camera.target = {-0.8f, 1.0f, -1.0f};
-  s.camera.fov_y_deg = 55.0f;
+  s.camera.position = {3.4f, 3.4f, 8.4f};
+  s.camera.target = {0.2f, 0.9f, -2.4f};
+  s.camera.fov_y_deg = 60.0f;
   s.camera.near = 0.1f;
   s.camera.far = 100.0f;
 
-  s.sun = {glm::normalize(glm::vec3(0.45f, 0.8f, 0.35f)), {1.0f, 0.94f, 0.84f}, 1.5f};
+  s.sun = {glm::normalize(glm::vec3(0.45f, 0.8f, 0.35f)), {1.0f, 0.94f, 0.84f}, 1.2f};
+  s.settings.exposure = 0.7f;
 
   // The light rig: a blue sky above, warm bounce from the sides, and a NEGATIVE light from
   // below (-y), as the talk's artists used to darken the undersides.

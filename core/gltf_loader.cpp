@@ -37,8 +37,12 @@ struct GltfError {
 
 std::string str(size_t n) { return std::to_string(n); }
 
-// tinygltf's messages end in newlines and may hold several; an Error is one line.
+// tinygltf's messages end in newlines and may hold several, and its JSON library's start with
+// "[json.exception.parse_error.101] "; an Error is one line of what is wrong.
 std::string one_line(std::string s) {
+  if (s.rfind("[json.exception.", 0) == 0 && s.find("] ") != std::string::npos) {
+    s = s.substr(s.find("] ") + 2);
+  }
   for (char& c : s) {
     if (c == '\n' || c == '\r') c = ' ';
   }

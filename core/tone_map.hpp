@@ -20,3 +20,16 @@ uint8_t tone_map_to_srgb8(float linear, float exposure);
 const std::array<uint8_t, 256>& linear8_to_srgb8_table();
 
 }  // namespace core
+
+#include <glm/glm.hpp>
+
+namespace core {
+
+// The colour equation both backends implement (forward.frag; the legacy combiner chain): the
+// ambient term held within [0, 2] and the sun term within [0, 1] after exposure, which is what
+// the fixed-function path can represent (texture at RGB_SCALE 2, a clamped vertex colour); they
+// only bite where the final clip at 1 mostly would anyway. Returns linear [0, 1] before sRGB.
+glm::vec3 shade_color(const glm::vec3& albedo, const glm::vec3& ambient, const glm::vec3& direct,
+                      float exposure);
+
+}  // namespace core

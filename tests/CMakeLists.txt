@@ -13,5 +13,28 @@ target_compile_definitions(core_tests PRIVATE
 gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 if(TWINLIGHT_GL)
-  add_subdirectory(gl)
+  # GL suites: each test makes real contexts (EGL, OSMesa) on Mesa's llvmpipe.
+  file(GLOB gl_test_sources CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/platforms/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/modern/*_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/legacy/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*_test.cpp)
+  add_executable(gl_tests ${gl_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/gl_test_support.cpp)
+  target_link_libraries(gl_tests PRIVATE twinlight_session GTest::gtest_main PkgConfig::OIIO)
+  target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(gl_tests PRIVATE
+    TWINLIGHT_ASSETS="${TWINLIGHT_ASSETS}" TWINLIGHT_TEST_SCENES="${TWINLIGHT_TEST_SCENES}"
+    TWINLIGHT_BINARY="$<TARGET_FILE:twinlight>" TWINLIGHT_OUT="${PROJECT_BINARY_DIR}/test_out")
+  add_dependencies(gl_tests twinlight)
+  gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+
+  # Every shader, in each variant, through the reference compiler.
+  if(NOT GLSLANG_VALIDATOR)
+    message(FATAL_ERROR "glslangValidator not found: run setup.sh (package glslang-tools)")
+  endif()
+  foreach(shader ${TWINLIGHT_SHADER_FILES})
+    get_filename_component(name ${shader} NAME)
+    foreach(aovs 0 1)
+      add_test(NAME shaders.${name}.aovs${aovs} COMMAND ${GLSLANG_VALIDATOR} -DTL_AOVS=${aovs} ${shader})
+      set_tests_properties(shaders.${name}.aovs${aovs} PROPERTIES LABELS shaders)
+    endforeach()
+  endforeach()
 endif()

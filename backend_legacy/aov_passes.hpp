@@ -1,0 +1,34 @@
+// aov_passes.hpp: the legacy path's AOVs, each from one extra fixed-function pass that isolates a
+// term, read back in 8 bits and decoded on the CPU with the encoding the plan chose:
+//   ambient: the full-range sphere table alone (GL_REPLACE), decoded by SphereLut::decode
+//   direct:  the per-vertex sun alone with white material, light scaled by direct_aov_gain
+//   normal:  the normal cube (texel = its own direction) under GL_NORMAL_MAP texgen
+//   depth:   the depth buffer, linearised by core::linear_depth_from_window
+#pragma once
+
+#include "backend_legacy/display_lists.hpp"
+#include "backend_legacy/lookup_textures.hpp"
+#include "core/frame.hpp"
+#include "core/frame_plan.hpp"
+
+namespace legacy {
+
+void ambient_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                  const LookupTextures& tex);
+void direct_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists);
+void normal_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                 const LookupTextures& tex);
+
+// Readback of the default framebuffer, rows flipped so row 0 is the top.
+std::vector<uint8_t> read_rgba8(Gl14Device& d, int width, int height);
+std::vector<float> read_depth(Gl14Device& d, int width, int height);
+
+// Decoders from the 8-bit framebuffer to float AOVs; `depth` (window depth, top row first) marks
+// background pixels (depth 1), which get 0 as on the modern path.
+core::Aov decode_ambient(const std::vector<uint8_t>& rgba, const std::vector<float>& depth,
+                         const core::SphereLut& lut);
+core::Aov decode_direct(const std::vector<uint8_t>& rgba, const std::vector<float>& depth, float gain);
+core::Aov decode_normal(const std::vector<uint8_t>& rgba, const std::vector<float>& depth);
+core::Aov decode_depth(const std::vector<float>& depth, float near, float far);
+
+}  // namespace legacy

@@ -1,0 +1,122 @@
+// legacy_backend.cpp: core::Backend over GL 1.4 fixed function: display lists, the per-frame
+// sphere tables, the colour pass, and one extra pass per requested AOV.
+#include "backend_legacy/legacy_backend.hpp"
+
+#include <algorithm>
+
+#include "backend_legacy/aov_passes.hpp"
+#include "backend_legacy/color_pass.hpp"
+#include "backend_legacy/display_lists.hpp"
+#include "backend_legacy/gl14_device.hpp"
+#include "backend_legacy/lookup_textures.hpp"
+#include "core/tone_map.hpp"
+
+namespace legacy {
+namespace {
+
+const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth"};
+
+GLADapiproc load_proc(void* user, const char* name) {
+  return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
+}
+
+class LegacyBackend final : public core::Backend {
+ public:
+  LegacyBackend() : lists_(d_), textures_(d_) {}
+
+  core::Result<bool> init(const core::GetProcAddress& gpa) {
+    const int version = gladLoadGLContextUserPtr(&d_.gl, load_proc, const_cast<core::GetProcAddress*>(&gpa));
+    if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 14 || !d_.gl.TexGeni) {
+      return core::Error{"legacy backend: the context gives no OpenGL 1.4 fixed-function pipeline "
+                         "(a core profile has none)", core::ErrorKind::kNoGl};
+    }
+    const char* version_string = reinterpret_cast<const char*>(d_.gl.GetString(GL_VERSION));
+    if (version_string && std::string(version_string).find("Core Profile") != std::string::npos) {
+      return core::Error{std::string("legacy backend: a core-profile context (") + version_string +
+                             ") has no fixed-function pipeline; it needs a compatibility context",
+                         core::ErrorKind::kNoGl};
+    }
+    GLint viewport[4] = {};
+    d_.gl.GetIntegerv(GL_VIEWPORT, viewport);
+    fb_width_ = viewport[2];
+    fb_height_ = viewport[3];
+    textures_.init();
+    if (auto e = d_.take_errors("legacy init"); !e.empty()) return core::Error{e, core::ErrorKind::kNoGl};
+    return true;
+  }
+
+  std::string name() const override { return "legacy"; }
+  std::vector<std::string> supported_aovs() const override { return kAovs; }
+  std::string timing_method() const override { return "glFinish+cpu_clock"; }
+
+  core::Result<core::Frame> render(const core::FramePlan& plan, const core::FrameRequest& req) override {
+    for (const std::string& a : req.aovs) {
+      if (std::find(kAovs.begin(), kAovs.end(), a) == kAovs.end()) {
+        return core::bad_input("legacy backend: AOV '" + a + "' is not produced yet");
+      }
+    }
+    if (plan.width > fb_width_ || plan.height > fb_height_) {
+      return core::bad_input("legacy backend: frame " + std::to_string(plan.width) + "x" +
+                             std::to_string(plan.height) + " is larger than the context's framebuffer");
+    }
+    core::Frame frame;
+    frame.width = plan.width;
+    frame.height = plan.height;
+    lists_.sync(*plan.meshes, plan.geometry_revision);
+    {
+      PassTimer t(d_, &frame, "main", req.time_passes);
+      textures_.upload_color(plan.ambient_lut_color);
+      color_pass(d_, plan, lists_, textures_);
+    }
+    if (req.read_color) {
+      PassTimer t(d_, &frame, "readback", req.time_passes);
+      frame.color = read_rgba8(d_, plan.width, plan.height);
+      const auto& table = core::linear8_to_srgb8_table();
+      for (size_t i = 0; i < frame.color.size(); i += 4) {
+        for (int c = 0; c < 3; ++c) frame.color[i + c] = table[frame.color[i + c]];
+        frame.color[i + 3] = 255;
+      }
+    }
+    if (!req.aovs.empty()) render_aovs(plan, req, frame);
+    if (auto e = d_.take_errors("legacy frame"); !e.empty()) return core::Error{e, core::ErrorKind::kNoGl};
+    return frame;
+  }
+
+ private:
+  void render_aovs(const core::FramePlan& plan, const core::FrameRequest& req, core::Frame& frame) {
+    PassTimer t(d_, &frame, "aovs", req.time_passes);
+    const int w = plan.width, h = plan.height;
+    const std::vector<float> depth = read_depth(d_, w, h);  // the colour pass's depth buffer
+    auto wants = [&](const char* n) { return std::find(req.aovs.begin(), req.aovs.end(), n) != req.aovs.end(); };
+    if (wants("depth")) frame.aovs["depth"] = decode_depth(depth, plan.near, plan.far);
+    if (wants("ambient")) {
+      textures_.upload_aov(plan.ambient_lut_aov);
+      ambient_pass(d_, plan, lists_, textures_);
+      frame.aovs["ambient"] = decode_ambient(read_rgba8(d_, w, h), depth, plan.ambient_lut_aov);
+    }
+    if (wants("direct")) {
+      direct_pass(d_, plan, lists_);
+      frame.aovs["direct"] = decode_direct(read_rgba8(d_, w, h), depth, plan.direct_aov_gain);
+    }
+    if (wants("normal")) {
+      normal_pass(d_, plan, lists_, textures_);
+      frame.aovs["normal"] = decode_normal(read_rgba8(d_, w, h), depth);
+    }
+  }
+
+  Gl14Device d_;
+  DisplayLists lists_;
+  LookupTextures textures_;
+  int fb_width_ = 0, fb_height_ = 0;
+};
+
+}  // namespace
+
+core::Result<std::unique_ptr<core::Backend>> create_backend(const core::GetProcAddress& gpa) {
+  auto b = std::make_unique<LegacyBackend>();
+  auto ok = b->init(gpa);
+  if (!ok) return ok.error();
+  return std::unique_ptr<core::Backend>(std::move(b));
+}
+
+}  // namespace legacy

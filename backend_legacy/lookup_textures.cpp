@@ -1,0 +1,93 @@
+#include "backend_legacy/lookup_textures.hpp"
+
+#include "core/normal_cube.hpp"
+
+namespace legacy {
+namespace {
+
+constexpr int kCubeSize = 32;
+
+void set_linear_clamp(Gl14Device& d, GLenum target) {
+  d.gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  d.gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  d.gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  d.gl.TexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+}  // namespace
+
+LookupTextures::~LookupTextures() {
+  const GLuint all[] = {color_, aov_, white_, cube_};
+  d_.gl.DeleteTextures(4, all);
+}
+
+void LookupTextures::init() {
+  auto& gl = d_.gl;
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.GenTextures(1, &white_);
+  gl.BindTexture(GL_TEXTURE_2D, white_);
+  const uint8_t white[4] = {255, 255, 255, 255};
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+  set_linear_clamp(d_, GL_TEXTURE_2D);
+
+  gl.GenTextures(1, &cube_);
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP, cube_);
+  const auto faces = core::bake_normal_cube(kCubeSize);
+  for (int f = 0; f < 6; ++f) {
+    gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB8, kCubeSize, kCubeSize, 0, GL_RGB,
+                  GL_UNSIGNED_BYTE, faces[f].data());
+  }
+  set_linear_clamp(d_, GL_TEXTURE_CUBE_MAP);
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
+void LookupTextures::upload(GLuint& tex, int& size, const core::SphereLut& lut) {
+  auto& gl = d_.gl;
+  if (!tex) gl.GenTextures(1, &tex);
+  gl.BindTexture(GL_TEXTURE_2D, tex);
+  if (size != lut.size) {
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, lut.size, lut.size, 0, GL_RGBA, GL_UNSIGNED_BYTE, lut.rgba.data());
+    set_linear_clamp(d_, GL_TEXTURE_2D);
+    size = lut.size;
+  } else {
+    gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, lut.size, lut.size, GL_RGBA, GL_UNSIGNED_BYTE, lut.rgba.data());
+  }
+}
+
+void bind_sphere_texgen(Gl14Device& d) {
+  auto& gl = d.gl;
+  gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+  gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+  gl.Enable(GL_TEXTURE_GEN_S);
+  gl.Enable(GL_TEXTURE_GEN_T);
+  gl.Disable(GL_TEXTURE_GEN_R);
+  gl.MatrixMode(GL_TEXTURE);
+  gl.LoadIdentity();
+  gl.Translatef(0.5f, 0.5f, 0.0f);
+  gl.Scalef(0.5f, 0.5f, 1.0f);
+  gl.MatrixMode(GL_MODELVIEW);
+}
+
+void bind_cube_texgen(Gl14Device& d) {
+  auto& gl = d.gl;
+  for (GLenum c : {GL_S, GL_T, GL_R}) gl.TexGeni(c, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+  gl.Enable(GL_TEXTURE_GEN_S);
+  gl.Enable(GL_TEXTURE_GEN_T);
+  gl.Enable(GL_TEXTURE_GEN_R);
+  gl.MatrixMode(GL_TEXTURE);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+}
+
+void unbind_texgen(Gl14Device& d) {
+  auto& gl = d.gl;
+  gl.Disable(GL_TEXTURE_GEN_S);
+  gl.Disable(GL_TEXTURE_GEN_T);
+  gl.Disable(GL_TEXTURE_GEN_R);
+  gl.MatrixMode(GL_TEXTURE);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+}
+
+}  // namespace legacy

@@ -1,0 +1,62 @@
+#include "backend_legacy/scene_draw.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace legacy {
+
+void begin_pass(Gl14Device& d, const core::FramePlan& plan) {
+  auto& gl = d.gl;
+  gl.Viewport(0, 0, plan.width, plan.height);
+  gl.ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.Enable(GL_CULL_FACE);
+  gl.CullFace(GL_BACK);
+  gl.Enable(GL_NORMALIZE);  // glTF nodes may scale: normals are renormalised after the modelview
+  gl.ShadeModel(GL_SMOOTH);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadMatrixf(glm::value_ptr(plan.projection));
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+}
+
+void enable_sun(Gl14Device& d, const core::FramePlan& plan, float gain) {
+  auto& gl = d.gl;
+  const float zero[4] = {0, 0, 0, 1};
+  const glm::vec3 diffuse = plan.sun_radiance * gain;
+  const float diffuse4[4] = {diffuse.r, diffuse.g, diffuse.b, 1.0f};
+  const float position[4] = {plan.sun_dir_view.x, plan.sun_dir_view.y, plan.sun_dir_view.z, 0.0f};
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();  // the light's position is given in eye space
+  gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, zero);
+  gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+  gl.Lightfv(GL_LIGHT0, GL_AMBIENT, zero);
+  gl.Lightfv(GL_LIGHT0, GL_SPECULAR, zero);
+  gl.Lightfv(GL_LIGHT0, GL_DIFFUSE, diffuse4);
+  gl.Lightfv(GL_LIGHT0, GL_POSITION, position);
+  gl.Materialfv(GL_FRONT_AND_BACK, GL_AMBIENT, zero);
+  gl.Materialfv(GL_FRONT_AND_BACK, GL_SPECULAR, zero);
+  gl.Materialfv(GL_FRONT_AND_BACK, GL_EMISSION, zero);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+}
+
+void disable_lighting(Gl14Device& d) {
+  d.gl.Disable(GL_LIGHTING);
+  d.gl.Disable(GL_LIGHT0);
+}
+
+void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+              const std::function<void(const core::DrawItem&)>& per_draw) {
+  auto& gl = d.gl;
+  gl.MatrixMode(GL_MODELVIEW);
+  for (const core::DrawItem& item : plan.draws) {
+    per_draw(item);
+    gl.LoadMatrixf(glm::value_ptr(item.model_view));
+    lists.call(item.mesh);
+  }
+  gl.LoadIdentity();
+}
+
+}  // namespace legacy

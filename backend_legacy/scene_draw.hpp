@@ -1,0 +1,22 @@
+// scene_draw.hpp: state every fixed-function pass shares: the plan's projection, depth test,
+// back-face culling, the sun as GL_LIGHT0 (set in eye space), and the walk over the draw list.
+#pragma once
+
+#include <functional>
+
+#include "backend_legacy/display_lists.hpp"
+#include "backend_legacy/gl14_device.hpp"
+#include "core/frame_plan.hpp"
+
+namespace legacy {
+
+void begin_pass(Gl14Device& d, const core::FramePlan& plan);
+// GL_LIGHT0 from the plan's view-space sun with diffuse = sun radiance * gain; no ambient, no
+// specular, and a zero light-model ambient, so the vertex colour is material * gain * I c n.l.
+void enable_sun(Gl14Device& d, const core::FramePlan& plan, float gain);
+void disable_lighting(Gl14Device& d);
+// Calls `per_draw` (material, texture-env colour...) then the draw's display list.
+void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+              const std::function<void(const core::DrawItem&)>& per_draw);
+
+}  // namespace legacy

@@ -1,0 +1,61 @@
+#include "backend_modern/forward_pass.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "backend_modern/program.hpp"
+
+namespace modern {
+namespace {
+
+// Uniform locations fixed by layout(location) in forward.vert / forward.frag.
+enum : GLint { kModelView = 0, kProjection = 1, kNormalView = 2, kAlbedo = 3, kSunDir = 4,
+               kSunRadiance = 5, kExposure = 6, kSh = 8 };
+
+}  // namespace
+
+ForwardPass::~ForwardPass() {
+  d_.gl.DeleteProgram(color_only_);
+  d_.gl.DeleteProgram(with_aovs_);
+}
+
+core::Result<bool> ForwardPass::init() {
+  auto a = build_program(d_, "forward.vert", "forward.frag", "#define TL_AOVS 0\n");
+  if (!a) return a.error();
+  color_only_ = *a;
+  auto b = build_program(d_, "forward.vert", "forward.frag", "#define TL_AOVS 1\n");
+  if (!b) return b.error();
+  with_aovs_ = *b;
+  return true;
+}
+
+void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets,
+                       bool with_aovs) {
+  auto& gl = d_.gl;
+  const GLuint prog = with_aovs ? with_aovs_ : color_only_;
+  gl.BindFramebuffer(GL_FRAMEBUFFER, targets.fbo());
+  targets.select(with_aovs);
+  targets.clear(with_aovs);
+  gl.Viewport(0, 0, plan.width, plan.height);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.Enable(GL_CULL_FACE);
+  gl.CullFace(GL_BACK);
+  gl.UseProgram(prog);
+  gl.ProgramUniformMatrix4fv(prog, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
+  gl.ProgramUniform3fv(prog, kSunDir, 1, glm::value_ptr(plan.sun_dir_view));
+  gl.ProgramUniform3fv(prog, kSunRadiance, 1, glm::value_ptr(plan.sun_radiance));
+  gl.ProgramUniform1f(prog, kExposure, plan.exposure);
+  gl.ProgramUniform3fv(prog, kSh, 9, glm::value_ptr(plan.light_poly_view[0]));
+  for (const core::DrawItem& d : plan.draws) {
+    const GpuMesh& m = meshes.at(d.mesh);
+    gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model_view));
+    gl.ProgramUniformMatrix3fv(prog, kNormalView, 1, GL_FALSE, glm::value_ptr(d.normal_view));
+    gl.ProgramUniform3fv(prog, kAlbedo, 1, glm::value_ptr(d.albedo));
+    gl.BindVertexArray(m.vao);
+    gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+  gl.BindVertexArray(0);
+  gl.UseProgram(0);
+}
+
+}  // namespace modern

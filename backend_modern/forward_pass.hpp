@@ -1,0 +1,26 @@
+// forward_pass.hpp: the main pass. Reads the plan's matrices, view-space SH polynomial and sun;
+// writes colour and, when asked, the ambient/direct/normal/depth AOV targets.
+#pragma once
+
+#include "backend_modern/gl_device.hpp"
+#include "backend_modern/mesh_cache.hpp"
+#include "backend_modern/render_targets.hpp"
+#include "core/error.hpp"
+#include "core/frame_plan.hpp"
+
+namespace modern {
+
+class ForwardPass {
+ public:
+  explicit ForwardPass(GlDevice& d) : d_(d) {}
+  ~ForwardPass();
+  core::Result<bool> init();
+  void draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets, bool with_aovs);
+
+ private:
+  GlDevice& d_;
+  GLuint color_only_ = 0;  // variant writing colour alone (benchmarks, plain renders)
+  GLuint with_aovs_ = 0;   // variant writing every AOV target too
+};
+
+}  // namespace modern

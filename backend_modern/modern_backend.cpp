@@ -1,0 +1,118 @@
+// modern_backend.cpp: core::Backend over GL 4.5 core: upload, forward pass, readback.
+#include "backend_modern/modern_backend.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "backend_modern/forward_pass.hpp"
+#include "backend_modern/gl_device.hpp"
+#include "backend_modern/mesh_cache.hpp"
+#include "backend_modern/render_targets.hpp"
+
+namespace modern {
+namespace {
+
+const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth"};
+
+GLADapiproc load_proc(void* user, const char* name) {
+  return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
+}
+
+// Reads one attachment into a top-row-first buffer of `channels` floats (or bytes for colour).
+template <class T>
+void read_rows(GlDevice& d, GLuint fbo, int attachment, int w, int h, GLenum format, GLenum type,
+               int channels, std::vector<T>& out) {
+  std::vector<T> raw(static_cast<size_t>(w) * h * channels);
+  d.gl.NamedFramebufferReadBuffer(fbo, GL_COLOR_ATTACHMENT0 + attachment);
+  d.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  d.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  d.gl.ReadPixels(0, 0, w, h, format, type, raw.data());
+  out.resize(raw.size());
+  const size_t row = static_cast<size_t>(w) * channels;
+  for (int y = 0; y < h; ++y) std::memcpy(&out[(h - 1 - y) * row], &raw[y * row], row * sizeof(T));
+}
+
+class ModernBackend final : public core::Backend {
+ public:
+  ModernBackend() : meshes_(d_), targets_(d_), forward_(d_) {}
+
+  core::Result<bool> init(const core::GetProcAddress& gpa) {
+    const int version = gladLoadGLContextUserPtr(&d_.gl, load_proc, const_cast<core::GetProcAddress*>(&gpa));
+    if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 45) {
+      return core::Error{"modern backend: the context does not give OpenGL 4.5", core::ErrorKind::kNoGl};
+    }
+    d_.renderer = reinterpret_cast<const char*>(d_.gl.GetString(GL_RENDERER));
+    d_.software = d_.renderer.find("llvmpipe") != std::string::npos ||
+                  d_.renderer.find("softpipe") != std::string::npos;
+    d_.install_debug_callback();
+    auto ok = forward_.init();
+    if (!ok) return ok.error();
+    if (auto e = d_.take_errors("modern init"); !e.empty()) return core::Error{e, core::ErrorKind::kNoGl};
+    return true;
+  }
+
+  std::string name() const override { return "modern"; }
+  std::vector<std::string> supported_aovs() const override { return kAovs; }
+  std::string timing_method() const override {
+    return d_.software ? "glFinish+cpu_clock" : "GL_TIME_ELAPSED";
+  }
+
+  core::Result<core::Frame> render(const core::FramePlan& plan, const core::FrameRequest& req) override {
+    for (const std::string& a : req.aovs) {
+      if (std::find(kAovs.begin(), kAovs.end(), a) == kAovs.end()) {
+        return core::bad_input("modern backend: AOV '" + a + "' is not produced yet");
+      }
+    }
+    core::Frame frame;
+    frame.width = plan.width;
+    frame.height = plan.height;
+    const bool aovs = !req.aovs.empty();
+    meshes_.sync(*plan.meshes, plan.geometry_revision);
+    targets_.ensure(plan.width, plan.height);
+    {
+      PassTimer t(d_, &frame, "main", req.time_passes);
+      forward_.draw(plan, meshes_, targets_, aovs);
+    }
+    {
+      PassTimer t(d_, &frame, "readback", req.time_passes);
+      if (req.read_color) {
+        read_rows(d_, targets_.fbo(), kColor, plan.width, plan.height, GL_RGBA, GL_UNSIGNED_BYTE, 4, frame.color);
+      }
+      for (const std::string& a : req.aovs) read_aov(plan, a, frame);
+    }
+    if (auto e = d_.take_errors("modern frame"); !e.empty()) return core::Error{e, core::ErrorKind::kNoGl};
+    return frame;
+  }
+
+ private:
+  void read_aov(const core::FramePlan& plan, const std::string& name, core::Frame& frame) {
+    core::Aov aov;
+    std::vector<float> rgba;
+    const int w = plan.width, h = plan.height;
+    if (name == "depth") {
+      aov.channels = 1;
+      read_rows(d_, targets_.fbo(), kDepthLinear, w, h, GL_RED, GL_FLOAT, 1, aov.data);
+    } else {
+      const int att = name == "ambient" ? kAmbient : name == "direct" ? kDirect : kNormal;
+      read_rows(d_, targets_.fbo(), att, w, h, GL_RGB, GL_FLOAT, 3, aov.data);
+      aov.channels = 3;
+    }
+    frame.aovs[name] = std::move(aov);
+  }
+
+  GlDevice d_;
+  MeshCache meshes_;
+  RenderTargets targets_;
+  ForwardPass forward_;
+};
+
+}  // namespace
+
+core::Result<std::unique_ptr<core::Backend>> create_backend(const core::GetProcAddress& gpa) {
+  auto b = std::make_unique<ModernBackend>();
+  auto ok = b->init(gpa);
+  if (!ok) return ok.error();
+  return std::unique_ptr<core::Backend>(std::move(b));
+}
+
+}  // namespace modern

@@ -1,0 +1,14 @@
+// program.hpp: a GLSL program from the embedded shaders, with #defines put after #version.
+#pragma once
+
+#include <string>
+
+#include "backend_modern/gl_device.hpp"
+#include "core/error.hpp"
+
+namespace modern {
+
+core::Result<GLuint> build_program(GlDevice& d, const char* vertex_name, const char* fragment_name,
+                                   const std::string& defines);
+
+}  // namespace modern

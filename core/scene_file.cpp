@@ -1,0 +1,414 @@
+#include "core/scene_file.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/builtin_scene.hpp"
+#include "core/gltf_loader.hpp"
+
+namespace core {
+namespace {
+
+using Json = nlohmann::json;
+
+// The format in one place (DESIGN.md, "The scene file"): the keys each object may hold.
+constexpr std::string_view kTopKeys[] = {"gltf", "camera", "sun", "rigs", "settings"};
+constexpr std::string_view kTopNotYet[] = {"volumes", "drop_shadow", "shadow_cookie"};
+constexpr std::string_view kCameraKeys[] = {"position", "target", "up", "fov_y_deg", "near", "far"};
+constexpr std::string_view kLightKeys[] = {"from", "color", "intensity"};
+constexpr std::string_view kRigsKeys[] = {"light", "dark"};
+constexpr std::string_view kRigKeys[] = {"axes", "lights", "sh9_radiance"};
+constexpr std::string_view kAxisKeys[] = {"+x", "-x", "+y", "-y", "+z", "-z"};  // RigDesc::Axis
+constexpr std::string_view kSettingsKeys[] = {"exposure"};
+constexpr std::string_view kSettingsNotYet[] = {"ssao", "shadows"};
+constexpr std::string_view kBuiltinPrefix = "builtin:";
+
+// A problem at a key path, thrown inside this file only; parse_scene_json makes it an Error.
+struct KeyError {
+  std::string path;
+  std::string problem;
+};
+
+[[noreturn]] void fail(const std::string& path, const std::string& problem) {
+  throw KeyError{path, problem};
+}
+
+std::string child(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string element(const std::string& path, size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
+}
+
+// "[json.exception.parse_error.101] parse error at ..." -> "parse error at ...".
+std::string without_exception_id(const std::string& what) {
+  if (what.rfind("[json.exception.", 0) != 0) return what;
+  size_t end = what.find("] ");
+  return end == std::string::npos ? what : what.substr(end + 2);
+}
+
+// Builds the DOM as nlohmann's own parser does, but refuses duplicate keys and knows the key path
+// of the value being read, so that a syntax error or a number overflow can name it.
+class StrictDomBuilder : public Json::json_sax_t {
+ public:
+  bool null() override { return add(Json(nullptr)); }
+  bool boolean(bool v) override { return add(Json(v)); }
+  bool number_integer(Json::number_integer_t v) override { return add(Json(v)); }
+  bool number_unsigned(Json::number_unsigned_t v) override { return add(Json(v)); }
+  bool number_float(Json::number_float_t v, const Json::string_t&) override { return add(Json(v)); }
+  bool string(Json::string_t& v) override { return add(Json(std::move(v))); }
+  bool binary(Json::binary_t& v) override { return add(Json::binary(std::move(v))); }
+  bool start_object(std::size_t) override { return open(Json::object()); }
+  bool start_array(std::size_t) override { return open(Json::array()); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+
+  bool key(Json::string_t& k) override {
+    frames_.back().key = k;
+    if (frames_.back().value->contains(k)) return stop(path(), "duplicate key");
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string&, const Json::exception& ex) override {
+    return stop(path(), "invalid JSON at byte " + std::to_string(position) + ": " +
+                            without_exception_id(ex.what()));
+  }
+
+  Json& root() { return root_; }
+  const std::optional<KeyError>& error() const { return error_; }
+
+ private:
+  struct Frame {
+    Json* value;
+    std::string key;  // the last key read, for objects
+  };
+
+  // Puts `v` where the next value of the document goes and returns where it now is.
+  Json* place(Json v) {
+    if (frames_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Json& top = *frames_.back().value;
+    if (top.is_array()) {
+      top.push_back(std::move(v));
+      return &top.back();
+    }
+    Json& slot = top[frames_.back().key];
+    slot = std::move(v);
+    return &slot;
+  }
+
+  bool add(Json v) {
+    place(std::move(v));
+    return true;
+  }
+  bool open(Json v) {
+    frames_.push_back({place(std::move(v)), ""});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+  bool stop(std::string at, std::string problem) {
+    error_ = KeyError{std::move(at), std::move(problem)};
+    return false;
+  }
+
+  // An array's open element is its last one; its next element is at size().
+  std::string path() const {
+    std::string p;
+    for (size_t i = 0; i < frames_.size(); ++i) {
+      const Json& v = *frames_[i].value;
+      bool inner_open = i + 1 < frames_.size();
+      if (v.is_array()) p = element(p, v.size() - (inner_open ? 1 : 0));
+      if (v.is_object() && !frames_[i].key.empty()) p = child(p, frames_[i].key);
+    }
+    return p;
+  }
+
+  Json root_;
+  std::vector<Frame> frames_;
+  std::optional<KeyError> error_;
+};
+
+Json parse_strict(const std::string& text) {
+  StrictDomBuilder builder;
+  bool ok = Json::sax_parse(text, &builder);
+  if (builder.error()) throw *builder.error();
+  if (!ok) fail("", "invalid JSON");
+  return std::move(builder.root());
+}
+
+const Json* find(const Json& obj, std::string_view key) {
+  auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
+void expect(const Json& j, const std::string& path, bool ok, const char* wanted) {
+  if (!ok) fail(path, std::string("expected ") + wanted + ", got " + j.type_name());
+}
+
+void expect_object(const Json& j, const std::string& path) {
+  expect(j, path, j.is_object(), "an object");
+}
+
+void check_keys(const Json& obj, const std::string& path, std::span<const std::string_view> allowed) {
+  for (const auto& [key, value] : obj.items()) {
+    bool known = false;
+    for (std::string_view a : allowed) known = known || key == a;
+    if (known) continue;
+    std::string list;
+    for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    fail(child(path, key), "unknown key (expected one of: " + list + ")");
+  }
+}
+
+void reject_not_yet(const Json& obj, const std::string& path, std::span<const std::string_view> keys) {
+  for (std::string_view k : keys) {
+    if (find(obj, k)) fail("", "key '" + child(path, k) + "' is not supported yet");
+  }
+}
+
+float read_float(const Json& j, const std::string& path) {
+  expect(j, path, j.is_number(), "a number");
+  double v = j.get<double>();
+  if (!std::isfinite(v)) fail(path, "number is not finite");
+  if (std::abs(v) > std::numeric_limits<float>::max()) {
+    fail(path, "number " + number(v) + " is out of range for a 32-bit float");
+  }
+  return static_cast<float>(v);
+}
+
+float read_positive(const Json& j, const std::string& path) {
+  float v = read_float(j, path);
+  if (!(v > 0.0f)) fail(path, "must be > 0, got " + number(v));
+  return v;
+}
+
+float read_non_negative(const Json& j, const std::string& path) {
+  float v = read_float(j, path);
+  if (!(v >= 0.0f)) fail(path, "must be >= 0, got " + number(v));
+  return v;
+}
+
+glm::vec3 read_vec3(const Json& j, const std::string& path) {
+  expect(j, path, j.is_array(), "an array of 3 numbers");
+  if (j.size() != 3) {
+    fail(path, "expected an array of 3 numbers, got " + std::to_string(j.size()) + " elements");
+  }
+  return {read_float(j[0], element(path, 0)), read_float(j[1], element(path, 1)),
+          read_float(j[2], element(path, 2))};
+}
+
+glm::vec3 read_color(const Json& j, const std::string& path) {
+  read_vec3(j, path);
+  return {read_non_negative(j[0], element(path, 0)), read_non_negative(j[1], element(path, 1)),
+          read_non_negative(j[2], element(path, 2))};
+}
+
+// A unit vector toward the light.
+glm::vec3 read_direction(const Json& j, const std::string& path) {
+  glm::vec3 v = read_vec3(j, path);
+  float len = glm::length(v);
+  if (!(len > 1e-12f) || !std::isfinite(len)) fail(path, "direction has zero length");
+  return v / len;
+}
+
+void check_camera(const Camera& cam, const Json& j, const std::string& path) {
+  if (!(cam.far > cam.near)) {
+    fail(child(path, find(j, "far") ? "far" : "near"),
+         "far (" + number(cam.far) + ") must be greater than near (" + number(cam.near) + ")");
+  }
+  glm::vec3 view = cam.target - cam.position;
+  if (!(glm::length(view) > 0.0f)) fail(child(path, "target"), "equals the camera position");
+  if (!(glm::length(glm::cross(view, cam.up)) > 1e-6f * glm::length(view))) {
+    fail(child(path, "up"), "is zero or parallel to the view direction");
+  }
+}
+
+// Keys that are given replace the loaded scene's; the result must still be a usable camera.
+void read_camera(const Json& j, const std::string& path, Camera& cam) {
+  expect_object(j, path);
+  check_keys(j, path, kCameraKeys);
+  if (const Json* v = find(j, "position")) cam.position = read_vec3(*v, child(path, "position"));
+  if (const Json* v = find(j, "target")) cam.target = read_vec3(*v, child(path, "target"));
+  if (const Json* v = find(j, "up")) cam.up = read_vec3(*v, child(path, "up"));
+  if (const Json* v = find(j, "fov_y_deg")) {
+    cam.fov_y_deg = read_float(*v, child(path, "fov_y_deg"));
+    if (!(cam.fov_y_deg > 0.0f && cam.fov_y_deg < 180.0f)) {
+      fail(child(path, "fov_y_deg"), "must be in (0, 180), got " + number(cam.fov_y_deg));
+    }
+  }
+  if (const Json* v = find(j, "near")) cam.near = read_positive(*v, child(path, "near"));
+  if (const Json* v = find(j, "far")) cam.far = read_positive(*v, child(path, "far"));
+  check_camera(cam, j, path);
+}
+
+void read_sun(const Json& j, const std::string& path, DirectionalLight& sun) {
+  expect_object(j, path);
+  check_keys(j, path, kLightKeys);
+  if (const Json* v = find(j, "from")) sun.from = read_direction(*v, child(path, "from"));
+  if (const Json* v = find(j, "color")) sun.color = read_color(*v, child(path, "color"));
+  if (const Json* v = find(j, "intensity")) {
+    sun.intensity = read_non_negative(*v, child(path, "intensity"));
+  }
+}
+
+// A rig light may have a negative intensity (it removes light), unlike the sun.
+DirectionalLight read_rig_light(const Json& j, const std::string& path) {
+  expect_object(j, path);
+  check_keys(j, path, kLightKeys);
+  DirectionalLight light;
+  if (const Json* v = find(j, "from")) light.from = read_direction(*v, child(path, "from"));
+  if (const Json* v = find(j, "color")) light.color = read_color(*v, child(path, "color"));
+  if (const Json* v = find(j, "intensity")) light.intensity = read_float(*v, child(path, "intensity"));
+  return light;
+}
+
+void read_axes(const Json& j, const std::string& path, RigDesc& rig) {
+  expect_object(j, path);
+  check_keys(j, path, kAxisKeys);
+  for (size_t axis = 0; axis < std::size(kAxisKeys); ++axis) {
+    if (const Json* v = find(j, kAxisKeys[axis])) {
+      rig.axes[axis] = read_vec3(*v, child(path, kAxisKeys[axis]));
+    }
+  }
+}
+
+std::array<glm::vec3, 9> read_sh9(const Json& j, const std::string& path) {
+  expect(j, path, j.is_array(), "an array of 9 RGB triples");
+  if (j.size() != 9) {
+    fail(path, "expected an array of 9 RGB triples, got " + std::to_string(j.size()) + " elements");
+  }
+  std::array<glm::vec3, 9> sh;
+  for (size_t i = 0; i < 9; ++i) sh[i] = read_vec3(j[i], element(path, i));
+  return sh;
+}
+
+// A rig in the file replaces the loaded scene's rig entirely: what it does not name is zero.
+RigDesc read_rig(const Json& j, const std::string& path) {
+  expect_object(j, path);
+  check_keys(j, path, kRigKeys);
+  RigDesc rig;
+  if (const Json* v = find(j, "axes")) read_axes(*v, child(path, "axes"), rig);
+  if (const Json* v = find(j, "lights")) {
+    std::string lights = child(path, "lights");
+    expect(*v, lights, v->is_array(), "an array of lights");
+    for (size_t i = 0; i < v->size(); ++i) rig.lights.push_back(read_rig_light((*v)[i], element(lights, i)));
+  }
+  if (const Json* v = find(j, "sh9_radiance")) rig.sh9_radiance = read_sh9(*v, child(path, "sh9_radiance"));
+  return rig;
+}
+
+void read_rigs(const Json& j, const std::string& path, Scene& scene) {
+  expect_object(j, path);
+  check_keys(j, path, kRigsKeys);
+  if (const Json* v = find(j, "light")) scene.light_rig = read_rig(*v, child(path, "light"));
+  if (const Json* v = find(j, "dark")) scene.dark_rig = read_rig(*v, child(path, "dark"));
+}
+
+void read_settings(const Json& j, const std::string& path, RenderSettings& settings) {
+  expect_object(j, path);
+  reject_not_yet(j, path, kSettingsNotYet);
+  check_keys(j, path, kSettingsKeys);
+  if (const Json* v = find(j, "exposure")) settings.exposure = read_positive(*v, child(path, "exposure"));
+}
+
+// `gltf` is `builtin:NAME` or a glTF path relative to the scene file's folder.
+Scene load_base_scene(const Json& root, const std::string& base_dir) {
+  const Json* gltf = find(root, "gltf");
+  if (!gltf) fail("gltf", "required key is missing");
+  expect(*gltf, "gltf", gltf->is_string(), "a string");
+  const std::string& spec = gltf->get_ref<const std::string&>();
+  if (spec.empty()) fail("gltf", "must name a glTF file or builtin:NAME");
+  Result<Scene> base = spec.rfind(kBuiltinPrefix, 0) == 0
+                           ? make_builtin_scene(spec.substr(kBuiltinPrefix.size()))
+                           : load_gltf((std::filesystem::path(base_dir) / spec).lexically_normal().string());
+  if (!base) fail("gltf", base.error().message);
+  return std::move(*base);
+}
+
+Scene read_scene(const Json& root, const std::string& file, const std::string& base_dir) {
+  expect_object(root, "");
+  reject_not_yet(root, "", kTopNotYet);
+  check_keys(root, "", kTopKeys);
+  Scene scene = load_base_scene(root, base_dir);
+  scene.source = file;
+  if (const Json* v = find(root, "camera")) read_camera(*v, "camera", scene.camera);
+  if (const Json* v = find(root, "sun")) read_sun(*v, "sun", scene.sun);
+  if (const Json* v = find(root, "rigs")) read_rigs(*v, "rigs", scene);
+  if (const Json* v = find(root, "settings")) read_settings(*v, "settings", scene.settings);
+  return scene;
+}
+
+}  // namespace
+
+Result<Scene> parse_scene_json(const std::string& text, const std::string& path_for_messages,
+                               const std::string& base_dir) {
+  try {
+    return read_scene(parse_strict(text), path_for_messages, base_dir);
+  } catch (const KeyError& e) {
+    std::string at = e.path.empty() ? "" : e.path + ": ";
+    return bad_input(path_for_messages + ": " + at + one_line(e.problem));
+  } catch (const Json::exception& e) {
+    return bad_input(path_for_messages + ": " + one_line(without_exception_id(e.what())));
+  }
+}
+
+Result<Scene> load_scene_file(const std::string& path) {
+  Result<std::string> text = read_input_file(path, kMaxSceneFileBytes);
+  if (!text) return text.error();
+  return parse_scene_json(*text, path, std::filesystem::path(path).parent_path().string());
+}
+
+Result<std::string> read_input_file(const std::string& path, uint64_t max_bytes) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) return bad_input(path + ": no such file");
+  if (ec) return bad_input(path + ": cannot read: " + ec.message());
+  if (fs::is_directory(st)) return bad_input(path + ": is a directory, not a file");
+  if (!fs::is_regular_file(st)) return bad_input(path + ": is not a regular file");
+  uint64_t size = fs::file_size(path, ec);
+  if (ec) return bad_input(path + ": cannot read: " + ec.message());
+  if (size > max_bytes) {
+    return bad_input(path + ": is " + std::to_string(size) + " bytes, over the limit of " +
+                     std::to_string(max_bytes >> 20) + " MiB");
+  }
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return bad_input(path + ": cannot open: " + std::strerror(errno));
+  std::string data(size, '\0');
+  size_t got = std::fread(data.data(), 1, data.size(), f);
+  std::fclose(f);
+  if (got != size) return bad_input(path + ": read " + std::to_string(got) + " of " + std::to_string(size) + " bytes");
+  return data;
+}
+
+}  // namespace core

@@ -1,0 +1,86 @@
+// twinlight render: one frame of a scene to a PNG and, with --aov, float EXRs.
+#include <cstdio>
+#include <filesystem>
+
+#include "core/frame_plan.hpp"
+#include "core/image_io.hpp"
+#include "core/scene_loader.hpp"
+#include "platforms/cli/commands.hpp"
+#include "platforms/cli/common.hpp"
+#include "platforms/context/session.hpp"
+
+namespace cli {
+namespace {
+
+struct RenderOptions {
+  std::string scene = "builtin:default";
+  std::string backend = "auto";
+  std::string platform = "auto";
+  std::string size = "640x480";
+  std::string out = "twinlight.png";
+  std::string aovs;
+  std::string aov_dir = ".";
+  std::string ssao = "off";
+  std::string camera;
+};
+
+core::Result<bool> ensure_parent(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) return core::bad_input(path + ": cannot create its folder: " + ec.message());
+  return true;
+}
+
+int run_render(const RenderOptions& o) {
+  auto size = parse_size(o.size);
+  if (!size) return report(size.error());
+  auto aovs = parse_aovs(o.aovs);
+  if (!aovs) return report(aovs.error());
+  if (auto s = check_ssao(o.ssao); !s) return report(s.error());
+  if (!o.camera.empty()) return report(core::bad_input("--camera " + o.camera + ": glTF cameras are not supported yet"));
+  auto scene = core::load_scene(o.scene);
+  if (!scene) return report(scene.error());
+  auto session = platform::open_session({o.backend, o.platform, size->first, size->second});
+  if (!session) return report(session.error());
+  std::printf("twinlight: backend %s\n", session->reason.c_str());
+
+  core::PlanSettings ps;
+  ps.width = size->first;
+  ps.height = size->second;
+  const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
+  core::FrameRequest req;
+  req.aovs = *aovs;
+  auto frame = session->backend->render(plan, req);
+  if (!frame) return report(frame.error());
+
+  if (auto r = ensure_parent(o.out); !r) return report(r.error());
+  if (auto r = core::write_png_rgba8(o.out, frame->width, frame->height, frame->color); !r) return report(r.error());
+  std::printf("twinlight: wrote %s (%dx%d)\n", o.out.c_str(), frame->width, frame->height);
+  for (const auto& [name, aov] : frame->aovs) {
+    const std::string path = (std::filesystem::path(o.aov_dir) / (name + ".exr")).string();
+    if (auto r = ensure_parent(path); !r) return report(r.error());
+    if (auto r = core::write_exr(path, frame->width, frame->height, aov); !r) return report(r.error());
+    std::printf("twinlight: wrote %s\n", path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "render one frame to a PNG (and AOVs to EXR)");
+  cmd->add_option("--scene", o->scene, "builtin:NAME, FILE.scene.json, FILE.gltf or FILE.glb")->capture_default_str();
+  cmd->add_option("--backend", o->backend, "auto|modern|legacy")->capture_default_str();
+  cmd->add_option("--platform", o->platform, "auto|egl|osmesa (default: TWINLIGHT_PLATFORM, else auto)")->capture_default_str();
+  cmd->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--out", o->out, "colour PNG")->capture_default_str();
+  cmd->add_option("--aov", o->aovs, "comma-separated AOVs: ambient,direct,normal,depth,...");
+  cmd->add_option("--aov-dir", o->aov_dir, "folder for NAME.exr")->capture_default_str();
+  cmd->add_option("--ssao", o->ssao, "vo|points|horizon|off")->capture_default_str();
+  cmd->add_option("--camera", o->camera, "a glTF camera by name");
+  cmd->callback([o, exit_code] { *exit_code = run_render(*o); });
+}
+
+}  // namespace cli

@@ -1,0 +1,51 @@
+// gl_context.hpp: where the program meets a machine's GL. A context is made headless on one of two
+// platforms and hands out get_proc_address; it knows nothing of the backends (Filament's split of
+// platform from driver). Both libraries are opened with dlopen at run time, never linked, so that
+// libOSMesa's own gl* symbols cannot collide with libGL/libOpenGL, and a missing library is a
+// clear error (exit 3) instead of a loader failure.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/backend.hpp"
+#include "core/error.hpp"
+
+namespace platform {
+
+enum class PlatformKind { kEgl, kOsmesa };
+enum class Profile { kCore45, kCompatibility };
+
+// sokol-style description: ContextDesc{} is a 640x480 EGL 4.5 core context.
+struct ContextDesc {
+  PlatformKind platform = PlatformKind::kEgl;
+  Profile profile = Profile::kCore45;
+  int width = 640;   // size of the default framebuffer (pbuffer or OSMesa buffer)
+  int height = 480;
+  bool debug = true;  // a debug context, so KHR_debug reports every GL error
+};
+
+class GlContext {
+ public:
+  virtual ~GlContext() = default;
+  virtual core::GetProcAddress get_proc_address() const = 0;
+  virtual bool make_current() = 0;
+  virtual std::string describe() const = 0;  // "EGL surfaceless, 4.5 core, llvmpipe ..."
+  const ContextDesc& desc() const { return desc_; }
+
+ protected:
+  explicit GlContext(const ContextDesc& d) : desc_(d) {}
+  ContextDesc desc_;
+};
+
+core::Result<std::unique_ptr<GlContext>> create_egl_context(const ContextDesc& desc);
+core::Result<std::unique_ptr<GlContext>> create_osmesa_context(const ContextDesc& desc);
+core::Result<std::unique_ptr<GlContext>> create_context(const ContextDesc& desc);
+
+// TWINLIGHT_DISABLE_EGL=1 makes EGL unavailable, so the `auto` fallback can be tested.
+bool egl_disabled_by_environment();
+
+const char* to_string(PlatformKind k);
+const char* to_string(Profile p);
+
+}  // namespace platform

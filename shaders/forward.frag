@@ -1,0 +1,48 @@
+#version 450 core
+// The forward pass: per-pixel SH ambient, per-pixel sun Lambert, albedo, linear HDR, the tone map.
+// The SH arrives as the polynomial of core::sh_polynomial, already in view space, so this shader
+// holds no lighting constant of its own. The colour equation mirrors core::shade_color exactly.
+in vec3 v_normal_view;
+in vec3 v_position_view;
+
+layout(location = 3) uniform vec3 u_albedo;
+layout(location = 4) uniform vec3 u_sun_dir_view;
+layout(location = 5) uniform vec3 u_sun_radiance;
+layout(location = 6) uniform float u_exposure;
+layout(location = 8) uniform vec3 u_sh[9];
+
+layout(location = 0) out vec4 o_color;
+#if TL_AOVS
+layout(location = 1) out vec4 o_ambient;
+layout(location = 2) out vec4 o_direct;
+layout(location = 3) out vec4 o_normal;
+layout(location = 4) out float o_depth;
+#endif
+
+vec3 sh_ambient(vec3 n) {
+  return u_sh[0] + u_sh[1] * n.y + u_sh[2] * n.z + u_sh[3] * n.x + u_sh[4] * (n.x * n.y) +
+         u_sh[5] * (n.y * n.z) + u_sh[6] * (3.0 * n.z * n.z - 1.0) + u_sh[7] * (n.x * n.z) +
+         u_sh[8] * (n.x * n.x - n.y * n.y);
+}
+
+vec3 srgb_oetf(vec3 x) {
+  x = clamp(x, 0.0, 1.0);
+  return mix(12.92 * x, 1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), x));
+}
+
+void main() {
+  vec3 n = normalize(v_normal_view);
+  vec3 ambient = sh_ambient(n);
+  vec3 direct = u_sun_radiance * max(0.0, dot(n, u_sun_dir_view));
+  // core::shade_color: the ambient term within [0, 2] and the sun term within [0, 1] after
+  // exposure, as the fixed-function combiners of the legacy path hold them; then clip and sRGB.
+  vec3 lit = u_albedo * clamp(ambient * u_exposure, 0.0, 2.0) +
+             min(u_albedo * direct * u_exposure, vec3(1.0));
+  o_color = vec4(srgb_oetf(lit), 1.0);
+#if TL_AOVS
+  o_ambient = vec4(ambient, 1.0);
+  o_direct = vec4(direct, 1.0);
+  o_normal = vec4(n, 1.0);
+  o_depth = -v_position_view.z;
+#endif
+}
