@@ -57,15 +57,13 @@ void LookupTextures::upload(GLuint& tex, int& size, const core::SphereLut& lut) 
 
 void bind_sphere_texgen(Gl14Device& d) {
   auto& gl = d.gl;
-  gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
-  gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
+  // R carries n.z into the matrix's q row; Q stays the current coordinate, 1.
+  for (GLenum c : {GL_S, GL_T, GL_R}) gl.TexGeni(c, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP);
   gl.Enable(GL_TEXTURE_GEN_S);
   gl.Enable(GL_TEXTURE_GEN_T);
-  gl.Disable(GL_TEXTURE_GEN_R);
+  gl.Enable(GL_TEXTURE_GEN_R);
   gl.MatrixMode(GL_TEXTURE);
-  gl.LoadIdentity();
-  gl.Translatef(0.5f, 0.5f, 0.0f);
-  gl.Scalef(0.5f, 0.5f, 1.0f);
+  gl.LoadMatrixf(core::sphere_lut_texture_matrix().data());  // stereographic, q = 1 + n.z
   gl.MatrixMode(GL_MODELVIEW);
 }
 

@@ -28,8 +28,8 @@ class LookupTextures {
   int color_size_ = 0, aov_size_ = 0;
 };
 
-// On the active unit: GL_NORMAL_MAP texgen on S and T and the texture matrix
-// translate(0.5) * scale(0.5), so (s, t) = 0.5 * (n_x, n_y) + 0.5 with n the eye-space normal.
+// On the active unit: GL_NORMAL_MAP texgen on S and T and core's stereographic texture matrix,
+// so (s/q, t/q) = core::sphere_lut_coord(n) with n the eye-space normal.
 void bind_sphere_texgen(Gl14Device& d);
 // On the active unit: GL_NORMAL_MAP texgen on S, T, R with an identity texture matrix.
 void bind_cube_texgen(Gl14Device& d);

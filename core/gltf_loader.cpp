@@ -33,9 +33,13 @@ struct GltfError {
   std::string problem;
 };
 
-[[noreturn]] void fail(std::string problem) { throw GltfError{std::move(problem)}; }
+[[noreturn]] void fail(std::string problem) {
+  throw GltfError{std::move(problem)};
+}
 
-std::string str(size_t n) { return std::to_string(n); }
+std::string str(size_t n) {
+  return std::to_string(n);
+}
 
 // tinygltf's messages end in newlines and may hold several, and its JSON library's start with
 // "[json.exception.parse_error.101] "; an Error is one line of what is wrong.
@@ -63,11 +67,14 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
-bool is_glb(const std::string& bytes) { return bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0; }
+bool is_glb(const std::string& bytes) {
+  return bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+}
 
 tinygltf::Model parse_model(const std::string& bytes, const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".glb" && !is_glb(bytes)) fail("not a binary glTF: the file does not start with 'glTF'");
+  if (ext == ".glb" && !is_glb(bytes))
+    fail("not a binary glTF: the file does not start with 'glTF'");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_image, nullptr);
   std::string base_dir = std::filesystem::path(path).parent_path().string();
@@ -84,14 +91,22 @@ tinygltf::Model parse_model(const std::string& bytes, const std::string& path) {
 
 const char* type_name(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-    case TINYGLTF_TYPE_VEC2: return "VEC2";
-    case TINYGLTF_TYPE_VEC3: return "VEC3";
-    case TINYGLTF_TYPE_VEC4: return "VEC4";
-    case TINYGLTF_TYPE_MAT2: return "MAT2";
-    case TINYGLTF_TYPE_MAT3: return "MAT3";
-    case TINYGLTF_TYPE_MAT4: return "MAT4";
-    default: return "unknown";
+    case TINYGLTF_TYPE_SCALAR:
+      return "SCALAR";
+    case TINYGLTF_TYPE_VEC2:
+      return "VEC2";
+    case TINYGLTF_TYPE_VEC3:
+      return "VEC3";
+    case TINYGLTF_TYPE_VEC4:
+      return "VEC4";
+    case TINYGLTF_TYPE_MAT2:
+      return "MAT2";
+    case TINYGLTF_TYPE_MAT3:
+      return "MAT3";
+    case TINYGLTF_TYPE_MAT4:
+      return "MAT4";
+    default:
+      return "unknown";
   }
 }
 
@@ -119,7 +134,8 @@ const tinygltf::Accessor& checked_accessor(const tinygltf::Model& m, int index, 
 
 // The view [byteOffset, byteOffset + byteLength) inside its buffer's loaded bytes.
 const unsigned char* checked_view(const tinygltf::Model& m, int index, const std::string& what) {
-  const auto& view = m.bufferViews[checked_index(index, m.bufferViews.size(), what + ": bufferView")];
+  const auto& view =
+      m.bufferViews[checked_index(index, m.bufferViews.size(), what + ": bufferView")];
   std::string name = "bufferView " + std::to_string(index);
   const auto& buffer = m.buffers[checked_index(view.buffer, m.buffers.size(), name + ": buffer")];
   size_t size = buffer.data.size();
@@ -142,20 +158,22 @@ ElementSpan accessor_span(const tinygltf::Model& m, int index, int type,
   std::string name = what + " (accessor " + std::to_string(index) + ")";
   if (view.byteStride != 0) span.stride = view.byteStride;
   if (span.stride < element) {
-    fail(name + ": byteStride " + str(span.stride) + " is less than its element size " + str(element));
+    fail(name + ": byteStride " + str(span.stride) + " is less than its element size " +
+         str(element));
   }
   size_t len = view.byteLength;
   if (a.byteOffset > len || element > len - a.byteOffset ||
       (a.count - 1) > (len - a.byteOffset - element) / span.stride) {
-    fail(name + ": " + str(a.count) + " elements from offset " + str(a.byteOffset) + " overrun bufferView " +
-         std::to_string(a.bufferView) + " of " + str(len) + " bytes");
+    fail(name + ": " + str(a.count) + " elements from offset " + str(a.byteOffset) +
+         " overrun bufferView " + std::to_string(a.bufferView) + " of " + str(len) + " bytes");
   }
   span.first = view_data + a.byteOffset;
   return span;
 }
 
 std::vector<glm::vec3> read_vec3s(const tinygltf::Model& m, int index, const std::string& what) {
-  ElementSpan span = accessor_span(m, index, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, what);
+  ElementSpan span =
+      accessor_span(m, index, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, what);
   std::vector<glm::vec3> out(span.count, glm::vec3(0.0f));
   if (span.first == nullptr) return out;
   for (size_t i = 0; i < span.count; ++i) {
@@ -180,11 +198,11 @@ uint32_t read_index(const unsigned char* p, int component_type) {
 }
 
 std::vector<uint32_t> read_indices(const tinygltf::Model& m, int index, const std::string& what) {
-  ElementSpan span = accessor_span(m, index, TINYGLTF_TYPE_SCALAR,
-                                   {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-                                   what);
+  ElementSpan span =
+      accessor_span(m, index, TINYGLTF_TYPE_SCALAR,
+                    {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                    what);
   std::vector<uint32_t> out(span.count, 0);
   if (span.first == nullptr) return out;
   for (size_t i = 0; i < span.count; ++i) {
@@ -200,8 +218,8 @@ void check_triangles(const std::vector<uint32_t>& indices, size_t vertex_count,
   }
   for (size_t i = 0; i < indices.size(); ++i) {
     if (indices[i] >= vertex_count) {
-      fail(what + ": index " + str(i) + " is " + std::to_string(indices[i]) + ", out of range for " +
-           str(vertex_count) + " vertices");
+      fail(what + ": index " + str(i) + " is " + std::to_string(indices[i]) +
+           ", out of range for " + str(vertex_count) + " vertices");
     }
   }
 }
@@ -388,7 +406,7 @@ class SceneBuilder {
     for (size_t k = 0; k < prims.size(); ++k) {
       if (prims[k] < 0) continue;
       Object o;
-      o.name = !node.name.empty()            ? node.name
+      o.name = !node.name.empty()              ? node.name
                : !m_.meshes[mesh].name.empty() ? m_.meshes[mesh].name
                                                : "node " + std::to_string(node_index);
       o.mesh = prims[k];

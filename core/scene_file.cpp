@@ -179,7 +179,8 @@ void expect_object(const Json& j, const std::string& path) {
   expect(j, path, j.is_object(), "an object");
 }
 
-void check_keys(const Json& obj, const std::string& path, std::span<const std::string_view> allowed) {
+void check_keys(const Json& obj, const std::string& path,
+                std::span<const std::string_view> allowed) {
   for (const auto& [key, value] : obj.items()) {
     bool known = false;
     for (std::string_view a : allowed) known = known || key == a;
@@ -190,7 +191,8 @@ void check_keys(const Json& obj, const std::string& path, std::span<const std::s
   }
 }
 
-void reject_not_yet(const Json& obj, const std::string& path, std::span<const std::string_view> keys) {
+void reject_not_yet(const Json& obj, const std::string& path,
+                    std::span<const std::string_view> keys) {
   for (std::string_view k : keys) {
     if (find(obj, k)) fail("", "key '" + child(path, k) + "' is not supported yet");
   }
@@ -288,7 +290,8 @@ DirectionalLight read_rig_light(const Json& j, const std::string& path) {
   DirectionalLight light;
   if (const Json* v = find(j, "from")) light.from = read_direction(*v, child(path, "from"));
   if (const Json* v = find(j, "color")) light.color = read_color(*v, child(path, "color"));
-  if (const Json* v = find(j, "intensity")) light.intensity = read_float(*v, child(path, "intensity"));
+  if (const Json* v = find(j, "intensity"))
+    light.intensity = read_float(*v, child(path, "intensity"));
   return light;
 }
 
@@ -321,9 +324,11 @@ RigDesc read_rig(const Json& j, const std::string& path) {
   if (const Json* v = find(j, "lights")) {
     std::string lights = child(path, "lights");
     expect(*v, lights, v->is_array(), "an array of lights");
-    for (size_t i = 0; i < v->size(); ++i) rig.lights.push_back(read_rig_light((*v)[i], element(lights, i)));
+    for (size_t i = 0; i < v->size(); ++i)
+      rig.lights.push_back(read_rig_light((*v)[i], element(lights, i)));
   }
-  if (const Json* v = find(j, "sh9_radiance")) rig.sh9_radiance = read_sh9(*v, child(path, "sh9_radiance"));
+  if (const Json* v = find(j, "sh9_radiance"))
+    rig.sh9_radiance = read_sh9(*v, child(path, "sh9_radiance"));
   return rig;
 }
 
@@ -338,7 +343,8 @@ void read_settings(const Json& j, const std::string& path, RenderSettings& setti
   expect_object(j, path);
   reject_not_yet(j, path, kSettingsNotYet);
   check_keys(j, path, kSettingsKeys);
-  if (const Json* v = find(j, "exposure")) settings.exposure = read_positive(*v, child(path, "exposure"));
+  if (const Json* v = find(j, "exposure"))
+    settings.exposure = read_positive(*v, child(path, "exposure"));
 }
 
 // `gltf` is `builtin:NAME` or a glTF path relative to the scene file's folder.
@@ -348,9 +354,10 @@ Scene load_base_scene(const Json& root, const std::string& base_dir) {
   expect(*gltf, "gltf", gltf->is_string(), "a string");
   const std::string& spec = gltf->get_ref<const std::string&>();
   if (spec.empty()) fail("gltf", "must name a glTF file or builtin:NAME");
-  Result<Scene> base = spec.rfind(kBuiltinPrefix, 0) == 0
-                           ? make_builtin_scene(spec.substr(kBuiltinPrefix.size()))
-                           : load_gltf((std::filesystem::path(base_dir) / spec).lexically_normal().string());
+  Result<Scene> base =
+      spec.rfind(kBuiltinPrefix, 0) == 0
+          ? make_builtin_scene(spec.substr(kBuiltinPrefix.size()))
+          : load_gltf((std::filesystem::path(base_dir) / spec).lexically_normal().string());
   if (!base) fail("gltf", base.error().message);
   return std::move(*base);
 }
@@ -407,7 +414,9 @@ Result<std::string> read_input_file(const std::string& path, uint64_t max_bytes)
   std::string data(size, '\0');
   size_t got = std::fread(data.data(), 1, data.size(), f);
   std::fclose(f);
-  if (got != size) return bad_input(path + ": read " + std::to_string(got) + " of " + std::to_string(size) + " bytes");
+  if (got != size)
+    return bad_input(path + ": read " + std::to_string(got) + " of " + std::to_string(size) +
+                     " bytes");
   return data;
 }
 

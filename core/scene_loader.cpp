@@ -17,14 +17,16 @@ constexpr std::string_view kBuiltinPrefix = "builtin:";
 bool ends_with_ci(const std::string& s, std::string_view suffix) {
   if (s.size() < suffix.size()) return false;
   return std::equal(suffix.begin(), suffix.end(), s.end() - suffix.size(), [](char a, char b) {
-    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+    return std::tolower(static_cast<unsigned char>(a)) ==
+           std::tolower(static_cast<unsigned char>(b));
   });
 }
 
 }  // namespace
 
 Result<Scene> load_scene(const std::string& spec) {
-  if (spec.rfind(kBuiltinPrefix, 0) == 0) return make_builtin_scene(spec.substr(kBuiltinPrefix.size()));
+  if (spec.rfind(kBuiltinPrefix, 0) == 0)
+    return make_builtin_scene(spec.substr(kBuiltinPrefix.size()));
   if (ends_with_ci(spec, ".json")) return load_scene_file(spec);
   if (ends_with_ci(spec, ".gltf") || ends_with_ci(spec, ".glb")) return load_gltf(spec);
   return bad_input(spec +

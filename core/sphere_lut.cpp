@@ -38,10 +38,22 @@ SphereLut encode(const std::vector<glm::vec3>& v, int size, glm::vec3 lo, glm::v
 }  // namespace
 
 glm::vec3 sphere_lut_normal(float s, float t) {
-  glm::vec2 xy(2.0f * s - 1.0f, 2.0f * t - 1.0f);
+  glm::vec2 xy = glm::vec2(2.0f * s - 1.0f, 2.0f * t - 1.0f) * kSphereLutRho;
+  const float rho = glm::length(xy);
+  if (rho > kSphereLutRho) xy *= kSphereLutRho / rho;  // outside the disk: its rim
   const float r2 = glm::dot(xy, xy);
-  if (r2 >= 1.0f) return glm::vec3(xy / std::sqrt(r2), 0.0f);
-  return glm::vec3(xy, std::sqrt(1.0f - r2));
+  return glm::vec3(2.0f * xy, 1.0f - r2) / (1.0f + r2);
+}
+
+glm::vec2 sphere_lut_coord(const glm::vec3& n) {
+  const glm::vec2 xy = glm::vec2(n.x, n.y) / (1.0f + n.z);
+  return 0.5f + 0.5f * xy / kSphereLutRho;
+}
+
+std::array<float, 16> sphere_lut_texture_matrix() {
+  const float k = 0.5f / kSphereLutRho;
+  // Rows: s = k x + 0.5 z + 0.5; t = k y + 0.5 z + 0.5; r = 0; q = z + 1. Stored column-major.
+  return {k, 0, 0, 0, 0, k, 0, 0, 0.5f, 0.5f, 0, 1, 0.5f, 0.5f, 0, 1};
 }
 
 SphereLut bake_sphere_lut_range(const Sh9& view_sh, int size) {

@@ -4,6 +4,7 @@
 #include <map>
 #include <random>
 
+#include <glm/gtc/type_ptr.hpp>
 #include <gtest/gtest.h>
 
 #include "core/builtin_scene.hpp"
@@ -74,15 +75,34 @@ TEST(SphereLut, texel_decodes_to_the_sh_at_its_normal_within_half_a_step) {
   EXPECT_LE(worst, half_step + 1e-6f);
 }
 
-TEST(SphereLut, texel_normals_cover_the_front_hemisphere_and_clamp_to_the_rim) {
+TEST(SphereLut, texel_normals_are_unit_and_the_coordinate_map_inverts_them) {
   EXPECT_NEAR(glm::length(sphere_lut_normal(0.5f, 0.5f) - glm::vec3(0, 0, 1)), 0.0f, 1e-6f);
-  const glm::vec3 corner = sphere_lut_normal(1.0f, 1.0f);
-  EXPECT_NEAR(corner.z, 0.0f, 1e-6f);
-  EXPECT_NEAR(glm::length(corner), 1.0f, 1e-6f);
-  const glm::vec3 n = sphere_lut_normal(0.75f, 0.25f);  // x = 0.5, y = -0.5
-  EXPECT_NEAR(n.x, 0.5f, 1e-6f);
-  EXPECT_NEAR(n.y, -0.5f, 1e-6f);
-  EXPECT_NEAR(n.z, std::sqrt(0.5f), 1e-6f);
+  for (float s : {0.1f, 0.3f, 0.5f, 0.77f, 0.9f}) {
+    for (float t : {0.2f, 0.5f, 0.64f}) {
+      const glm::vec3 n = sphere_lut_normal(s, t);
+      EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+      if (glm::length(glm::vec2(s, t) - 0.5f) < 0.5f) {
+        const glm::vec2 c = sphere_lut_coord(n);
+        EXPECT_NEAR(c.x, s, 1e-5f);
+        EXPECT_NEAR(c.y, t, 1e-5f);
+      }
+    }
+  }
+  // The silhouette (n.z = 0) lands at stereographic radius 1, inside the disk of radius rho.
+  const glm::vec2 rim = sphere_lut_coord({1, 0, 0});
+  EXPECT_NEAR(rim.x, 0.5f + 0.5f / kSphereLutRho, 1e-6f);
+}
+
+TEST(SphereLut, texture_matrix_with_projective_divide_gives_the_coordinate) {
+  const auto m = sphere_lut_texture_matrix();
+  const glm::mat4 tm = glm::make_mat4(m.data());
+  for (const glm::vec3 n : {glm::vec3(0, 0, 1), glm::normalize(glm::vec3(0.3f, 0.9f, 0.2f)),
+                            glm::normalize(glm::vec3(-0.7f, 0.2f, -0.3f))}) {
+    const glm::vec4 g = tm * glm::vec4(n, 1.0f);
+    const glm::vec2 c = sphere_lut_coord(n);
+    EXPECT_NEAR(g.x / g.w, c.x, 1e-6f);
+    EXPECT_NEAR(g.y / g.w, c.y, 1e-6f);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,45 @@
+#include "core/consistency.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace core {
+
+ConsistencyReport compare_backends(const Frame& ref, const Frame& test) {
+  ConsistencyReport r;
+  const size_t n = static_cast<size_t>(ref.width) * ref.height;
+  const Aov& dr = ref.aovs.at("depth");
+  const Aov& dt = test.aovs.at("depth");
+  const Aov& normal = ref.aovs.at("normal");
+  std::vector<uint8_t> front(n, 0), steep(n, 0), all(n, 0);
+  for (size_t p = 0; p < n; ++p) {
+    const bool a = dr.data[p] > 0.0f, b = dt.data[p] > 0.0f;
+    if (!a && !b) continue;
+    if (a != b || std::abs(dr.data[p] - dt.data[p]) > 0.005f * dr.data[p]) {
+      ++r.coverage_mismatch;
+      continue;
+    }
+    ++r.covered;
+    all[p] = 1;
+    (normal.data[3 * p + 2] >= kFrontNormalZ ? front : steep)[p] = 1;
+  }
+  const int w = ref.width, h = ref.height;
+  r.ambient_front = compare_masked(ref.aovs.at("ambient"), test.aovs.at("ambient"), w, h, front);
+  r.ambient_steep = compare_masked(ref.aovs.at("ambient"), test.aovs.at("ambient"), w, h, steep);
+  r.direct_front = compare_masked(ref.aovs.at("direct"), test.aovs.at("direct"), w, h, front);
+  r.direct_all = compare_masked(ref.aovs.at("direct"), test.aovs.at("direct"), w, h, all);
+  return r;
+}
+
+std::string ConsistencyReport::summary() const {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "ambient PSNR %.2f dB (front, %zu px, max err %.4f) | %.2f dB (steep, %zu px, max err %.4f); "
+                "direct PSNR %.2f dB (front) | %.2f dB (all covered); %zu px covered, %zu coverage mismatches",
+                ambient_front.psnr_db, ambient_front.pixels, ambient_front.max_error, ambient_steep.psnr_db,
+                ambient_steep.pixels, ambient_steep.max_error, direct_front.psnr_db, direct_all.psnr_db, covered,
+                coverage_mismatch);
+  return buf;
+}
+
+}  // namespace core

@@ -1,0 +1,30 @@
+// consistency.hpp: DESIGN.md's "What consistent means", computed one way for tests, bench and
+// report. Two frames of the same plan, each with ambient, direct, normal and depth AOVs; the first
+// is the reference (modern). Pixels count where both backends saw a surface at the same depth
+// (within 0.5%: the rasterisers agree but for rounding on silhouettes, and those pixels compare
+// different surfaces, not lighting; their number is reported). The front band is the reference
+// normal's z >= 0.3, the steep band the rest; both are reported.
+#pragma once
+
+#include <string>
+
+#include "core/frame.hpp"
+#include "core/image_compare.hpp"
+
+namespace core {
+
+struct ConsistencyReport {
+  CompareStats ambient_front;
+  CompareStats ambient_steep;
+  CompareStats direct_front;
+  CompareStats direct_all;
+  size_t covered = 0;            // pixels both saw at the same depth
+  size_t coverage_mismatch = 0;  // pixels one saw and the other did not, or at another depth
+  std::string summary() const;   // one line with every figure
+};
+
+inline constexpr float kFrontNormalZ = 0.3f;
+
+ConsistencyReport compare_backends(const Frame& reference, const Frame& test);
+
+}  // namespace core
