@@ -18,13 +18,19 @@ if(TWINLIGHT_GL)
        ${CMAKE_CURRENT_SOURCE_DIR}/platforms/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/modern/*_test.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/legacy/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*_test.cpp)
   add_executable(gl_tests ${gl_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/gl_test_support.cpp)
-  target_link_libraries(gl_tests PRIVATE twinlight_session GTest::gtest_main PkgConfig::OIIO)
+  target_link_libraries(gl_tests PRIVATE twinlight_session twinlight_modern twinlight_legacy GTest::gtest_main PkgConfig::OIIO)
   target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(gl_tests PRIVATE
     TWINLIGHT_ASSETS="${TWINLIGHT_ASSETS}" TWINLIGHT_TEST_SCENES="${TWINLIGHT_TEST_SCENES}"
     TWINLIGHT_BINARY="$<TARGET_FILE:twinlight>" TWINLIGHT_OUT="${PROJECT_BINARY_DIR}/test_out")
   add_dependencies(gl_tests twinlight)
   gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+
+  add_test(NAME legacy.loader_has_no_shader_entry_points
+    COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_BINARY_DIR}/backend_legacy/glad14/include/glad/gl.h
+            "-DHAVE=PFNGLTEXGENIPROC;PFNGLTEXENVIPROC;PFNGLACTIVETEXTUREPROC"
+            "-DNOT_HAVE=PFNGLCREATESHADERPROC;PFNGLUSEPROGRAMPROC;PFNGLCREATESHADEROBJECTARBPROC;PFNGLGENPROGRAMSARBPROC;PFNGLBINDBUFFERPROC"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_loader.cmake)
 
   # Every shader, in each variant, through the reference compiler.
   if(NOT GLSLANG_VALIDATOR)
@@ -33,7 +39,7 @@ if(TWINLIGHT_GL)
   foreach(shader ${TWINLIGHT_SHADER_FILES})
     get_filename_component(name ${shader} NAME)
     foreach(aovs 0 1)
-      add_test(NAME shaders.${name}.aovs${aovs} COMMAND ${GLSLANG_VALIDATOR} -DTL_AOVS=${aovs} ${shader})
+      add_test(NAME shaders.${name}.aovs${aovs} COMMAND ${GLSLANG_VALIDATOR} -l -DTL_AOVS=${aovs} ${shader})
       set_tests_properties(shaders.${name}.aovs${aovs} PROPERTIES LABELS shaders)
     endforeach()
   endforeach()

@@ -1,0 +1,16 @@
+# Fails unless HEADER declares every name in HAVE and none in NOT_HAVE (";"-separated lists).
+# Proves at build level that the legacy loader stops at GL 1.4: no shader entry point exists.
+file(READ ${HEADER} text)
+foreach(name ${HAVE})
+  string(FIND "${text}" "${name}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "${HEADER} lacks ${name}")
+  endif()
+endforeach()
+foreach(name ${NOT_HAVE})
+  string(FIND "${text}" "${name}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "${HEADER} declares ${name}: the legacy loader must not reach shaders")
+  endif()
+endforeach()
+message(STATUS "${HEADER}: has ${HAVE}; none of ${NOT_HAVE}")
