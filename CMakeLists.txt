@@ -32,6 +32,22 @@ find_package(Threads REQUIRED)
 find_program(PYTHON3_WITH_GLAD /usr/bin/python3 REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator)
 
+# A glad 2 multi-context GL loader generated at build time into a static library NAME:
+#   python3 -m glad --quiet --reproducible --api API --extensions= --out-path OUT c --mx
+# Two loaders in one binary share symbol names, so each is renamed by macros with PREFIX.
+function(twinlight_glad_loader name api prefix)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  add_custom_command(
+    OUTPUT ${out}/src/gl.c ${out}/include/glad/gl.h
+    COMMAND ${PYTHON3_WITH_GLAD} -m glad --quiet --reproducible --api ${api} --extensions= --out-path ${out} c --mx
+    COMMENT "glad 2: ${api} multi-context loader" VERBATIM)
+  add_library(${name} STATIC ${out}/src/gl.c)
+  target_include_directories(${name} PUBLIC ${out}/include)
+  target_compile_definitions(${name} PUBLIC gladLoadGLContext=${prefix}_gladLoadGLContext
+    gladLoadGLContextUserPtr=${prefix}_gladLoadGLContextUserPtr GladGLContext=${prefix}_GladGLContext)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
 add_subdirectory(core)
 if(TWINLIGHT_GL)
   add_subdirectory(shaders)

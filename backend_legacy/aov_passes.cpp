@@ -28,7 +28,8 @@ template <class T>
 std::vector<T> flip_rows(std::vector<T> raw, int width, int height, int channels) {
   std::vector<T> out(raw.size());
   const size_t row = static_cast<size_t>(width) * channels;
-  for (int y = 0; y < height; ++y) std::memcpy(&out[(height - 1 - y) * row], &raw[y * row], row * sizeof(T));
+  for (int y = 0; y < height; ++y)
+    std::memcpy(&out[(height - 1 - y) * row], &raw[y * row], row * sizeof(T));
   return out;
 }
 
@@ -95,8 +96,10 @@ core::Aov decode_ambient(const std::vector<uint8_t>& rgba, const std::vector<flo
   return decode_rgb(rgba, depth, [&](const uint8_t* c) { return lut.decode(c); });
 }
 
-core::Aov decode_direct(const std::vector<uint8_t>& rgba, const std::vector<float>& depth, float gain) {
-  return decode_rgb(rgba, depth, [&](const uint8_t* c) { return glm::vec3(c[0], c[1], c[2]) / (255.0f * gain); });
+core::Aov decode_direct(const std::vector<uint8_t>& rgba, const std::vector<float>& depth,
+                        float gain) {
+  return decode_rgb(
+      rgba, depth, [&](const uint8_t* c) { return glm::vec3(c[0], c[1], c[2]) / (255.0f * gain); });
 }
 
 core::Aov decode_normal(const std::vector<uint8_t>& rgba, const std::vector<float>& depth) {

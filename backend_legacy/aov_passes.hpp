@@ -27,7 +27,8 @@ std::vector<float> read_depth(Gl14Device& d, int width, int height);
 // background pixels (depth 1), which get 0 as on the modern path.
 core::Aov decode_ambient(const std::vector<uint8_t>& rgba, const std::vector<float>& depth,
                          const core::SphereLut& lut);
-core::Aov decode_direct(const std::vector<uint8_t>& rgba, const std::vector<float>& depth, float gain);
+core::Aov decode_direct(const std::vector<uint8_t>& rgba, const std::vector<float>& depth,
+                        float gain);
 core::Aov decode_normal(const std::vector<uint8_t>& rgba, const std::vector<float>& depth);
 core::Aov decode_depth(const std::vector<float>& depth, float near, float far);
 

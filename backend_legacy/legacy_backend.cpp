@@ -25,10 +25,14 @@ class LegacyBackend final : public core::Backend {
   LegacyBackend() : lists_(d_), textures_(d_) {}
 
   core::Result<bool> init(const core::GetProcAddress& gpa) {
-    const int version = gladLoadGLContextUserPtr(&d_.gl, load_proc, const_cast<core::GetProcAddress*>(&gpa));
-    if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 14 || !d_.gl.TexGeni) {
-      return core::Error{"legacy backend: the context gives no OpenGL 1.4 fixed-function pipeline "
-                         "(a core profile has none)", core::ErrorKind::kNoGl};
+    const int version =
+        gladLoadGLContextUserPtr(&d_.gl, load_proc, const_cast<core::GetProcAddress*>(&gpa));
+    if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 14 ||
+        !d_.gl.TexGeni) {
+      return core::Error{
+          "legacy backend: the context gives no OpenGL 1.4 fixed-function pipeline "
+          "(a core profile has none)",
+          core::ErrorKind::kNoGl};
     }
     const char* version_string = reinterpret_cast<const char*>(d_.gl.GetString(GL_VERSION));
     if (version_string && std::string(version_string).find("Core Profile") != std::string::npos) {
@@ -41,7 +45,8 @@ class LegacyBackend final : public core::Backend {
     fb_width_ = viewport[2];
     fb_height_ = viewport[3];
     textures_.init();
-    if (auto e = d_.take_errors("legacy init"); !e.empty()) return core::Error{e, core::ErrorKind::kNoGl};
+    if (auto e = d_.take_errors("legacy init"); !e.empty())
+      return core::Error{e, core::ErrorKind::kNoGl};
     return true;
   }
 
@@ -49,7 +54,8 @@ class LegacyBackend final : public core::Backend {
   std::vector<std::string> supported_aovs() const override { return kAovs; }
   std::string timing_method() const override { return "glFinish+cpu_clock"; }
 
-  core::Result<core::Frame> render(const core::FramePlan& plan, const core::FrameRequest& req) override {
+  core::Result<core::Frame> render(const core::FramePlan& plan,
+                                   const core::FrameRequest& req) override {
     for (const std::string& a : req.aovs) {
       if (std::find(kAovs.begin(), kAovs.end(), a) == kAovs.end()) {
         return core::bad_input("legacy backend: AOV '" + a + "' is not produced yet");
@@ -57,7 +63,8 @@ class LegacyBackend final : public core::Backend {
     }
     if (plan.width > fb_width_ || plan.height > fb_height_) {
       return core::bad_input("legacy backend: frame " + std::to_string(plan.width) + "x" +
-                             std::to_string(plan.height) + " is larger than the context's framebuffer");
+                             std::to_string(plan.height) +
+                             " is larger than the context's framebuffer");
     }
     core::Frame frame;
     frame.width = plan.width;
@@ -78,7 +85,8 @@ class LegacyBackend final : public core::Backend {
       }
     }
     if (!req.aovs.empty()) render_aovs(plan, req, frame);
-    if (auto e = d_.take_errors("legacy frame"); !e.empty()) return core::Error{e, core::ErrorKind::kNoGl};
+    if (auto e = d_.take_errors("legacy frame"); !e.empty())
+      return core::Error{e, core::ErrorKind::kNoGl};
     return frame;
   }
 
@@ -87,7 +95,9 @@ class LegacyBackend final : public core::Backend {
     PassTimer t(d_, &frame, "aovs", req.time_passes);
     const int w = plan.width, h = plan.height;
     const std::vector<float> depth = read_depth(d_, w, h);  // the colour pass's depth buffer
-    auto wants = [&](const char* n) { return std::find(req.aovs.begin(), req.aovs.end(), n) != req.aovs.end(); };
+    auto wants = [&](const char* n) {
+      return std::find(req.aovs.begin(), req.aovs.end(), n) != req.aovs.end();
+    };
     if (wants("depth")) frame.aovs["depth"] = decode_depth(depth, plan.near, plan.far);
     if (wants("ambient")) {
       textures_.upload_aov(plan.ambient_lut_aov);

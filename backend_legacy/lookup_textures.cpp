@@ -47,11 +47,13 @@ void LookupTextures::upload(GLuint& tex, int& size, const core::SphereLut& lut) 
   if (!tex) gl.GenTextures(1, &tex);
   gl.BindTexture(GL_TEXTURE_2D, tex);
   if (size != lut.size) {
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, lut.size, lut.size, 0, GL_RGBA, GL_UNSIGNED_BYTE, lut.rgba.data());
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, lut.size, lut.size, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  lut.rgba.data());
     set_linear_clamp(d_, GL_TEXTURE_2D);
     size = lut.size;
   } else {
-    gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, lut.size, lut.size, GL_RGBA, GL_UNSIGNED_BYTE, lut.rgba.data());
+    gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, lut.size, lut.size, GL_RGBA, GL_UNSIGNED_BYTE,
+                     lut.rgba.data());
   }
 }
 

@@ -8,8 +8,16 @@ namespace modern {
 namespace {
 
 // Uniform locations fixed by layout(location) in forward.vert / forward.frag.
-enum : GLint { kModelView = 0, kProjection = 1, kNormalView = 2, kAlbedo = 3, kSunDir = 4,
-               kSunRadiance = 5, kExposure = 6, kSh = 8 };
+enum : GLint {
+  kModelView = 0,
+  kProjection = 1,
+  kNormalView = 2,
+  kAlbedo = 3,
+  kSunDir = 4,
+  kSunRadiance = 5,
+  kExposure = 6,
+  kSh = 8
+};
 
 }  // namespace
 

@@ -15,7 +15,8 @@ class ForwardPass {
   explicit ForwardPass(GlDevice& d) : d_(d) {}
   ~ForwardPass();
   core::Result<bool> init();
-  void draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets, bool with_aovs);
+  void draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets,
+            bool with_aovs);
 
  private:
   GlDevice& d_;

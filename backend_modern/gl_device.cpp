@@ -3,8 +3,8 @@
 namespace modern {
 namespace {
 
-void GLAD_API_PTR on_debug(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* message,
-                           const void* user) {
+void GLAD_API_PTR on_debug(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
+                           const GLchar* message, const void* user) {
   if (type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH) {
     static_cast<GlDevice*>(const_cast<void*>(user))->record(message);
   }
@@ -48,7 +48,8 @@ PassTimer::~PassTimer() {
   double ms = 0.0;
   if (d_.software) {
     d_.gl.Finish();
-    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+    ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+             .count();
   } else {
     d_.gl.EndQuery(GL_TIME_ELAPSED);
     GLuint64 ns = 0;

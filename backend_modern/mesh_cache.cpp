@@ -2,7 +2,9 @@
 
 namespace modern {
 
-MeshCache::~MeshCache() { release(); }
+MeshCache::~MeshCache() {
+  release();
+}
 
 void MeshCache::release() {
   for (GpuMesh& m : meshes_) {
@@ -26,9 +28,11 @@ void MeshCache::sync(const std::vector<core::Mesh>& meshes, uint64_t revision) {
     }
     GpuMesh g;
     gl.CreateBuffers(1, &g.vbo);
-    gl.NamedBufferStorage(g.vbo, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), 0);
+    gl.NamedBufferStorage(g.vbo, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(),
+                          0);
     gl.CreateBuffers(1, &g.ibo);
-    gl.NamedBufferStorage(g.ibo, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(), 0);
+    gl.NamedBufferStorage(g.ibo, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
+                          mesh.indices.data(), 0);
     gl.CreateVertexArrays(1, &g.vao);
     gl.VertexArrayVertexBuffer(g.vao, 0, g.vbo, 0, 6 * sizeof(float));
     gl.VertexArrayElementBuffer(g.vao, g.ibo);

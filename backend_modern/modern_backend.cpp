@@ -37,9 +37,11 @@ class ModernBackend final : public core::Backend {
   ModernBackend() : meshes_(d_), targets_(d_), forward_(d_) {}
 
   core::Result<bool> init(const core::GetProcAddress& gpa) {
-    const int version = gladLoadGLContextUserPtr(&d_.gl, load_proc, const_cast<core::GetProcAddress*>(&gpa));
+    const int version =
+        gladLoadGLContextUserPtr(&d_.gl, load_proc, const_cast<core::GetProcAddress*>(&gpa));
     if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 45) {
-      return core::Error{"modern backend: the context does not give OpenGL 4.5", core::ErrorKind::kNoGl};
+      return core::Error{"modern backend: the context does not give OpenGL 4.5",
+                         core::ErrorKind::kNoGl};
     }
     d_.renderer = reinterpret_cast<const char*>(d_.gl.GetString(GL_RENDERER));
     d_.software = d_.renderer.find("llvmpipe") != std::string::npos ||
@@ -47,7 +49,8 @@ class ModernBackend final : public core::Backend {
     d_.install_debug_callback();
     auto ok = forward_.init();
     if (!ok) return ok.error();
-    if (auto e = d_.take_errors("modern init"); !e.empty()) return core::Error{e, core::ErrorKind::kNoGl};
+    if (auto e = d_.take_errors("modern init"); !e.empty())
+      return core::Error{e, core::ErrorKind::kNoGl};
     return true;
   }
 
@@ -57,7 +60,8 @@ class ModernBackend final : public core::Backend {
     return d_.software ? "glFinish+cpu_clock" : "GL_TIME_ELAPSED";
   }
 
-  core::Result<core::Frame> render(const core::FramePlan& plan, const core::FrameRequest& req) override {
+  core::Result<core::Frame> render(const core::FramePlan& plan,
+                                   const core::FrameRequest& req) override {
     for (const std::string& a : req.aovs) {
       if (std::find(kAovs.begin(), kAovs.end(), a) == kAovs.end()) {
         return core::bad_input("modern backend: AOV '" + a + "' is not produced yet");
@@ -76,11 +80,13 @@ class ModernBackend final : public core::Backend {
     {
       PassTimer t(d_, &frame, "readback", req.time_passes);
       if (req.read_color) {
-        read_rows(d_, targets_.fbo(), kColor, plan.width, plan.height, GL_RGBA, GL_UNSIGNED_BYTE, 4, frame.color);
+        read_rows(d_, targets_.fbo(), kColor, plan.width, plan.height, GL_RGBA, GL_UNSIGNED_BYTE, 4,
+                  frame.color);
       }
       for (const std::string& a : req.aovs) read_aov(plan, a, frame);
     }
-    if (auto e = d_.take_errors("modern frame"); !e.empty()) return core::Error{e, core::ErrorKind::kNoGl};
+    if (auto e = d_.take_errors("modern frame"); !e.empty())
+      return core::Error{e, core::ErrorKind::kNoGl};
     return frame;
   }
 

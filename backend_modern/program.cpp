@@ -5,9 +5,11 @@
 namespace modern {
 namespace {
 
-core::Result<GLuint> compile(GlDevice& d, GLenum stage, const char* name, const std::string& defines) {
+core::Result<GLuint> compile(GlDevice& d, GLenum stage, const char* name,
+                             const std::string& defines) {
   const std::string_view text = shaders::source(name);
-  if (text.empty()) return core::Error{std::string("shader ") + name + " is not embedded", core::ErrorKind::kNoGl};
+  if (text.empty())
+    return core::Error{std::string("shader ") + name + " is not embedded", core::ErrorKind::kNoGl};
   std::string src(text);
   const size_t eol = src.find('\n');
   src.insert(eol + 1, defines);
@@ -22,7 +24,8 @@ core::Result<GLuint> compile(GlDevice& d, GLenum stage, const char* name, const 
     char log[2048] = {};
     gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
     gl.DeleteShader(s);
-    return core::Error{std::string("shader ") + name + " does not compile: " + log, core::ErrorKind::kNoGl};
+    return core::Error{std::string("shader ") + name + " does not compile: " + log,
+                       core::ErrorKind::kNoGl};
   }
   return s;
 }

@@ -2,7 +2,9 @@
 
 namespace modern {
 
-RenderTargets::~RenderTargets() { release(); }
+RenderTargets::~RenderTargets() {
+  release();
+}
 
 void RenderTargets::release() {
   if (!fbo_) return;
@@ -16,7 +18,8 @@ void RenderTargets::ensure(int width, int height) {
   if (fbo_ && width == width_ && height == height_) return;
   release();
   auto& gl = d_.gl;
-  static const GLenum kFormats[kAttachmentCount] = {GL_RGBA8, GL_RGBA32F, GL_RGBA32F, GL_RGBA32F, GL_R32F};
+  static const GLenum kFormats[kAttachmentCount] = {GL_RGBA8, GL_RGBA32F, GL_RGBA32F, GL_RGBA32F,
+                                                    GL_R32F};
   gl.CreateFramebuffers(1, &fbo_);
   gl.CreateTextures(GL_TEXTURE_2D, kAttachmentCount, tex_);
   for (int i = 0; i < kAttachmentCount; ++i) {
@@ -31,8 +34,9 @@ void RenderTargets::ensure(int width, int height) {
 }
 
 void RenderTargets::select(bool with_aovs) {
-  static const GLenum kAll[kAttachmentCount] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
-                                                GL_COLOR_ATTACHMENT3, GL_COLOR_ATTACHMENT4};
+  static const GLenum kAll[kAttachmentCount] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
+                                                GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3,
+                                                GL_COLOR_ATTACHMENT4};
   d_.gl.NamedFramebufferDrawBuffers(fbo_, with_aovs ? kAttachmentCount : 1, kAll);
 }
 
@@ -41,7 +45,8 @@ void RenderTargets::clear(bool with_aovs) {
   const float black[4] = {0, 0, 0, 1};
   d_.gl.ClearNamedFramebufferfv(fbo_, GL_COLOR, 0, black);
   if (with_aovs) {
-    for (int i = 1; i < kAttachmentCount; ++i) d_.gl.ClearNamedFramebufferfv(fbo_, GL_COLOR, i, zero);
+    for (int i = 1; i < kAttachmentCount; ++i)
+      d_.gl.ClearNamedFramebufferfv(fbo_, GL_COLOR, i, zero);
   }
   const float one = 1.0f;
   d_.gl.ClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &one);

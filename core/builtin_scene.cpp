@@ -11,7 +11,9 @@
 namespace core {
 namespace {
 
-glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
+glm::mat4 at(glm::vec3 p) {
+  return glm::translate(glm::mat4(1.0f), p);
+}
 
 class Builder {
  public:
@@ -52,7 +54,8 @@ Mesh columns_mesh(int steps) {
 Mesh hero_mesh() {
   // A toy-sized figure, 1.3 m tall: legs, torso, arms, head. Feet at y = 0.
   Mesh m;
-  for (float x : {-0.11f, 0.11f}) append_mesh(m, make_box({0.16f, 0.55f, 0.18f}), at({x, 0.275f, 0}));
+  for (float x : {-0.11f, 0.11f})
+    append_mesh(m, make_box({0.16f, 0.55f, 0.18f}), at({x, 0.275f, 0}));
   append_mesh(m, make_box({0.44f, 0.5f, 0.26f}), at({0, 0.8f, 0}));
   for (float x : {-0.3f, 0.3f}) append_mesh(m, make_box({0.12f, 0.46f, 0.14f}), at({x, 0.8f, 0}));
   append_mesh(m, make_uv_sphere(0.17f, 16, 10), at({0, 1.2f, 0}));
@@ -63,10 +66,10 @@ Mesh room_mesh() {
   // A 4 x 2.6 x 4 m room with walls 0.15 m thick and a roof; its +Z side is open.
   Mesh m;
   const float w = 4.0f, h = 2.6f, d = 4.0f, t = 0.15f;
-  append_mesh(m, make_box({w, h, t}), at({0, h / 2, -d / 2 + t / 2}));                 // back
-  append_mesh(m, make_box({t, h, d}), at({-w / 2 + t / 2, h / 2, 0}));                 // left
-  append_mesh(m, make_box({t, h, d}), at({w / 2 - t / 2, h / 2, 0}));                  // right
-  append_mesh(m, make_box({w, t, d}), at({0, h + t / 2, 0}));                          // roof
+  append_mesh(m, make_box({w, h, t}), at({0, h / 2, -d / 2 + t / 2}));  // back
+  append_mesh(m, make_box({t, h, d}), at({-w / 2 + t / 2, h / 2, 0}));  // left
+  append_mesh(m, make_box({t, h, d}), at({w / 2 - t / 2, h / 2, 0}));   // right
+  append_mesh(m, make_box({w, t, d}), at({0, h + t / 2, 0}));           // roof
   return m;
 }
 
@@ -88,8 +91,8 @@ Scene default_scene() {
   b.object("Wall_West", make_box({0.3f, 4.0f, 14.0f}), wall, at({-8.15f, 2.0f, 0.7f}));
   b.object("Stairs", stairs_mesh(6), wood, at({-6.5f, 0, -4.6f}));
   b.object("Columns", columns_mesh(6), stone, at({-6.5f, 0, -4.6f}));
-  b.object("Crate", make_box({1.0f, 1.0f, 1.0f}),
-           crate, glm::rotate(at({-3.0f, 0.5f, 0.8f}), glm::radians(25.0f), glm::vec3(0, 1, 0)));
+  b.object("Crate", make_box({1.0f, 1.0f, 1.0f}), crate,
+           glm::rotate(at({-3.0f, 0.5f, 0.8f}), glm::radians(25.0f), glm::vec3(0, 1, 0)));
   b.object("Ball", make_uv_sphere(0.6f, 32, 20), ball, at({-0.2f, 0.6f, 1.8f}));
   b.object("Hero", hero_mesh(), hero,
            glm::rotate(at({-1.6f, 0, 2.6f}), glm::radians(20.0f), glm::vec3(0, 1, 0)));
@@ -126,7 +129,9 @@ Scene default_scene() {
 
 }  // namespace
 
-std::vector<std::string> builtin_scene_names() { return {"default"}; }
+std::vector<std::string> builtin_scene_names() {
+  return {"default"};
+}
 
 Result<Scene> make_builtin_scene(const std::string& name) {
   if (name == "default") return default_scene();

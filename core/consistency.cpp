@@ -33,12 +33,14 @@ ConsistencyReport compare_backends(const Frame& ref, const Frame& test) {
 
 std::string ConsistencyReport::summary() const {
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "ambient PSNR %.2f dB (front, %zu px, max err %.4f) | %.2f dB (steep, %zu px, max err %.4f); "
-                "direct PSNR %.2f dB (front) | %.2f dB (all covered); %zu px covered, %zu coverage mismatches",
-                ambient_front.psnr_db, ambient_front.pixels, ambient_front.max_error, ambient_steep.psnr_db,
-                ambient_steep.pixels, ambient_steep.max_error, direct_front.psnr_db, direct_all.psnr_db, covered,
-                coverage_mismatch);
+  std::snprintf(
+      buf, sizeof buf,
+      "ambient PSNR %.2f dB (front, %zu px, max err %.4f) | %.2f dB (steep, %zu px, max err %.4f); "
+      "direct PSNR %.2f dB (front) | %.2f dB (all covered); %zu px covered, %zu coverage "
+      "mismatches",
+      ambient_front.psnr_db, ambient_front.pixels, ambient_front.max_error, ambient_steep.psnr_db,
+      ambient_steep.pixels, ambient_steep.max_error, direct_front.psnr_db, direct_all.psnr_db,
+      covered, coverage_mismatch);
   return buf;
 }
 

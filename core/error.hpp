@@ -19,7 +19,7 @@ struct Error {
 template <class T>
 class Result {
  public:
-  Result(T value) : v_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  Result(T value) : v_(std::move(value)) {}      // NOLINT(google-explicit-constructor)
   Result(Error error) : v_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
   bool ok() const { return v_.index() == 0; }
   explicit operator bool() const { return ok(); }
@@ -35,6 +35,8 @@ class Result {
   std::variant<T, Error> v_;
 };
 
-inline Error bad_input(std::string message) { return Error{std::move(message), ErrorKind::kBadInput}; }
+inline Error bad_input(std::string message) {
+  return Error{std::move(message), ErrorKind::kBadInput};
+}
 
 }  // namespace core

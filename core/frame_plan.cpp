@@ -50,8 +50,8 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
 
   p.ambient_lut_aov = bake_sphere_lut_range(p.light_sh_view, settings.sphere_lut_size);
   p.color_lut_gain = 0.5f * p.exposure;
-  p.ambient_lut_color = bake_sphere_lut_gain(p.light_sh_view, settings.sphere_lut_size,
-                                             p.color_lut_gain);
+  p.ambient_lut_color =
+      bake_sphere_lut_gain(p.light_sh_view, settings.sphere_lut_size, p.color_lut_gain);
   const float sun_max = std::max({p.sun_radiance.r, p.sun_radiance.g, p.sun_radiance.b});
   p.direct_aov_gain = sun_max > 0.0f ? 1.0f / sun_max : 1.0f;
 

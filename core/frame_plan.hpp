@@ -51,9 +51,9 @@ struct FramePlan {
   glm::vec3 sun_radiance{0.0f};
 
   // The legacy path's per-frame lookup textures (core/sphere_lut.hpp) and fixed-point scales.
-  SphereLut ambient_lut_aov;    // full-range encoding, for the ambient AOV
-  SphereLut ambient_lut_color;  // clamp(exposure * ambient / 2): the combiner doubles it
-  float color_lut_gain = 0.5f;  // exposure / 2
+  SphereLut ambient_lut_aov;     // full-range encoding, for the ambient AOV
+  SphereLut ambient_lut_color;   // clamp(exposure * ambient / 2): the combiner doubles it
+  float color_lut_gain = 0.5f;   // exposure / 2
   float direct_aov_gain = 1.0f;  // 1 / max channel of the sun radiance: keeps vertex colour <= 1
 
   std::vector<DrawItem> draws;

@@ -10,7 +10,8 @@
 namespace core {
 namespace {
 
-OIIO::ImageBuf masked_buffer(const Aov& aov, int width, int height, const std::vector<uint8_t>& mask) {
+OIIO::ImageBuf masked_buffer(const Aov& aov, int width, int height,
+                             const std::vector<uint8_t>& mask) {
   OIIO::ImageSpec spec(width, height, aov.channels, OIIO::TypeDesc::FLOAT);
   std::vector<float> data = aov.data;
   for (size_t p = 0; p < mask.size(); ++p) {
@@ -42,8 +43,8 @@ CompareStats compare_masked(const Aov& reference, const Aov& test, int width, in
     }
   }
   s.peak = std::max(s.peak, 1e-6);
-  s.psnr_db = s.rms > 0.0 ? 20.0 * std::log10(s.peak / s.rms)
-                          : std::numeric_limits<double>::infinity();
+  s.psnr_db =
+      s.rms > 0.0 ? 20.0 * std::log10(s.peak / s.rms) : std::numeric_limits<double>::infinity();
   return s;
 }
 

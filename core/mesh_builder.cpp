@@ -35,11 +35,14 @@ Mesh make_box(const glm::vec3& size) {
   m.name = "box";
   // +X, -X, +Y, -Y, +Z, -Z; each quad counter-clockwise seen from outside.
   add_quad(m, {h.x, -h.y, h.z}, {h.x, -h.y, -h.z}, {h.x, h.y, -h.z}, {h.x, h.y, h.z}, {1, 0, 0});
-  add_quad(m, {-h.x, -h.y, -h.z}, {-h.x, -h.y, h.z}, {-h.x, h.y, h.z}, {-h.x, h.y, -h.z}, {-1, 0, 0});
+  add_quad(m, {-h.x, -h.y, -h.z}, {-h.x, -h.y, h.z}, {-h.x, h.y, h.z}, {-h.x, h.y, -h.z},
+           {-1, 0, 0});
   add_quad(m, {-h.x, h.y, h.z}, {h.x, h.y, h.z}, {h.x, h.y, -h.z}, {-h.x, h.y, -h.z}, {0, 1, 0});
-  add_quad(m, {-h.x, -h.y, -h.z}, {h.x, -h.y, -h.z}, {h.x, -h.y, h.z}, {-h.x, -h.y, h.z}, {0, -1, 0});
+  add_quad(m, {-h.x, -h.y, -h.z}, {h.x, -h.y, -h.z}, {h.x, -h.y, h.z}, {-h.x, -h.y, h.z},
+           {0, -1, 0});
   add_quad(m, {-h.x, -h.y, h.z}, {h.x, -h.y, h.z}, {h.x, h.y, h.z}, {-h.x, h.y, h.z}, {0, 0, 1});
-  add_quad(m, {h.x, -h.y, -h.z}, {-h.x, -h.y, -h.z}, {-h.x, h.y, -h.z}, {h.x, h.y, -h.z}, {0, 0, -1});
+  add_quad(m, {h.x, -h.y, -h.z}, {-h.x, -h.y, -h.z}, {-h.x, h.y, -h.z}, {h.x, h.y, -h.z},
+           {0, 0, -1});
   compute_bounds(m);
   return m;
 }
@@ -95,8 +98,10 @@ Mesh make_cylinder(float radius, float height, int segments) {
       m.normals.push_back(n);
     }
     for (uint32_t s = 0; s < static_cast<uint32_t>(segments); ++s) {
-      if (cap) m.indices.insert(m.indices.end(), {centre, centre + 1 + s, centre + 2 + s});
-      else m.indices.insert(m.indices.end(), {centre, centre + 2 + s, centre + 1 + s});
+      if (cap)
+        m.indices.insert(m.indices.end(), {centre, centre + 1 + s, centre + 2 + s});
+      else
+        m.indices.insert(m.indices.end(), {centre, centre + 2 + s, centre + 1 + s});
     }
   }
   compute_bounds(m);

@@ -8,7 +8,7 @@
 
 namespace core {
 
-Mesh make_box(const glm::vec3& size);  // centred at the origin, flat normals
+Mesh make_box(const glm::vec3& size);                        // centred at the origin, flat normals
 Mesh make_uv_sphere(float radius, int segments, int rings);  // smooth normals
 Mesh make_cylinder(float radius, float height, int segments);  // base at y = 0, along +Y
 // Appends `part` transformed by `m` (normals by its inverse transpose) into `into`.

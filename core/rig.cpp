@@ -5,15 +5,16 @@
 namespace core {
 
 glm::vec3 rig_axis_direction(int axis) {
-  static const std::array<glm::vec3, 6> kDirs = {glm::vec3(1, 0, 0),  glm::vec3(-1, 0, 0),
-                                                 glm::vec3(0, 1, 0),  glm::vec3(0, -1, 0),
-                                                 glm::vec3(0, 0, 1),  glm::vec3(0, 0, -1)};
+  static const std::array<glm::vec3, 6> kDirs = {glm::vec3(1, 0, 0), glm::vec3(-1, 0, 0),
+                                                 glm::vec3(0, 1, 0), glm::vec3(0, -1, 0),
+                                                 glm::vec3(0, 0, 1), glm::vec3(0, 0, -1)};
   return kDirs[axis];
 }
 
 glm::vec3 rig_exact_ambient(const RigDesc& rig, const glm::vec3& n) {
   glm::vec3 sum(0.0f);
-  for (int a = 0; a < 6; ++a) sum += rig.axes[a] * std::max(0.0f, glm::dot(n, rig_axis_direction(a)));
+  for (int a = 0; a < 6; ++a)
+    sum += rig.axes[a] * std::max(0.0f, glm::dot(n, rig_axis_direction(a)));
   for (const DirectionalLight& l : rig.lights) {
     sum += l.color * l.intensity * std::max(0.0f, glm::dot(n, l.from));
   }
@@ -28,7 +29,8 @@ Sh9 rig_to_sh(const RigDesc& rig, const glm::mat3& rotation) {
     sum = sh_add(sum, sh_project_directional(rotation * rig_axis_direction(a), rig.axes[a]));
   }
   for (const DirectionalLight& l : rig.lights) {
-    sum = sh_add(sum, sh_project_directional(glm::normalize(rotation * l.from), l.color * l.intensity));
+    sum = sh_add(sum,
+                 sh_project_directional(glm::normalize(rotation * l.from), l.color * l.intensity));
   }
   if (rig.sh9_radiance) {
     sum = sh_add(sum, sh_rotate(sh_from_radiance(*rig.sh9_radiance), rotation));

@@ -11,8 +11,7 @@ constexpr float kY1 = 0.488602512f;   // sqrt(3 / (4 pi))
 constexpr float kY2a = 1.092548431f;  // sqrt(15 / (4 pi))
 constexpr float kY20 = 0.315391565f;  // sqrt(5 / (16 pi))
 constexpr float kY22 = 0.546274215f;  // sqrt(15 / (16 pi))
-constexpr std::array<float, 9> kBasisConstant = {kY00, kY1, kY1, kY1, kY2a,
-                                                 kY2a, kY20, kY2a, kY22};
+constexpr std::array<float, 9> kBasisConstant = {kY00, kY1, kY1, kY1, kY2a, kY2a, kY20, kY2a, kY22};
 
 // Gauss-Legendre nodes and weights on [-1, 1], 5 points: exact for z-polynomials of degree 9.
 constexpr std::array<double, 5> kGlNode = {-0.9061798459386640, -0.5384693101056831, 0.0,
@@ -26,12 +25,20 @@ constexpr int kPhiSteps = 9;  // exact for trigonometric polynomials of degree <
 
 std::array<float, 9> sh_basis(const glm::vec3& n) {
   const float x = n.x, y = n.y, z = n.z;
-  return {kY00,         kY1 * y,     kY1 * z,    kY1 * x,
-          kY2a * x * y, kY2a * y * z, kY20 * (3.0f * z * z - 1.0f),
-          kY2a * x * z, kY22 * (x * x - y * y)};
+  return {kY00,
+          kY1 * y,
+          kY1 * z,
+          kY1 * x,
+          kY2a * x * y,
+          kY2a * y * z,
+          kY20 * (3.0f * z * z - 1.0f),
+          kY2a * x * z,
+          kY22 * (x * x - y * y)};
 }
 
-int sh_band(int index) { return index == 0 ? 0 : (index < 4 ? 1 : 2); }
+int sh_band(int index) {
+  return index == 0 ? 0 : (index < 4 ? 1 : 2);
+}
 
 Sh9 sh_project_directional(const glm::vec3& from, const glm::vec3& radiance) {
   const std::array<float, 9> y = sh_basis(from);
@@ -78,7 +85,9 @@ Sh9 sh_blend(const Sh9& a, const Sh9& b, float t) {
   return c;
 }
 
-Sh4 sh_truncate4(const Sh9& c) { return {c[0], c[1], c[2], c[3]}; }
+Sh4 sh_truncate4(const Sh9& c) {
+  return {c[0], c[1], c[2], c[3]};
+}
 
 Sh9 sh_rotate(const Sh9& c, const glm::mat3& rotation) {
   // Project g(n) = f(R^T n) with a product quadrature (Gauss-Legendre in z, uniform in phi).

@@ -12,8 +12,8 @@
 // `sum_k I_k c_k max(0, n . l_k)` (DESIGN.md). The coefficients are the exact (least-squares)
 // projection of that function onto bands 0..2. A directional light is a delta of radiance
 // I c, so c_lm = A_l I c Y_lm(l) with the clamped-cosine convolution A = {pi, 2pi/3, pi/4}; a rig
-// given as radiance coefficients L_lm (sh9_radiance) is E / pi: c_lm = A_l / pi L_lm. A unit light seen
-// head-on evaluates to 17/16 = 1.0625, not 1: the truncation error, which is bounded by
+// given as radiance coefficients L_lm (sh9_radiance) is E / pi: c_lm = A_l / pi L_lm. A unit light
+// seen head-on evaluates to 17/16 = 1.0625, not 1: the truncation error, which is bounded by
 // kClampedCosineMaxError (3/32, reached at the horizon) per unit of light. We do not rescale:
 // any rescaling would make the error larger elsewhere.
 #pragma once

@@ -17,7 +17,9 @@ std::vector<glm::vec3> eval_texels(const Sh9& sh, int size) {
   return v;
 }
 
-uint8_t quantise(float x) { return static_cast<uint8_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255.0f)); }
+uint8_t quantise(float x) {
+  return static_cast<uint8_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255.0f));
+}
 
 SphereLut encode(const std::vector<glm::vec3>& v, int size, glm::vec3 lo, glm::vec3 scale) {
   SphereLut lut;

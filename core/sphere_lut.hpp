@@ -40,7 +40,7 @@ struct SphereLut {
 
 inline constexpr float kSphereLutRho = 1.5f;  // stereographic radius at the texture's edge
 
-glm::vec3 sphere_lut_normal(float s, float t);  // texture coordinate -> view-space normal
+glm::vec3 sphere_lut_normal(float s, float t);   // texture coordinate -> view-space normal
 glm::vec2 sphere_lut_coord(const glm::vec3& n);  // view-space normal -> texture coordinate
 // Column-major 4x4 texture matrix taking (n.x, n.y, n.z, 1) to (s q, t q, 0, q), q = 1 + n.z.
 std::array<float, 16> sphere_lut_texture_matrix();

@@ -12,6 +12,13 @@ target_compile_definitions(core_tests PRIVATE
   TWINLIGHT_ASSETS="${TWINLIGHT_ASSETS}" TWINLIGHT_TEST_SCENES="${TWINLIGHT_TEST_SCENES}")
 gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
+# Google Benchmark for core; ctest runs it once, briefly, so it cannot rot (it asserts no speed).
+find_package(benchmark REQUIRED)
+add_executable(core_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/core_bench.cpp)
+target_link_libraries(core_bench PRIVATE twinlight_core benchmark::benchmark)
+add_test(NAME bench.core_bench_runs COMMAND core_bench --benchmark_min_time=0.01)
+set_tests_properties(bench.core_bench_runs PROPERTIES LABELS bench)
+
 if(TWINLIGHT_GL)
   # GL suites: each test makes real contexts (EGL, OSMesa) on Mesa's llvmpipe.
   file(GLOB gl_test_sources CONFIGURE_DEPENDS
@@ -27,7 +34,7 @@ if(TWINLIGHT_GL)
   gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
 
   add_test(NAME legacy.loader_has_no_shader_entry_points
-    COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_BINARY_DIR}/backend_legacy/glad14/include/glad/gl.h
+    COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_BINARY_DIR}/backend_legacy/twinlight_gl14/include/glad/gl.h
             "-DHAVE=PFNGLTEXGENIPROC;PFNGLTEXENVIPROC;PFNGLACTIVETEXTUREPROC"
             "-DNOT_HAVE=PFNGLCREATESHADERPROC;PFNGLUSEPROGRAMPROC;PFNGLCREATESHADEROBJECTARBPROC;PFNGLGENPROGRAMSARBPROC;PFNGLBINDBUFFERPROC"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_loader.cmake)

@@ -7,7 +7,8 @@
 
 namespace testing_gl {
 
-platform::Session open_or_fail(const std::string& backend, const std::string& platform, int w, int h) {
+platform::Session open_or_fail(const std::string& backend, const std::string& platform, int w,
+                               int h) {
   auto s = platform::open_session({backend, platform, w, h});
   if (!s) {
     ADD_FAILURE() << "no " << backend << " context on " << platform << ": " << s.error().message;

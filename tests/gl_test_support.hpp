@@ -14,7 +14,8 @@
 
 namespace testing_gl {
 
-platform::Session open_or_fail(const std::string& backend, const std::string& platform, int w, int h);
+platform::Session open_or_fail(const std::string& backend, const std::string& platform, int w,
+                               int h);
 const core::Scene& default_scene();
 core::FramePlan plan_for(const core::Scene& scene, int w, int h);
 // Renders, failing the test on any error (a GL error during the frame is an error).

@@ -18,13 +18,8 @@
 namespace cli {
 namespace {
 
-struct BenchOptions {
-  std::string scene = "builtin:default";
-  std::string backend = "auto";
-  std::string platform = "auto";
-  std::string size = "640x480";
+struct BenchOptions : SessionOptions {
   int frames = 120;
-  std::string ssao = "off";
   std::string json;
 };
 
@@ -45,7 +40,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 int run_bench(const BenchOptions& o) {
   auto size = parse_size(o.size);
   if (!size) return report(size.error());
-  if (o.frames < 1 || o.frames > 100000) return report(core::bad_input("--frames must be 1..100000"));
+  if (o.frames < 1 || o.frames > 100000)
+    return report(core::bad_input("--frames must be 1..100000"));
   if (auto s = check_ssao(o.ssao); !s) return report(s.error());
   auto scene = core::load_scene(o.scene);
   if (!scene) return report(scene.error());
@@ -100,12 +96,9 @@ int run_bench(const BenchOptions& o) {
 void add_bench_command(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "time frames and passes; --json writes the figures");
-  cmd->add_option("--scene", o->scene, "scene")->capture_default_str();
-  cmd->add_option("--backend", o->backend, "auto|modern|legacy")->capture_default_str();
-  cmd->add_option("--platform", o->platform, "auto|egl|osmesa")->capture_default_str();
-  cmd->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--frames", o->frames, "timed frames (after 3 warm-up frames)")->capture_default_str();
-  cmd->add_option("--ssao", o->ssao, "vo|points|horizon|off")->capture_default_str();
+  add_session_options(cmd, *o);
+  cmd->add_option("--frames", o->frames, "timed frames (after 3 warm-up frames)")
+      ->capture_default_str();
   cmd->add_option("--json", o->json, "write the figures to FILE");
   cmd->callback([o, exit_code] { *exit_code = run_bench(*o); });
 }

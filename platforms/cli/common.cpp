@@ -7,6 +7,17 @@
 
 namespace cli {
 
+void add_session_options(CLI::App* cmd, SessionOptions& o) {
+  cmd->add_option("--scene", o.scene, "builtin:NAME, FILE.scene.json, FILE.gltf or FILE.glb")
+      ->capture_default_str();
+  cmd->add_option("--backend", o.backend, "auto|modern|legacy")->capture_default_str();
+  cmd->add_option("--platform", o.platform,
+                  "auto|egl|osmesa (default: TWINLIGHT_PLATFORM, else auto)")
+      ->capture_default_str();
+  cmd->add_option("--size", o.size, "WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--ssao", o.ssao, "vo|points|horizon|off")->capture_default_str();
+}
+
 int report(const core::Error& e) {
   std::string line = e.message;
   for (char& c : line) {
@@ -22,8 +33,10 @@ core::Result<std::pair<int, int>> parse_size(const std::string& text) {
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) {
     return core::bad_input("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 640x480");
   }
-  if (w < 1 || h < 1 || w > 16384 || h > 16384 || static_cast<long long>(w) * h > 64LL * 1024 * 1024) {
-    return core::bad_input("--size '" + text + "': each side must be 1..16384 and the frame at most 64 Mpixels");
+  if (w < 1 || h < 1 || w > 16384 || h > 16384 ||
+      static_cast<long long>(w) * h > 64LL * 1024 * 1024) {
+    return core::bad_input("--size '" + text +
+                           "': each side must be 1..16384 and the frame at most 64 Mpixels");
   }
   return std::make_pair(w, h);
 }
@@ -33,7 +46,8 @@ core::Result<std::vector<std::string>> parse_aovs(const std::string& text) {
   std::stringstream ss(text);
   for (std::string item; std::getline(ss, item, ',');) {
     if (item.empty()) continue;
-    if (core::aov_channels(item) == 0) return core::bad_input("--aov: '" + item + "' is not an AOV name");
+    if (core::aov_channels(item) == 0)
+      return core::bad_input("--aov: '" + item + "' is not an AOV name");
     names.push_back(item);
   }
   return names;

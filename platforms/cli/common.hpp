@@ -5,9 +5,21 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "core/error.hpp"
 
 namespace cli {
+
+// The flags every GL subcommand shares: what to draw, on what, at what size.
+struct SessionOptions {
+  std::string scene = "builtin:default";
+  std::string backend = "auto";
+  std::string platform = "auto";
+  std::string size = "640x480";
+  std::string ssao = "off";
+};
+void add_session_options(CLI::App* cmd, SessionOptions& o);
 
 // Prints "twinlight: MESSAGE" on stderr and returns the exit code of the error's kind.
 int report(const core::Error& e);

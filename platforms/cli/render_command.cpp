@@ -12,15 +12,10 @@
 namespace cli {
 namespace {
 
-struct RenderOptions {
-  std::string scene = "builtin:default";
-  std::string backend = "auto";
-  std::string platform = "auto";
-  std::string size = "640x480";
+struct RenderOptions : SessionOptions {
   std::string out = "twinlight.png";
   std::string aovs;
   std::string aov_dir = ".";
-  std::string ssao = "off";
   std::string camera;
 };
 
@@ -38,7 +33,8 @@ int run_render(const RenderOptions& o) {
   auto aovs = parse_aovs(o.aovs);
   if (!aovs) return report(aovs.error());
   if (auto s = check_ssao(o.ssao); !s) return report(s.error());
-  if (!o.camera.empty()) return report(core::bad_input("--camera " + o.camera + ": glTF cameras are not supported yet"));
+  if (!o.camera.empty())
+    return report(core::bad_input("--camera " + o.camera + ": glTF cameras are not supported yet"));
   auto scene = core::load_scene(o.scene);
   if (!scene) return report(scene.error());
   auto session = platform::open_session({o.backend, o.platform, size->first, size->second});
@@ -55,12 +51,14 @@ int run_render(const RenderOptions& o) {
   if (!frame) return report(frame.error());
 
   if (auto r = ensure_parent(o.out); !r) return report(r.error());
-  if (auto r = core::write_png_rgba8(o.out, frame->width, frame->height, frame->color); !r) return report(r.error());
+  if (auto r = core::write_png_rgba8(o.out, frame->width, frame->height, frame->color); !r)
+    return report(r.error());
   std::printf("twinlight: wrote %s (%dx%d)\n", o.out.c_str(), frame->width, frame->height);
   for (const auto& [name, aov] : frame->aovs) {
     const std::string path = (std::filesystem::path(o.aov_dir) / (name + ".exr")).string();
     if (auto r = ensure_parent(path); !r) return report(r.error());
-    if (auto r = core::write_exr(path, frame->width, frame->height, aov); !r) return report(r.error());
+    if (auto r = core::write_exr(path, frame->width, frame->height, aov); !r)
+      return report(r.error());
     std::printf("twinlight: wrote %s\n", path.c_str());
   }
   return 0;
@@ -71,14 +69,10 @@ int run_render(const RenderOptions& o) {
 void add_render_command(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "render one frame to a PNG (and AOVs to EXR)");
-  cmd->add_option("--scene", o->scene, "builtin:NAME, FILE.scene.json, FILE.gltf or FILE.glb")->capture_default_str();
-  cmd->add_option("--backend", o->backend, "auto|modern|legacy")->capture_default_str();
-  cmd->add_option("--platform", o->platform, "auto|egl|osmesa (default: TWINLIGHT_PLATFORM, else auto)")->capture_default_str();
-  cmd->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();
+  add_session_options(cmd, *o);
   cmd->add_option("--out", o->out, "colour PNG")->capture_default_str();
   cmd->add_option("--aov", o->aovs, "comma-separated AOVs: ambient,direct,normal,depth,...");
   cmd->add_option("--aov-dir", o->aov_dir, "folder for NAME.exr")->capture_default_str();
-  cmd->add_option("--ssao", o->ssao, "vo|points|horizon|off")->capture_default_str();
   cmd->add_option("--camera", o->camera, "a glTF camera by name");
   cmd->callback([o, exit_code] { *exit_code = run_render(*o); });
 }

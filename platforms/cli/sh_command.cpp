@@ -18,15 +18,17 @@ struct ShOptions {
 core::Result<glm::vec3> parse_normal(const std::string& text) {
   glm::vec3 n;
   char extra = 0;
-  if (std::sscanf(text.c_str(), "%f,%f,%f%c", &n.x, &n.y, &n.z, &extra) != 3 || !std::isfinite(n.x) ||
-      !std::isfinite(n.y) || !std::isfinite(n.z) || glm::length(n) < 1e-6f) {
-    return core::bad_input("--normal '" + text + "': expected three finite numbers x,y,z, not all zero");
+  if (std::sscanf(text.c_str(), "%f,%f,%f%c", &n.x, &n.y, &n.z, &extra) != 3 ||
+      !std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z) || glm::length(n) < 1e-6f) {
+    return core::bad_input("--normal '" + text +
+                           "': expected three finite numbers x,y,z, not all zero");
   }
   return glm::normalize(n);
 }
 
 int run_sh(const ShOptions& o) {
-  if (o.rig != "light" && o.rig != "dark") return report(core::bad_input("--rig '" + o.rig + "': expected light or dark"));
+  if (o.rig != "light" && o.rig != "dark")
+    return report(core::bad_input("--rig '" + o.rig + "': expected light or dark"));
   std::vector<glm::vec3> normals;
   for (const std::string& t : o.normals) {
     auto n = parse_normal(t);
@@ -50,7 +52,8 @@ void add_sh_command(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<ShOptions>();
   CLI::App* cmd = app.add_subcommand("sh", "print a rig's SH ambient per normal: x y z r g b");
   cmd->add_option("--scene", o->scene, "scene")->capture_default_str();
-  cmd->add_option("--rig", o->rig, "light|dark (dark: its first 4 coefficients)")->capture_default_str();
+  cmd->add_option("--rig", o->rig, "light|dark (dark: its first 4 coefficients)")
+      ->capture_default_str();
   cmd->add_option("--normal", o->normals, "x,y,z (repeatable)")->required();
   cmd->callback([o, exit_code] { *exit_code = run_sh(*o); });
 }

@@ -42,7 +42,9 @@ bool load(void* lib, F& f, const char* name) {
 core::Result<EglApi> open_egl() {
   EglApi api;
   api.lib = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
-  if (!api.lib) return core::Error{std::string("EGL: cannot open libEGL.so.1: ") + dlerror(), core::ErrorKind::kNoGl};
+  if (!api.lib)
+    return core::Error{std::string("EGL: cannot open libEGL.so.1: ") + dlerror(),
+                       core::ErrorKind::kNoGl};
   bool ok = load(api.lib, api.GetProcAddress, "eglGetProcAddress") &&
             load(api.lib, api.QueryString, "eglQueryString") &&
             load(api.lib, api.Initialize, "eglInitialize") &&
@@ -53,7 +55,8 @@ core::Result<EglApi> open_egl() {
             load(api.lib, api.DestroyContext, "eglDestroyContext") &&
             load(api.lib, api.CreatePbufferSurface, "eglCreatePbufferSurface") &&
             load(api.lib, api.DestroySurface, "eglDestroySurface") &&
-            load(api.lib, api.MakeCurrent, "eglMakeCurrent") && load(api.lib, api.GetError, "eglGetError");
+            load(api.lib, api.MakeCurrent, "eglMakeCurrent") &&
+            load(api.lib, api.GetError, "eglGetError");
   if (!ok) {
     dlclose(api.lib);
     return core::Error{"EGL: libEGL.so.1 lacks an EGL 1.4 entry point", core::ErrorKind::kNoGl};
@@ -89,10 +92,12 @@ class EglContext final : public GlContext {
     const char* client = api_.QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     std::string why;
     if (api_.GetPlatformDisplayEXT && has_extension(client, "EGL_MESA_platform_surfaceless")) {
-      display_ = api_.GetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+      display_ =
+          api_.GetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
       if (try_display("surfaceless", &why)) return true;
     }
-    if (api_.GetPlatformDisplayEXT && api_.QueryDevicesEXT && has_extension(client, "EGL_EXT_platform_device")) {
+    if (api_.GetPlatformDisplayEXT && api_.QueryDevicesEXT &&
+        has_extension(client, "EGL_EXT_platform_device")) {
       EGLDeviceEXT devices[8];
       EGLint count = 0;
       if (api_.QueryDevicesEXT(8, devices, &count)) {
@@ -125,19 +130,34 @@ class EglContext final : public GlContext {
       display_ = EGL_NO_DISPLAY;
       return false;
     }
-    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                     EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                     EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE};
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                     EGL_PBUFFER_BIT,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
+                                     EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
+                                     EGL_ALPHA_SIZE,
+                                     8,
+                                     EGL_DEPTH_SIZE,
+                                     24,
+                                     EGL_NONE};
     EGLConfig config;
     EGLint n = 0;
-    if (!api_.ChooseConfig(display_, config_attribs, &config, 1, &n) || n < 1 || !api_.BindAPI(EGL_OPENGL_API)) {
+    if (!api_.ChooseConfig(display_, config_attribs, &config, 1, &n) || n < 1 ||
+        !api_.BindAPI(EGL_OPENGL_API)) {
       *why = name + ": no RGBA8/depth24 pbuffer config for desktop GL";
       return fail();
     }
     std::vector<EGLint> ctx = {EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                               desc_.profile == Profile::kCore45 ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
-                                                                 : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT};
-    if (desc_.profile == Profile::kCore45) ctx.insert(ctx.end(), {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5});
+                               desc_.profile == Profile::kCore45
+                                   ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
+                                   : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT};
+    if (desc_.profile == Profile::kCore45)
+      ctx.insert(ctx.end(), {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5});
     if (desc_.debug) ctx.insert(ctx.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});
     ctx.push_back(EGL_NONE);
     context_ = api_.CreateContext(display_, config, EGL_NO_CONTEXT, ctx.data());
@@ -149,8 +169,8 @@ class EglContext final : public GlContext {
     const EGLint pb[] = {EGL_WIDTH, desc_.width, EGL_HEIGHT, desc_.height, EGL_NONE};
     surface_ = api_.CreatePbufferSurface(display_, config, pb);
     if (surface_ == EGL_NO_SURFACE || !make_current()) {
-      *why = name + ": cannot make a " + std::to_string(desc_.width) + "x" + std::to_string(desc_.height) +
-             " pbuffer current";
+      *why = name + ": cannot make a " + std::to_string(desc_.width) + "x" +
+             std::to_string(desc_.height) + " pbuffer current";
       return fail();
     }
     platform_name_ = name;

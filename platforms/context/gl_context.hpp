@@ -20,7 +20,7 @@ enum class Profile { kCore45, kCompatibility };
 struct ContextDesc {
   PlatformKind platform = PlatformKind::kEgl;
   Profile profile = Profile::kCore45;
-  int width = 640;   // size of the default framebuffer (pbuffer or OSMesa buffer)
+  int width = 640;  // size of the default framebuffer (pbuffer or OSMesa buffer)
   int height = 480;
   bool debug = true;  // a debug context, so KHR_debug reports every GL error
 };

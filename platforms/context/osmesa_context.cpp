@@ -35,9 +35,11 @@ core::Result<OsmesaApi> open_osmesa() {
     if (api.lib) break;
   }
   if (!api.lib) {
-    return core::Error{std::string("OSMesa: cannot open libOSMesa.so.8: ") + dlerror(), core::ErrorKind::kNoGl};
+    return core::Error{std::string("OSMesa: cannot open libOSMesa.so.8: ") + dlerror(),
+                       core::ErrorKind::kNoGl};
   }
-  api.CreateContextAttribs = reinterpret_cast<CreateAttribsFn>(dlsym(api.lib, "OSMesaCreateContextAttribs"));
+  api.CreateContextAttribs =
+      reinterpret_cast<CreateAttribsFn>(dlsym(api.lib, "OSMesaCreateContextAttribs"));
   api.MakeCurrent = reinterpret_cast<MakeCurrentFn>(dlsym(api.lib, "OSMesaMakeCurrent"));
   api.GetProcAddress = reinterpret_cast<GetProcFn>(dlsym(api.lib, "OSMesaGetProcAddress"));
   api.DestroyContext = reinterpret_cast<DestroyFn>(dlsym(api.lib, "OSMesaDestroyContext"));
@@ -60,17 +62,20 @@ class OsmesaContext final : public GlContext {
   }
 
   core::Result<bool> init() {
-    const int profile = desc_.profile == Profile::kCore45 ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE;
-    std::vector<int> attribs = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                                OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, profile};
+    const int profile =
+        desc_.profile == Profile::kCore45 ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE;
+    std::vector<int> attribs = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
+                                OSMESA_STENCIL_BITS, 0,           OSMESA_PROFILE,    profile};
     if (desc_.profile == Profile::kCore45) {
-      attribs.insert(attribs.end(), {OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5});
+      attribs.insert(attribs.end(),
+                     {OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5});
     }
     attribs.push_back(0);
     ctx_ = g_api->CreateContextAttribs(attribs.data(), nullptr);
     if (!ctx_) {
-      return core::Error{std::string("OSMesa: cannot create a ") + to_string(desc_.profile) + " context",
-                         core::ErrorKind::kNoGl};
+      return core::Error{
+          std::string("OSMesa: cannot create a ") + to_string(desc_.profile) + " context",
+          core::ErrorKind::kNoGl};
     }
     buffer_.assign(static_cast<size_t>(desc_.width) * desc_.height * 4, 0);
     if (!make_current()) {
@@ -85,7 +90,9 @@ class OsmesaContext final : public GlContext {
   bool make_current() override {
     return g_api->MakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, desc_.width, desc_.height);
   }
-  std::string describe() const override { return std::string("OSMesa, ") + to_string(desc_.profile); }
+  std::string describe() const override {
+    return std::string("OSMesa, ") + to_string(desc_.profile);
+  }
 
  private:
   OSMesaContext ctx_ = nullptr;

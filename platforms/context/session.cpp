@@ -36,7 +36,8 @@ std::vector<PlatformKind> platforms_for(bool modern, const std::string& platform
   return {PlatformKind::kOsmesa, PlatformKind::kEgl};
 }
 
-Attempt open_backend(bool modern, const std::string& platform, const SessionDesc& d, std::string* why) {
+Attempt open_backend(bool modern, const std::string& platform, const SessionDesc& d,
+                     std::string* why) {
   for (PlatformKind k : platforms_for(modern, platform)) {
     Attempt a = try_pair(modern, k, d);
     if (a) return a;
@@ -52,7 +53,8 @@ core::Result<Session> open_session(const SessionDesc& desc) {
   const char* env = std::getenv("TWINLIGHT_PLATFORM");
   if (platform == "auto" && env && *env) platform = env;
   if (platform != "auto" && platform != "egl" && platform != "osmesa") {
-    return core::bad_input("--platform/TWINLIGHT_PLATFORM: '" + platform + "' is not auto, egl or osmesa");
+    return core::bad_input("--platform/TWINLIGHT_PLATFORM: '" + platform +
+                           "' is not auto, egl or osmesa");
   }
   if (desc.backend != "auto" && desc.backend != "modern" && desc.backend != "legacy") {
     return core::bad_input("--backend: '" + desc.backend + "' is not auto, modern or legacy");
@@ -72,8 +74,11 @@ core::Result<Session> open_session(const SessionDesc& desc) {
   }
   const std::string fallback_platform = platform == "auto" ? "auto" : platform;
   Attempt l = open_backend(false, fallback_platform, desc, &why);
-  if (l) l->reason += " (auto: no 4.5 core context: " + m.error().message + ")";
-  else return core::Error{"no usable GL context: " + m.error().message + "; " + why, core::ErrorKind::kNoGl};
+  if (l)
+    l->reason += " (auto: no 4.5 core context: " + m.error().message + ")";
+  else
+    return core::Error{"no usable GL context: " + m.error().message + "; " + why,
+                       core::ErrorKind::kNoGl};
   return l;
 }
 

@@ -28,8 +28,8 @@ TEST_P(Structure, faces_toward_the_sun_are_brighter_than_faces_away) {
   for (size_t p = 0; p < size_t(kW) * kH; ++p) {
     if (f.aovs.at("depth").data[p] <= 0.0f) continue;
     const glm::vec3 n = to_world * rgb_at(f.aovs.at("normal"), kW, int(p % kW), int(p / kW));
-    if (n.y > 0.95f) lit += luminance(f, p), ++n_lit;          // the floor and tops: n.l = 0.81
-    if (n.x < -0.95f) unlit += luminance(f, p), ++n_unlit;     // -x faces: n.l = -0.46, no sun
+    if (n.y > 0.95f) lit += luminance(f, p), ++n_lit;       // the floor and tops: n.l = 0.81
+    if (n.x < -0.95f) unlit += luminance(f, p), ++n_unlit;  // -x faces: n.l = -0.46, no sun
   }
   std::printf("%s: mean sRGB luminance, up faces %.1f (%d px), -x faces %.1f (%d px)\n", GetParam(),
               lit / n_lit, n_lit, unlit / n_unlit, n_unlit);
@@ -57,10 +57,11 @@ TEST_P(Structure, negative_down_light_darkens_downward_faces_only) {
     if (n.y < -0.3f) down += d, ++n_down;
     if (n.y > 0.95f) up += d, ++n_up;
   }
-  std::printf("%s: -y light %.2f changes ambient.r by %.4f on downward faces (%d px), %.4f on up faces\n",
-              GetParam(), neg, down / n_down, n_down, up / n_up);
+  std::printf(
+      "%s: -y light %.2f changes ambient.r by %.4f on downward faces (%d px), %.4f on up faces\n",
+      GetParam(), neg, down / n_down, n_down, up / n_up);
   ASSERT_GT(n_down, 50);
-  EXPECT_LT(down / n_down, 0.3 * neg);      // clearly darker below: at least 30% of the light's value
+  EXPECT_LT(down / n_down, 0.3 * neg);  // clearly darker below: at least 30% of the light's value
   EXPECT_NEAR(up / n_up, neg * 0.0625, 0.004);  // above: only the SH lobe's tail, 1/16 of it
 }
 

@@ -37,11 +37,12 @@ size_t open_edges(const Mesh& m) {
 
 TEST(BuiltinScene, default_has_the_parts_later_issues_name) {
   const Scene s = make_builtin_scene("default").value();
-  for (const char* name : {"Floor", "Wall_North", "Wall_West", "Stairs", "Columns", "Crate",
-                           "Ball", "Hero", "Room"}) {
+  for (const char* name :
+       {"Floor", "Wall_North", "Wall_West", "Stairs", "Columns", "Crate", "Ball", "Hero", "Room"}) {
     EXPECT_GE(s.find_object(name), 0) << name;
   }
-  std::printf("builtin:default: %zu objects, %zu triangles\n", s.objects.size(), s.triangle_count());
+  std::printf("builtin:default: %zu objects, %zu triangles\n", s.objects.size(),
+              s.triangle_count());
   EXPECT_LT(s.triangle_count(), 15000u);  // the Wii-level budget of the spine issue
 }
 
@@ -60,7 +61,8 @@ TEST(BuiltinScene, hero_stands_on_the_floor) {
 TEST(BuiltinScene, light_rig_has_a_negative_down_light) {
   const Scene s = make_builtin_scene("default").value();
   EXPECT_LT(s.light_rig.axes[RigDesc::kNegY].r, 0.0f);
-  EXPECT_LT(rig_exact_ambient(s.light_rig, {0, -1, 0}).r, rig_exact_ambient(s.light_rig, {0, 1, 0}).r);
+  EXPECT_LT(rig_exact_ambient(s.light_rig, {0, -1, 0}).r,
+            rig_exact_ambient(s.light_rig, {0, 1, 0}).r);
 }
 
 TEST(BuiltinScene, unknown_builtin_is_an_error_listing_the_known) {

@@ -4,8 +4,8 @@
 #include <map>
 #include <random>
 
-#include <glm/gtc/type_ptr.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "core/builtin_scene.hpp"
 #include "core/frame_plan.hpp"
@@ -16,7 +16,9 @@
 namespace core {
 namespace {
 
-Scene default_scene() { return make_builtin_scene("default").value(); }
+Scene default_scene() {
+  return make_builtin_scene("default").value();
+}
 
 TEST(FramePlan, view_space_ambient_at_view_normal_equals_world_ambient_at_world_normal) {
   const Scene s = default_scene();
@@ -70,8 +72,9 @@ TEST(SphereLut, texel_decodes_to_the_sh_at_its_normal_within_half_a_step) {
     }
   }
   const float half_step = 0.5f / 255.0f * std::max({lut.scale.r, lut.scale.g, lut.scale.b});
-  std::printf("table range lo (%.3f %.3f %.3f) scale (%.3f %.3f %.3f); worst %.5f, half step %.5f\n",
-              lut.lo.r, lut.lo.g, lut.lo.b, lut.scale.r, lut.scale.g, lut.scale.b, worst, half_step);
+  std::printf(
+      "table range lo (%.3f %.3f %.3f) scale (%.3f %.3f %.3f); worst %.5f, half step %.5f\n",
+      lut.lo.r, lut.lo.g, lut.lo.b, lut.scale.r, lut.scale.g, lut.scale.b, worst, half_step);
   EXPECT_LE(worst, half_step + 1e-6f);
 }
 

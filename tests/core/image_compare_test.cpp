@@ -13,8 +13,8 @@ TEST(ImageCompare, masked_rms_counts_only_masked_pixels) {
   Aov a{1, std::vector<float>(w * h, 0.5f)}, b = a;
   std::vector<uint8_t> mask(w * h, 0);
   mask[0] = mask[1] = 1;
-  b.data[0] += 0.1f;             // in the mask
-  b.data[5] += 10.0f;            // outside: must not count
+  b.data[0] += 0.1f;   // in the mask
+  b.data[5] += 10.0f;  // outside: must not count
   const CompareStats s = compare_masked(a, b, w, h, mask);
   EXPECT_EQ(s.pixels, 2u);
   EXPECT_NEAR(s.rms, std::sqrt(0.01 / 2), 1e-6);

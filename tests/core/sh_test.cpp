@@ -4,8 +4,8 @@
 #include <numbers>
 #include <random>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/rig.hpp"
 #include "core/sh.hpp"
@@ -91,8 +91,8 @@ TEST(Sh, rig_matches_exact_clamped_cosine_sum_within_stated_bound) {
     const glm::vec3 err = glm::abs(sh_eval(c, n) - rig_exact_ambient(rig, n));
     worst = glm::max(worst, err);
   }
-  std::printf("rig max error (%.4f %.4f %.4f), bound (%.4f %.4f %.4f)\n", worst.r, worst.g,
-              worst.b, bound.r, bound.g, bound.b);
+  std::printf("rig max error (%.4f %.4f %.4f), bound (%.4f %.4f %.4f)\n", worst.r, worst.g, worst.b,
+              bound.r, bound.g, bound.b);
   EXPECT_LE(worst.r, bound.r);
   EXPECT_LE(worst.g, bound.g);
   EXPECT_LE(worst.b, bound.b);

@@ -20,21 +20,28 @@ TEST(Legacy, floor_ambient_and_direct_match_the_closed_form_within_their_8_bit_s
   const glm::vec3 ambient = core::sh_eval(plan.light_sh_view, up_view);
   const glm::vec3 direct = plan.sun_radiance * std::max(0.0f, glm::dot(up_view, plan.sun_dir_view));
   const float amb_step = std::max({plan.ambient_lut_aov.scale.r, plan.ambient_lut_aov.scale.g,
-                                   plan.ambient_lut_aov.scale.b}) / 255.0f;
+                                   plan.ambient_lut_aov.scale.b}) /
+                         255.0f;
   const float dir_step = 1.0f / (255.0f * plan.direct_aov_gain);
   float amb_worst = 0, dir_worst = 0, nrm_worst = 0;
   int n = 0;
   for (int y = kH - 40; y < kH; ++y) {  // the bottom rows are floor only
     for (int x = 0; x < kW; ++x) {
-      const glm::vec3 a = rgb_at(f.aovs.at("ambient"), kW, x, y), d = rgb_at(f.aovs.at("direct"), kW, x, y);
-      amb_worst = std::max(amb_worst, std::max({std::abs(a.r - ambient.r), std::abs(a.g - ambient.g), std::abs(a.b - ambient.b)}));
-      dir_worst = std::max(dir_worst, std::max({std::abs(d.r - direct.r), std::abs(d.g - direct.g), std::abs(d.b - direct.b)}));
+      const glm::vec3 a = rgb_at(f.aovs.at("ambient"), kW, x, y),
+                      d = rgb_at(f.aovs.at("direct"), kW, x, y);
+      amb_worst =
+          std::max(amb_worst, std::max({std::abs(a.r - ambient.r), std::abs(a.g - ambient.g),
+                                        std::abs(a.b - ambient.b)}));
+      dir_worst = std::max(dir_worst, std::max({std::abs(d.r - direct.r), std::abs(d.g - direct.g),
+                                                std::abs(d.b - direct.b)}));
       nrm_worst = std::max(nrm_worst, glm::length(rgb_at(f.aovs.at("normal"), kW, x, y) - up_view));
       ++n;
     }
   }
-  std::printf("floor (%d px): ambient max err %.5f (step %.5f), direct max err %.5f (step %.5f), normal %.4f\n",
-              n, amb_worst, amb_step, dir_worst, dir_step, nrm_worst);
+  std::printf(
+      "floor (%d px): ambient max err %.5f (step %.5f), direct max err %.5f (step %.5f), normal "
+      "%.4f\n",
+      n, amb_worst, amb_step, dir_worst, dir_step, nrm_worst);
   EXPECT_LE(amb_worst, 2.0f * amb_step);  // table quantisation + framebuffer quantisation
   EXPECT_LE(dir_worst, 1.0f * dir_step);  // one rounding in the framebuffer
   EXPECT_LT(nrm_worst, 0.02f);            // 8-bit cube texels

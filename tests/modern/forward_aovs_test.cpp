@@ -46,7 +46,8 @@ TEST_F(ModernAovs, direct_is_lambert_of_the_sun_at_the_pixel_normal) {
     for (int x = 0; x < kW; ++x) {
       if (frame_.aovs["depth"].data[y * kW + x] <= 0.0f) continue;
       const glm::vec3 nrm = rgb_at(frame_.aovs["normal"], kW, x, y);
-      const glm::vec3 expect = plan_.sun_radiance * std::max(0.0f, glm::dot(nrm, plan_.sun_dir_view));
+      const glm::vec3 expect =
+          plan_.sun_radiance * std::max(0.0f, glm::dot(nrm, plan_.sun_dir_view));
       worst = std::max(worst, glm::length(rgb_at(frame_.aovs["direct"], kW, x, y) - expect));
     }
   }

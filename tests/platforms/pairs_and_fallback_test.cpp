@@ -21,11 +21,14 @@ TEST_P(AllPairs, renders_default_scene_with_every_aov_and_no_gl_error) {
   platform::Session s = open_or_fail(p.backend, p.platform, 160, 120);
   ASSERT_TRUE(s.backend);
   EXPECT_EQ(s.backend->name(), p.backend);
-  EXPECT_NE(s.reason.find(p.platform == std::string("egl") ? "EGL" : "OSMesa"), std::string::npos) << s.reason;
-  const core::Frame f = render_or_fail(s, plan_for(default_scene(), 160, 120), {"ambient", "direct", "normal", "depth"});
+  EXPECT_NE(s.reason.find(p.platform == std::string("egl") ? "EGL" : "OSMesa"), std::string::npos)
+      << s.reason;
+  const core::Frame f = render_or_fail(s, plan_for(default_scene(), 160, 120),
+                                       {"ambient", "direct", "normal", "depth"});
   ASSERT_EQ(f.color.size(), 160u * 120u * 4u);
   size_t lit = 0;
-  for (size_t i = 0; i < f.color.size(); i += 4) lit += f.color[i] + f.color[i + 1] + f.color[i + 2] > 60;
+  for (size_t i = 0; i < f.color.size(); i += 4)
+    lit += f.color[i] + f.color[i + 1] + f.color[i + 2] > 60;
   std::printf("%s/%s: %zu of %d pixels lit\n", p.backend, p.platform, lit, 160 * 120);
   EXPECT_GT(lit, 160u * 120u / 2);  // the scene fills most of the frame below the horizon
   for (const char* a : {"ambient", "direct", "normal", "depth"}) EXPECT_TRUE(f.aovs.count(a)) << a;
@@ -83,10 +86,15 @@ TEST(Auto, egl_forced_but_disabled_is_exit_3_no_gl) {
 TEST(Cli, render_prints_the_backend_and_why_and_writes_the_png) {
   std::string out;
   const std::string png = std::string(TWINLIGHT_OUT) + "/cli_auto.png";
-  EXPECT_EQ(run_cli("render --scene builtin:default --backend auto --size 96x64 --out " + png, &out), 0) << out;
+  EXPECT_EQ(
+      run_cli("render --scene builtin:default --backend auto --size 96x64 --out " + png, &out), 0)
+      << out;
   EXPECT_NE(out.find("backend modern on EGL"), std::string::npos) << out;
   EXPECT_NE(out.find("auto: a 4.5 core context was available"), std::string::npos) << out;
-  EXPECT_EQ(run_cli("render --backend auto --size 96x64 --out " + png, &out, "TWINLIGHT_DISABLE_EGL=1"), 0) << out;
+  EXPECT_EQ(
+      run_cli("render --backend auto --size 96x64 --out " + png, &out, "TWINLIGHT_DISABLE_EGL=1"),
+      0)
+      << out;
   EXPECT_NE(out.find("backend legacy on OSMesa"), std::string::npos) << out;
 }
 
@@ -111,19 +119,20 @@ TEST_P(CliErrors, exit_with_one_line_naming_the_problem) {
 
 INSTANTIATE_TEST_SUITE_P(
     Inputs, CliErrors,
-    ::testing::Values(BadInput{"render --size 100000x5", 2, "--size"},
-                      BadInput{"render --size 0x480", 2, "--size"},
-                      BadInput{"render --size banana", 2, "expected WIDTHxHEIGHT"},
-                      BadInput{"render --scene /nonexistent/room.gltf", 2, "/nonexistent/room.gltf"},
-                      BadInput{"render --scene builtin:nope", 2, "builtin:nope"},
-                      BadInput{"render --aov sparkle", 2, "sparkle"},
-                      BadInput{"render --backend vulkan", 2, "vulkan"},
-                      BadInput{"render --platform wayland", 2, "wayland"},
-                      BadInput{"render --ssao vo", 2, "not supported yet"},
-                      BadInput{"render --frobnicate", 2, "frobnicate"},
-                      BadInput{"sh --normal 0,0,0", 2, "--normal"},
-                      BadInput{"sh --normal 1,nan,0", 2, "--normal"},
-                      BadInput{"render --backend modern --platform egl", 3, "EGL", "TWINLIGHT_DISABLE_EGL=1"}),
+    ::testing::Values(
+        BadInput{"render --size 100000x5", 2, "--size"},
+        BadInput{"render --size 0x480", 2, "--size"},
+        BadInput{"render --size banana", 2, "expected WIDTHxHEIGHT"},
+        BadInput{"render --scene /nonexistent/room.gltf", 2, "/nonexistent/room.gltf"},
+        BadInput{"render --scene builtin:nope", 2, "builtin:nope"},
+        BadInput{"render --aov sparkle", 2, "sparkle"},
+        BadInput{"render --backend vulkan", 2, "vulkan"},
+        BadInput{"render --platform wayland", 2, "wayland"},
+        BadInput{"render --ssao vo", 2, "not supported yet"},
+        BadInput{"render --frobnicate", 2, "frobnicate"},
+        BadInput{"sh --normal 0,0,0", 2, "--normal"},
+        BadInput{"sh --normal 1,nan,0", 2, "--normal"},
+        BadInput{"render --backend modern --platform egl", 3, "EGL", "TWINLIGHT_DISABLE_EGL=1"}),
     [](const auto& info) { return "case" + std::to_string(info.index); });
 
 }  // namespace

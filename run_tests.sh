@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The whole test suite, from nothing: packages, the default build and its tests (core, both
+# backends on llvmpipe through EGL and OSMesa, shaders, CLI), then core's tests under ASan+UBSan.
+set -euo pipefail
+cd "$(dirname "$0")"
+bash setup.sh
+cmake --preset default >/dev/null
+cmake --build --preset default
+ctest --preset default
+cmake --preset asan >/dev/null
+cmake --build --preset asan
+ctest --preset asan
