@@ -1,4 +1,5 @@
 #include "core/scene_file.hpp"
+#include "core/scene_loader.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -359,6 +360,7 @@ Scene load_base_scene(const Json& root, const std::string& base_dir) {
           ? make_builtin_scene(spec.substr(kBuiltinPrefix.size()))
           : load_gltf((std::filesystem::path(base_dir) / spec).lexically_normal().string());
   if (!base) fail("gltf", base.error().message);
+  if (spec.rfind(kBuiltinPrefix, 0) != 0) apply_default_lighting(*base);
   return std::move(*base);
 }
 

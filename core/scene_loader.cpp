@@ -24,11 +24,23 @@ bool ends_with_ci(const std::string& s, std::string_view suffix) {
 
 }  // namespace
 
+void apply_default_lighting(Scene& scene) {
+  const Scene lit = make_builtin_scene("default").value();
+  scene.sun = lit.sun;
+  scene.light_rig = lit.light_rig;
+  scene.dark_rig = lit.dark_rig;
+  scene.settings = lit.settings;
+}
+
 Result<Scene> load_scene(const std::string& spec) {
   if (spec.rfind(kBuiltinPrefix, 0) == 0)
     return make_builtin_scene(spec.substr(kBuiltinPrefix.size()));
   if (ends_with_ci(spec, ".json")) return load_scene_file(spec);
-  if (ends_with_ci(spec, ".gltf") || ends_with_ci(spec, ".glb")) return load_gltf(spec);
+  if (ends_with_ci(spec, ".gltf") || ends_with_ci(spec, ".glb")) {
+    auto scene = load_gltf(spec);
+    if (scene) apply_default_lighting(*scene);
+    return scene;
+  }
   return bad_input(spec +
                    ": unknown kind of scene; expected builtin:NAME, a .json scene file, "
                    "a .gltf or a .glb");

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "core/consistency.hpp"
+#include "core/scene_loader.hpp"
 #include "gl_test_support.hpp"
 
 namespace {
@@ -11,8 +12,9 @@ using namespace testing_gl;
 const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth"};
 
 core::ConsistencyReport compare_at(int w, int h, const std::string& modern_platform,
-                                   const std::string& legacy_platform) {
-  const core::FramePlan plan = plan_for(default_scene(), w, h);
+                                   const std::string& legacy_platform,
+                                   const core::Scene& scene = default_scene()) {
+  const core::FramePlan plan = plan_for(scene, w, h);
   core::Frame m, l;
   {
     platform::Session s = open_or_fail("modern", modern_platform, w, h);
@@ -42,6 +44,15 @@ TEST(Consistency, default_scene_ambient_and_direct_agree_to_40_db_at_640x480) {
 
 TEST(Consistency, agreement_holds_with_the_platforms_swapped_at_320x240) {
   const core::ConsistencyReport r = compare_at(320, 240, "osmesa", "egl");
+  EXPECT_GE(r.ambient_front.psnr_db, 40.0);
+  EXPECT_GE(r.direct_front.psnr_db, 40.0);
+}
+
+TEST(Consistency, a_real_gltf_model_agrees_too) {
+  auto duck = core::load_scene(std::string(TWINLIGHT_ASSETS) + "/models/Duck/Duck.gltf");
+  ASSERT_TRUE(duck.ok()) << duck.error().message;
+  const core::ConsistencyReport r = compare_at(320, 240, "egl", "osmesa", *duck);
+  EXPECT_GT(r.covered, 10000u);
   EXPECT_GE(r.ambient_front.psnr_db, 40.0);
   EXPECT_GE(r.direct_front.psnr_db, 40.0);
 }

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/builtin_scene.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -125,9 +127,11 @@ TEST(SceneFile, keys_not_given_keep_the_loaded_scene_values) {
   expect_vec3(r->camera.position, framed.position.x, framed.position.y, framed.position.z);
   EXPECT_FLOAT_EQ(r->camera.near, framed.near);
   EXPECT_FLOAT_EQ(r->camera.fov_y_deg, 30.0f);
-  core::Scene defaults;
-  expect_vec3(r->sun.from, defaults.sun.from.x, defaults.sun.from.y, defaults.sun.from.z);
-  EXPECT_FLOAT_EQ(r->settings.exposure, 1.0f);
+  // A glTF brings no lights: it is lit as builtin:default is (core::apply_default_lighting).
+  const core::Scene lit = core::make_builtin_scene("default").value();
+  expect_vec3(r->sun.from, lit.sun.from.x, lit.sun.from.y, lit.sun.from.z);
+  EXPECT_FLOAT_EQ(r->settings.exposure, lit.settings.exposure);
+  EXPECT_EQ(r->light_rig.axes, lit.light_rig.axes);
 }
 
 TEST(SceneFile, rig_in_file_replaces_the_loaded_rig_entirely) {
