@@ -136,3 +136,33 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return "case" + std::to_string(info.index); });
 
 }  // namespace
+
+namespace {
+
+using testing_gl::run_cli;
+
+TEST(Cli, scene_file_renders_on_both_backends) {
+  const std::string scene = std::string(TWINLIGHT_TEST_SCENES) + "/dusk.scene.json";
+  for (const char* b : {"modern", "legacy"}) {
+    std::string out;
+    const std::string png = std::string(TWINLIGHT_OUT) + "/dusk_" + b + ".png";
+    EXPECT_EQ(run_cli("render --scene " + scene + " --backend " + b + " --size 160x120 --out " + png, &out), 0)
+        << out;
+  }
+}
+
+TEST(Cli, sh_prints_the_rig_ambient_of_the_scene_file_per_normal) {
+  // dusk's light rig: +y 0.3 (r), a light from +y of 0.2, and -y -0.08. Up: (0.3 + 0.2) * 17/16
+  // head-on, plus the -y light's tail of 1/16: 0.53125 - 0.005 = 0.52625.
+  std::string out;
+  const std::string scene = std::string(TWINLIGHT_TEST_SCENES) + "/dusk.scene.json";
+  ASSERT_EQ(run_cli("sh --scene " + scene + " --rig light --normal 0,2,0 --normal 0,-1,0", &out), 0) << out;
+  float x, y, z, r, g, bl, r2;
+  ASSERT_EQ(std::sscanf(out.c_str(), "%f %f %f %f %f %f\n%*f %*f %*f %f", &x, &y, &z, &r, &g, &bl, &r2), 7) << out;
+  std::printf("%s", out.c_str());
+  EXPECT_FLOAT_EQ(y, 1.0f);  // the normal is normalised
+  EXPECT_NEAR(r, 0.52625f, 1e-5f);
+  EXPECT_NEAR(r2, 0.5f * 0.0625f - 0.08f * 1.0625f, 1e-5f);  // down: the lobe tail minus -y head-on
+}
+
+}  // namespace
