@@ -64,6 +64,20 @@ struct RigDesc {
   std::optional<std::array<glm::vec3, 9>> sh9_radiance;  // Ramamoorthi-Hanrahan order
 };
 
+// An ambient volume (the talk's artist-placed sphere or box): inside it the ambient blends from
+// the light rig toward the dark rig. `size` is the full extent along the local axes (a sphere of
+// size [4,4,4] has radius 2); `rotation_deg` = [x, y, z] degrees, applied about the world X axis,
+// then Y, then Z (R = Rz * Ry * Rx); `scale_bias` only enlarges the proxy geometry drawn for it.
+struct Volume {
+  enum class Shape { kSphere, kBox };
+  Shape shape = Shape::kSphere;
+  glm::vec3 center{0.0f};
+  glm::vec3 size{1.0f};
+  glm::vec3 rotation_deg{0.0f};
+  float falloff_start = 0.0f;  // in [0, 1): the blend is 1 out to this fraction of the radius
+  float scale_bias = 1.05f;    // >= 1
+};
+
 struct RenderSettings {
   float exposure = 1.0f;  // linear multiplier before the tone map (core/tone_map.hpp)
 };
@@ -77,6 +91,7 @@ struct Scene {
   DirectionalLight sun{glm::normalize(glm::vec3(0.4f, 0.8f, 0.3f)), glm::vec3(1.0f), 2.0f};
   RigDesc light_rig;
   RigDesc dark_rig;
+  std::vector<Volume> volumes;
   RenderSettings settings;
   uint64_t geometry_revision = 1;  // bumped when meshes change, so backends re-upload
 
