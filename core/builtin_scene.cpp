@@ -62,14 +62,34 @@ Mesh hero_mesh() {
   return m;
 }
 
+// Surfaces inside the indoor volume are split into cells of at most this size: the legacy path
+// blends the rigs per vertex, and the volumes issue states its accuracy at this tessellation.
+constexpr float kIndoorCell = 0.2f;
+
 Mesh room_mesh() {
   // A 4 x 2.6 x 4 m room with walls 0.15 m thick and a roof; its +Z side is open.
   Mesh m;
-  const float w = 4.0f, h = 2.6f, d = 4.0f, t = 0.15f;
-  append_mesh(m, make_box({w, h, t}), at({0, h / 2, -d / 2 + t / 2}));  // back
-  append_mesh(m, make_box({t, h, d}), at({-w / 2 + t / 2, h / 2, 0}));  // left
-  append_mesh(m, make_box({t, h, d}), at({w / 2 - t / 2, h / 2, 0}));   // right
-  append_mesh(m, make_box({w, t, d}), at({0, h + t / 2, 0}));           // roof
+  const float w = 4.0f, h = 2.6f, d = 4.0f, t = 0.15f, c = kIndoorCell;
+  append_mesh(m, make_box_tessellated({w, h, t}, c), at({0, h / 2, -d / 2 + t / 2}));  // back
+  append_mesh(m, make_box_tessellated({t, h, d}, c), at({-w / 2 + t / 2, h / 2, 0}));  // left
+  append_mesh(m, make_box_tessellated({t, h, d}, c), at({w / 2 - t / 2, h / 2, 0}));   // right
+  append_mesh(m, make_box_tessellated({w, t, d}, c), at({0, h + t / 2, 0}));           // roof
+  return m;
+}
+
+Mesh floor_mesh() {
+  // A 20 x 20 m slab, top at y = 0, in five pieces: coarse but for the patch under the indoor
+  // volume (x 0.9..6.1, z -5.6..-0.4), tessellated like the room.
+  Mesh m;
+  auto slab = [&](float x0, float x1, float z0, float z1, float cell) {
+    append_mesh(m, make_box_tessellated({x1 - x0, 0.2f, z1 - z0}, cell),
+                at({0.5f * (x0 + x1), -0.1f, 0.5f * (z0 + z1)}));
+  };
+  slab(-10.0f, 0.9f, -10.0f, 10.0f, 1e30f);
+  slab(6.1f, 10.0f, -10.0f, 10.0f, 1e30f);
+  slab(0.9f, 6.1f, -0.4f, 10.0f, 1e30f);
+  slab(0.9f, 6.1f, -10.0f, -5.6f, 1e30f);
+  slab(0.9f, 6.1f, -5.6f, -0.4f, kIndoorCell);
   return m;
 }
 
@@ -86,7 +106,7 @@ Scene default_scene() {
   const int hero = b.material("hero", {0.22f, 0.36f, 0.78f});
   const int room = b.material("room", {0.60f, 0.66f, 0.56f});
 
-  b.object("Floor", make_box({20.0f, 0.2f, 20.0f}), floor, at({0, -0.1f, 0}));
+  b.object("Floor", floor_mesh(), floor, glm::mat4(1.0f));
   b.object("Wall_North", make_box({18.0f, 4.0f, 0.3f}), wall, at({1.0f, 2.0f, -6.15f}));
   b.object("Wall_West", make_box({0.3f, 4.0f, 14.0f}), wall, at({-8.15f, 2.0f, 0.7f}));
   b.object("Stairs", stairs_mesh(6), wood, at({-6.5f, 0, -4.6f}));
@@ -97,6 +117,15 @@ Scene default_scene() {
   b.object("Hero", hero_mesh(), hero,
            glm::rotate(at({-1.6f, 0, 2.6f}), glm::radians(20.0f), glm::vec3(0, 1, 0)));
   b.object("Room", room_mesh(), room, at({3.5f, 0, -3.0f}));
+
+  // The indoor area's volume: a box a little larger than the room, with the talk's delayed
+  // falloff, so its walls and floor take the dark rig and the blend fades past the open side.
+  Volume indoor;
+  indoor.shape = Volume::Shape::kBox;
+  indoor.center = {3.5f, 1.4f, -3.0f};
+  indoor.size = {5.0f, 3.4f, 5.0f};
+  indoor.falloff_start = 0.85f;
+  s.volumes.push_back(indoor);
 
   s.camera.position = {3.4f, 3.4f, 8.4f};
   s.camera.target = {0.2f, 0.9f, -2.4f};

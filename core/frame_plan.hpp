@@ -15,10 +15,27 @@
 namespace core {
 
 // Defaults are a working set-up (sokol-style): PlanSettings{} plans a 640x480 frame.
+// Blending the light rig toward another over time (the talk's "blend in real time", and its
+// switch between lighting types): the SH of the two are lerped, at no cost to either backend.
+struct RigBlend {
+  const RigDesc* target = nullptr;  // none: the scene's light rig alone
+  float t = 0.0f;                   // 0: the scene's light rig, 1: the target
+};
+
 struct PlanSettings {
   int width = 640;
   int height = 480;
   int sphere_lut_size = 64;  // the legacy path's SH texture, texels a side
+  RigBlend light_blend;
+  bool volumes = true;  // false: plan as if the scene had no ambient volume
+};
+
+// One ambient volume, ready for the modern volume pass.
+struct PlannedVolume {
+  int shape = 0;                    // 0 sphere, 1 box (core::Volume::Shape)
+  glm::mat4 proxy_model_view{1.0f}; // the proxy mesh (unit ball / cube, scale_bias applied)
+  glm::mat4 view_to_volume{1.0f};   // view space -> the volume's unit ball / cube
+  float falloff_start = 0.0f;
 };
 
 struct DrawItem {
@@ -50,9 +67,17 @@ struct FramePlan {
   glm::vec3 sun_dir_view{0.0f, 0.0f, 1.0f};
   glm::vec3 sun_radiance{0.0f};
 
+  // Ambient volumes (core/volume.hpp). The modern path draws `volumes` into a blend buffer; the
+  // legacy path takes `vertex_blend[d]`, the blend at each vertex of draw d (empty: 0 there).
+  std::vector<PlannedVolume> volumes;
+  std::vector<std::vector<float>> vertex_blend;
+
   // The legacy path's per-frame lookup textures (core/sphere_lut.hpp) and fixed-point scales.
-  SphereLut ambient_lut_aov;     // full-range encoding, for the ambient AOV
-  SphereLut ambient_lut_color;   // clamp(exposure * ambient / 2): the combiner doubles it
+  // Light and dark tables of one kind share their encoding, so the combiner may interpolate them.
+  SphereLut ambient_lut_aov;    // full-range encoding, for the ambient AOV
+  SphereLut ambient_lut_color;  // clamp(exposure * ambient / 2): the combiner doubles it
+  SphereLut dark_lut_aov;
+  SphereLut dark_lut_color;
   float color_lut_gain = 0.5f;   // exposure / 2
   float direct_aov_gain = 1.0f;  // 1 / max channel of the sun radiance: keeps vertex colour <= 1
 

@@ -1,18 +1,33 @@
 #include "core/mesh_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace core {
 namespace {
 
-void add_quad(Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 n) {
+// The quad a b c d (counter-clockwise seen from outside; c = b + d - a), split into cells no
+// longer than max_edge a side.
+void add_quad(Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 /*c*/, glm::vec3 d, glm::vec3 n,
+              float max_edge = 1e30f) {
+  const glm::vec3 u = b - a, v = d - a;
+  const int nu = std::max(1, int(std::ceil(glm::length(u) / max_edge - 1e-4f)));
+  const int nv = std::max(1, int(std::ceil(glm::length(v) / max_edge - 1e-4f)));
   const uint32_t base = static_cast<uint32_t>(m.positions.size());
-  for (const glm::vec3& p : {a, b, c, d}) {
-    m.positions.push_back(p);
-    m.normals.push_back(n);
+  for (int j = 0; j <= nv; ++j) {
+    for (int i = 0; i <= nu; ++i) {
+      m.positions.push_back(a + u * (float(i) / nu) + v * (float(j) / nv));
+      m.normals.push_back(n);
+    }
   }
-  for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + i);
+  const uint32_t row = nu + 1;
+  for (int j = 0; j < nv; ++j) {
+    for (int i = 0; i < nu; ++i) {
+      const uint32_t p = base + j * row + i;
+      m.indices.insert(m.indices.end(), {p, p + 1, p + row + 1, p, p + row + 1, p + row});
+    }
+  }
 }
 
 }  // namespace
@@ -29,20 +44,22 @@ void compute_bounds(Mesh& mesh) {
   }
 }
 
-Mesh make_box(const glm::vec3& size) {
+Mesh make_box(const glm::vec3& size) { return make_box_tessellated(size, 1e30f); }
+
+Mesh make_box_tessellated(const glm::vec3& size, float max_edge) {
   const glm::vec3 h = 0.5f * size;
   Mesh m;
   m.name = "box";
   // +X, -X, +Y, -Y, +Z, -Z; each quad counter-clockwise seen from outside.
-  add_quad(m, {h.x, -h.y, h.z}, {h.x, -h.y, -h.z}, {h.x, h.y, -h.z}, {h.x, h.y, h.z}, {1, 0, 0});
+  add_quad(m, {h.x, -h.y, h.z}, {h.x, -h.y, -h.z}, {h.x, h.y, -h.z}, {h.x, h.y, h.z}, {1, 0, 0}, max_edge);
   add_quad(m, {-h.x, -h.y, -h.z}, {-h.x, -h.y, h.z}, {-h.x, h.y, h.z}, {-h.x, h.y, -h.z},
-           {-1, 0, 0});
-  add_quad(m, {-h.x, h.y, h.z}, {h.x, h.y, h.z}, {h.x, h.y, -h.z}, {-h.x, h.y, -h.z}, {0, 1, 0});
+           {-1, 0, 0}, max_edge);
+  add_quad(m, {-h.x, h.y, h.z}, {h.x, h.y, h.z}, {h.x, h.y, -h.z}, {-h.x, h.y, -h.z}, {0, 1, 0}, max_edge);
   add_quad(m, {-h.x, -h.y, -h.z}, {h.x, -h.y, -h.z}, {h.x, -h.y, h.z}, {-h.x, -h.y, h.z},
-           {0, -1, 0});
-  add_quad(m, {-h.x, -h.y, h.z}, {h.x, -h.y, h.z}, {h.x, h.y, h.z}, {-h.x, h.y, h.z}, {0, 0, 1});
+           {0, -1, 0}, max_edge);
+  add_quad(m, {-h.x, -h.y, h.z}, {h.x, -h.y, h.z}, {h.x, h.y, h.z}, {-h.x, h.y, h.z}, {0, 0, 1}, max_edge);
   add_quad(m, {h.x, -h.y, -h.z}, {-h.x, -h.y, -h.z}, {-h.x, h.y, -h.z}, {h.x, h.y, -h.z},
-           {0, 0, -1});
+           {0, 0, -1}, max_edge);
   compute_bounds(m);
   return m;
 }

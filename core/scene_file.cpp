@@ -24,14 +24,20 @@ namespace {
 using Json = nlohmann::json;
 
 // The format in one place (DESIGN.md, "The scene file"): the keys each object may hold.
-constexpr std::string_view kTopKeys[] = {"gltf", "camera", "sun", "rigs", "settings"};
-constexpr std::string_view kTopNotYet[] = {"volumes", "drop_shadow", "shadow_cookie"};
+constexpr std::string_view kTopKeys[] = {"gltf",    "camera",      "sun",           "rigs",
+                                         "volumes", "drop_shadow", "shadow_cookie", "settings"};
+constexpr std::string_view kTopNotYet[] = {"drop_shadow", "shadow_cookie"};
 constexpr std::string_view kCameraKeys[] = {"position", "target", "up", "fov_y_deg", "near", "far"};
 constexpr std::string_view kLightKeys[] = {"from", "color", "intensity"};
 constexpr std::string_view kRigsKeys[] = {"light", "dark"};
 constexpr std::string_view kRigKeys[] = {"axes", "lights", "sh9_radiance"};
 constexpr std::string_view kAxisKeys[] = {"+x", "-x", "+y", "-y", "+z", "-z"};  // RigDesc::Axis
-constexpr std::string_view kSettingsKeys[] = {"exposure"};
+constexpr std::string_view kVolumeKeys[] = {"shape",         "center",       "size",
+                                            "rotation_deg",  "falloff_start", "scale_bias"};
+constexpr std::string_view kDropShadowKeys[] = {"node", "width", "height"};
+constexpr std::string_view kSettingsKeys[] = {"exposure", "ssao", "shadows"};
+constexpr std::string_view kSsaoKeys[] = {"radius"};
+constexpr std::string_view kShadowsKeys[] = {"cascades", "resolution"};
 constexpr std::string_view kSettingsNotYet[] = {"ssao", "shadows"};
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 
@@ -340,12 +346,124 @@ void read_rigs(const Json& j, const std::string& path, Scene& scene) {
   if (const Json* v = find(j, "dark")) scene.dark_rig = read_rig(*v, child(path, "dark"));
 }
 
+// An integer in [lo, hi]; 3.0 is not an integer here, as a count in a hand-written file.
+int64_t read_int(const Json& j, const std::string& path, int64_t lo, int64_t hi) {
+  expect(j, path, j.is_number_integer(), "an integer");
+  if (j.is_number_unsigned() && j.get<uint64_t>() > static_cast<uint64_t>(hi)) {
+    fail(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                   std::to_string(j.get<uint64_t>()));
+  }
+  int64_t v = j.get<int64_t>();
+  if (v < lo || v > hi) {
+    fail(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                   std::to_string(v));
+  }
+  return v;
+}
+
+const std::string& read_string(const Json& j, const std::string& path) {
+  expect(j, path, j.is_string(), "a string");
+  const std::string& s = j.get_ref<const std::string&>();
+  if (s.empty()) fail(path, "must not be empty");
+  return s;
+}
+
+Volume read_volume(const Json& j, const std::string& path) {
+  expect_object(j, path);
+  check_keys(j, path, kVolumeKeys);
+  Volume vol;
+  if (const Json* v = find(j, "shape")) {
+    const std::string at = child(path, "shape");
+    expect(*v, at, v->is_string(), "a string");
+    const std::string& shape = v->get_ref<const std::string&>();
+    if (shape == "sphere") {
+      vol.shape = Volume::Shape::kSphere;
+    } else if (shape == "box") {
+      vol.shape = Volume::Shape::kBox;
+    } else {
+      fail(at, "unknown shape '" + shape + "' (expected sphere or box)");
+    }
+  }
+  if (const Json* v = find(j, "center")) vol.center = read_vec3(*v, child(path, "center"));
+  if (const Json* v = find(j, "size")) {
+    const std::string at = child(path, "size");
+    read_vec3(*v, at);
+    vol.size = {read_positive((*v)[0], element(at, 0)), read_positive((*v)[1], element(at, 1)),
+                read_positive((*v)[2], element(at, 2))};
+  }
+  if (const Json* v = find(j, "rotation_deg")) {
+    vol.rotation_deg = read_vec3(*v, child(path, "rotation_deg"));
+  }
+  if (const Json* v = find(j, "falloff_start")) {
+    const std::string at = child(path, "falloff_start");
+    vol.falloff_start = read_float(*v, at);
+    if (!(vol.falloff_start >= 0.0f && vol.falloff_start < 1.0f)) {
+      fail(at, "must be in [0, 1), got " + number(vol.falloff_start));
+    }
+  }
+  if (const Json* v = find(j, "scale_bias")) {
+    const std::string at = child(path, "scale_bias");
+    vol.scale_bias = read_float(*v, at);
+    if (!(vol.scale_bias >= 1.0f)) fail(at, "must be >= 1, got " + number(vol.scale_bias));
+  }
+  return vol;
+}
+
+// The file's volumes replace the loaded scene's (an empty array removes them all).
+std::vector<Volume> read_volumes(const Json& j, const std::string& path) {
+  expect(j, path, j.is_array(), "an array of volumes");
+  std::vector<Volume> out;
+  for (size_t i = 0; i < j.size(); ++i) out.push_back(read_volume(j[i], element(path, i)));
+  return out;
+}
+
+void expect_node(const Scene& scene, const std::string& name, const std::string& path) {
+  if (scene.find_object(name) < 0) {
+    fail(path, "no node named '" + name + "' in " + scene.source);
+  }
+}
+
+// Checked in full (types, ranges, node names) although the drop shadow is not drawn yet, so that
+// a file written today stays valid when it is.
+void check_drop_shadow(const Json& j, const std::string& path, const Scene& scene) {
+  expect_object(j, path);
+  check_keys(j, path, kDropShadowKeys);
+  const Json* node = find(j, "node");
+  if (!node) fail(child(path, "node"), "required key is missing");
+  const std::string& name = read_string(*node, child(path, "node"));
+  if (const Json* v = find(j, "width")) read_positive(*v, child(path, "width"));
+  if (const Json* v = find(j, "height")) read_positive(*v, child(path, "height"));
+  expect_node(scene, name, child(path, "node"));
+}
+
+void check_shadow_cookie(const Json& j, const std::string& path, const Scene& scene) {
+  expect(j, path, j.is_array(), "an array of node names");
+  for (size_t i = 0; i < j.size(); ++i) read_string(j[i], element(path, i));
+  for (size_t i = 0; i < j.size(); ++i) {
+    expect_node(scene, j[i].get_ref<const std::string&>(), element(path, i));
+  }
+}
+
+void check_ssao(const Json& j, const std::string& path) {
+  expect_object(j, path);
+  check_keys(j, path, kSsaoKeys);
+  if (const Json* v = find(j, "radius")) read_positive(*v, child(path, "radius"));
+}
+
+void check_shadows(const Json& j, const std::string& path) {
+  expect_object(j, path);
+  check_keys(j, path, kShadowsKeys);
+  if (const Json* v = find(j, "cascades")) read_int(*v, child(path, "cascades"), 1, 8);
+  if (const Json* v = find(j, "resolution")) read_int(*v, child(path, "resolution"), 16, 8192);
+}
+
 void read_settings(const Json& j, const std::string& path, RenderSettings& settings) {
   expect_object(j, path);
-  reject_not_yet(j, path, kSettingsNotYet);
   check_keys(j, path, kSettingsKeys);
   if (const Json* v = find(j, "exposure"))
     settings.exposure = read_positive(*v, child(path, "exposure"));
+  if (const Json* v = find(j, "ssao")) check_ssao(*v, child(path, "ssao"));
+  if (const Json* v = find(j, "shadows")) check_shadows(*v, child(path, "shadows"));
 }
 
 // `gltf` is `builtin:NAME` or a glTF path relative to the scene file's folder.
@@ -364,16 +482,22 @@ Scene load_base_scene(const Json& root, const std::string& base_dir) {
   return std::move(*base);
 }
 
+// Everything is read and checked first; keys of techniques not built yet are refused last, so
+// that their errors (a type, a missing node) are reported before "not supported yet".
 Scene read_scene(const Json& root, const std::string& file, const std::string& base_dir) {
   expect_object(root, "");
-  reject_not_yet(root, "", kTopNotYet);
   check_keys(root, "", kTopKeys);
   Scene scene = load_base_scene(root, base_dir);
-  scene.source = file;
   if (const Json* v = find(root, "camera")) read_camera(*v, "camera", scene.camera);
   if (const Json* v = find(root, "sun")) read_sun(*v, "sun", scene.sun);
   if (const Json* v = find(root, "rigs")) read_rigs(*v, "rigs", scene);
+  if (const Json* v = find(root, "volumes")) scene.volumes = read_volumes(*v, "volumes");
+  if (const Json* v = find(root, "drop_shadow")) check_drop_shadow(*v, "drop_shadow", scene);
+  if (const Json* v = find(root, "shadow_cookie")) check_shadow_cookie(*v, "shadow_cookie", scene);
   if (const Json* v = find(root, "settings")) read_settings(*v, "settings", scene.settings);
+  reject_not_yet(root, "", kTopNotYet);
+  if (const Json* v = find(root, "settings")) reject_not_yet(*v, "settings", kSettingsNotYet);
+  scene.source = file;
   return scene;
 }
 

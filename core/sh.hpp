@@ -51,6 +51,7 @@ Sh9 sh_scale(const Sh9& a, float s);
 // (1 - t) a + t b, coefficient by coefficient: the ambient blends the same way (SH is linear).
 Sh9 sh_blend(const Sh9& a, const Sh9& b, float t);
 Sh4 sh_truncate4(const Sh9& c);
+Sh9 sh_pad9(const Sh4& c);  // bands 0-1 of c, band 2 zero
 
 // The coefficients of g(n) = f(R^T n), i.e. f with every light direction d moved to R d.
 // Exact: bands do not mix under rotation, and the quadrature below integrates the degree-4

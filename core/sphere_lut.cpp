@@ -70,6 +70,19 @@ SphereLut bake_sphere_lut_range(const Sh9& view_sh, int size) {
   return encode(v, size, lo, scale);
 }
 
+std::pair<SphereLut, SphereLut> bake_sphere_lut_range_pair(const Sh9& a, const Sh9& b, int size) {
+  const std::vector<glm::vec3> va = eval_texels(a, size), vb = eval_texels(b, size);
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const auto* v : {&va, &vb}) {
+    for (const glm::vec3& x : *v) {
+      lo = glm::min(lo, x);
+      hi = glm::max(hi, x);
+    }
+  }
+  const glm::vec3 scale = glm::max(hi - lo, glm::vec3(1e-4f));
+  return {encode(va, size, lo, scale), encode(vb, size, lo, scale)};
+}
+
 SphereLut bake_sphere_lut_gain(const Sh9& view_sh, int size, float gain) {
   return encode(eval_texels(view_sh, size), size, glm::vec3(0.0f), glm::vec3(1.0f / gain));
 }

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -45,6 +46,9 @@ glm::vec2 sphere_lut_coord(const glm::vec3& n);  // view-space normal -> texture
 // Column-major 4x4 texture matrix taking (n.x, n.y, n.z, 1) to (s q, t q, 0, q), q = 1 + n.z.
 std::array<float, 16> sphere_lut_texture_matrix();
 SphereLut bake_sphere_lut_range(const Sh9& view_sh, int size);
+// Two tables over the union of their ranges: one encoding, so that a combiner may interpolate
+// them and the result decodes with either's lo and scale.
+std::pair<SphereLut, SphereLut> bake_sphere_lut_range_pair(const Sh9& a, const Sh9& b, int size);
 SphereLut bake_sphere_lut_gain(const Sh9& view_sh, int size, float gain);
 
 }  // namespace core

@@ -272,14 +272,150 @@ TEST(SceneFile, negative_sun_colour_or_intensity_and_non_positive_exposure_are_r
 }
 
 TEST(SceneFile, unsupported_keys_are_rejected_as_not_supported_yet) {
-  for (const char* key : {"volumes", "drop_shadow", "shadow_cookie"}) {
-    std::string m = error_of(box_scene(std::string("\"") + key + "\": []"));
-    EXPECT_EQ(m, kFile + ": key '" + key + "' is not supported yet");
+  // Valid values of techniques not built yet: checked in full, then refused.
+  const char* kDefault = R"({"gltf": "builtin:default", )";
+  struct Case {
+    const char* body;
+    const char* key;
+  };
+  const Case cases[] = {
+      {R"("drop_shadow": {"node": "Hero", "width": 0.8, "height": 2.0}})", "drop_shadow"},
+      {R"("shadow_cookie": ["Wall_North", "Room"]})", "shadow_cookie"},
+      {R"("settings": {"ssao": {"radius": 0.5}}})", "settings.ssao"},
+      {R"("settings": {"shadows": {"cascades": 3, "resolution": 512}}})", "settings.shadows"},
+  };
+  for (const Case& c : cases) {
+    std::string m = error_of(std::string(kDefault) + c.body);
+    EXPECT_EQ(m, kFile + ": key '" + c.key + "' is not supported yet");
   }
-  for (const char* key : {"ssao", "shadows"}) {
-    std::string m = error_of(box_scene(std::string(R"("settings": {")") + key + "\": {}}"));
-    EXPECT_EQ(m, kFile + ": key 'settings." + key + "' is not supported yet");
+}
+
+TEST(SceneFile, volumes_are_read_with_their_values_and_defaults) {
+  core::Result<core::Scene> r = parse(box_scene(R"("volumes": [
+      {"shape": "box", "center": [2, 1, 0], "size": [4, 2, 4], "rotation_deg": [0, 30, 0],
+       "falloff_start": 0.5, "scale_bias": 1.25},
+      {"center": [-1, 0.5, 3]}])"));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r->volumes.size(), 2u);
+  const core::Volume& box = r->volumes[0];
+  EXPECT_EQ(box.shape, core::Volume::Shape::kBox);
+  expect_vec3(box.center, 2, 1, 0);
+  expect_vec3(box.size, 4, 2, 4);
+  expect_vec3(box.rotation_deg, 0, 30, 0);
+  EXPECT_FLOAT_EQ(box.falloff_start, 0.5f);
+  EXPECT_FLOAT_EQ(box.scale_bias, 1.25f);
+  const core::Volume defaults;
+  const core::Volume& sphere = r->volumes[1];
+  EXPECT_EQ(sphere.shape, core::Volume::Shape::kSphere);
+  expect_vec3(sphere.center, -1, 0.5f, 3);
+  expect_vec3(sphere.size, defaults.size.x, defaults.size.y, defaults.size.z);
+  expect_vec3(sphere.rotation_deg, 0, 0, 0);
+  EXPECT_FLOAT_EQ(sphere.falloff_start, defaults.falloff_start);
+  EXPECT_FLOAT_EQ(sphere.scale_bias, defaults.scale_bias);
+  std::printf("  box volume size (%g %g %g), sphere default scale_bias %g\n", box.size.x,
+              box.size.y, box.size.z, sphere.scale_bias);
+}
+
+TEST(SceneFile, volumes_in_the_file_replace_the_loaded_scene_volumes) {
+  core::Result<core::Scene> base = parse(R"({"gltf": "builtin:default"})");
+  ASSERT_TRUE(base.ok()) << base.error().message;
+  ASSERT_EQ(base->volumes.size(), 1u) << "builtin:default has its indoor volume";
+  core::Result<core::Scene> none = parse(R"({"gltf": "builtin:default", "volumes": []})");
+  ASSERT_TRUE(none.ok()) << none.error().message;
+  EXPECT_TRUE(none->volumes.empty());
+  core::Result<core::Scene> two = parse(
+      R"({"gltf": "builtin:default", "volumes": [{"size": [2, 2, 2]}, {"shape": "sphere"}]})");
+  ASSERT_TRUE(two.ok()) << two.error().message;
+  EXPECT_EQ(two->volumes.size(), 2u);
+}
+
+TEST(SceneFile, bad_volumes_name_the_key_path_and_problem) {
+  struct Case {
+    const char* body;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {R"("volumes": {"shape": "box"})", "volumes: expected an array of volumes, got object"},
+      {R"("volumes": [3])", "volumes[0]: expected an object, got number"},
+      {R"("volumes": [{"shape": "cone"}])",
+       "volumes[0].shape: unknown shape 'cone' (expected sphere or box)"},
+      {R"("volumes": [{"shape": 1}])", "volumes[0].shape: expected a string, got number"},
+      {R"("volumes": [{}, {"radius": 2}])", "volumes[1].radius: unknown key (expected one of: "
+                                            "shape, center, size, rotation_deg, falloff_start, "
+                                            "scale_bias)"},
+      {R"("volumes": [{"size": [1, 0, 1]}])", "volumes[0].size[1]: must be > 0, got 0"},
+      {R"("volumes": [{"size": [1, 1, -2]}])", "volumes[0].size[2]: must be > 0, got -2"},
+      {R"("volumes": [{"size": [1, 1]}])",
+       "volumes[0].size: expected an array of 3 numbers, got 2 elements"},
+      {R"("volumes": [{"center": [0, "1", 0]}])",
+       "volumes[0].center[1]: expected a number, got string"},
+      {R"("volumes": [{"center": [0, 1e39, 0]}])",
+       "volumes[0].center[1]: number 1e+39 is out of range for a 32-bit float"},
+      {R"("volumes": [{"rotation_deg": [0, 1e400, 0]}])", "volumes[0].rotation_deg[1]:"},
+      {R"("volumes": [{"falloff_start": 1}])", "volumes[0].falloff_start: must be in [0, 1), got 1"},
+      {R"("volumes": [{"falloff_start": -0.1}])",
+       "volumes[0].falloff_start: must be in [0, 1), got -0.1"},
+      {R"("volumes": [{"scale_bias": 0.99}])", "volumes[0].scale_bias: must be >= 1, got 0.99"},
+      {R"("volumes": [{"scale_bias": true}])",
+       "volumes[0].scale_bias: expected a number, got boolean"},
+      {R"("volumes": [{"shape": "box", "shape": "sphere"}])",
+       "volumes[0].shape: duplicate key"},
+  };
+  for (const Case& c : cases) {
+    std::string m = error_of(box_scene(c.body));
+    EXPECT_EQ(m.rfind(kFile + ": " + c.expected, 0), 0u) << m;
   }
+}
+
+TEST(SceneFile, not_yet_supported_keys_are_type_checked_first) {
+  const std::string d = R"({"gltf": "builtin:default", )";
+  struct Case {
+    std::string body;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {R"("drop_shadow": []})", "drop_shadow: expected an object, got array"},
+      {R"("drop_shadow": {"width": 1}})", "drop_shadow.node: required key is missing"},
+      {R"("drop_shadow": {"node": 7}})", "drop_shadow.node: expected a string, got number"},
+      {R"("drop_shadow": {"node": "Hero", "width": 0}})", "drop_shadow.width: must be > 0, got 0"},
+      {R"("drop_shadow": {"node": "Hero", "height": -1}})",
+       "drop_shadow.height: must be > 0, got -1"},
+      {R"("drop_shadow": {"node": "Hero", "depth": 1}})",
+       "drop_shadow.depth: unknown key (expected one of: node, width, height)"},
+      {R"("shadow_cookie": "Wall_North"})",
+       "shadow_cookie: expected an array of node names, got string"},
+      {R"("shadow_cookie": ["Wall_North", 2]})", "shadow_cookie[1]: expected a string, got number"},
+      {R"("shadow_cookie": [""]})", "shadow_cookie[0]: must not be empty"},
+      {R"("settings": {"ssao": {"radius": -0.5}}})", "settings.ssao.radius: must be > 0, got -0.5"},
+      {R"("settings": {"ssao": {"radius": 0.5, "taps": 6}}})",
+       "settings.ssao.taps: unknown key (expected one of: radius)"},
+      {R"("settings": {"ssao": 1}})", "settings.ssao: expected an object, got number"},
+      {R"("settings": {"shadows": {"cascades": 2.5}}})",
+       "settings.shadows.cascades: expected an integer, got number"},
+      {R"("settings": {"shadows": {"cascades": 0}}})",
+       "settings.shadows.cascades: must be in [1, 8], got 0"},
+      {R"("settings": {"shadows": {"resolution": 99999999999999999999}}})",
+       "settings.shadows.resolution:"},
+      {R"("settings": {"shadows": {"resolution": 18446744073709551615}}})",
+       "settings.shadows.resolution: must be in [16, 8192], got 18446744073709551615"},
+      {R"("settings": {"shadow": {}}})",
+       "settings.shadow: unknown key (expected one of: exposure, ssao, shadows)"},
+  };
+  for (const Case& c : cases) {
+    std::string m = error_of(d + c.body);
+    EXPECT_EQ(m.rfind(kFile + ": " + c.expected, 0), 0u) << m;
+  }
+}
+
+TEST(SceneFile, drop_shadow_and_cookie_names_must_be_nodes_of_the_loaded_scene) {
+  std::string m = error_of(R"({"gltf": "builtin:default", "drop_shadow": {"node": "Villain"}})");
+  EXPECT_EQ(m, kFile + ": drop_shadow.node: no node named 'Villain' in builtin:default");
+  m = error_of(R"({"gltf": "builtin:default", "shadow_cookie": ["Wall_North", "Wall_South"]})");
+  EXPECT_EQ(m, kFile + ": shadow_cookie[1]: no node named 'Wall_South' in builtin:default");
+  // A glTF's nodes: Box.gltf has one named node with a mesh, "Mesh" being the mesh's name.
+  m = error_of(box_scene(R"("shadow_cookie": ["Hero"])"));
+  EXPECT_EQ(m, kFile + ": shadow_cookie[0]: no node named 'Hero' in " +
+                   fs::path(kBox).lexically_normal().string());
 }
 
 TEST(SceneFile, missing_gltf_key_is_an_error) {
