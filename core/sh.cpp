@@ -89,6 +89,12 @@ Sh4 sh_truncate4(const Sh9& c) {
   return {c[0], c[1], c[2], c[3]};
 }
 
+Sh9 sh_pad9(const Sh4& c) {
+  Sh9 p{};
+  for (int i = 0; i < 4; ++i) p[i] = c[i];
+  return p;
+}
+
 Sh9 sh_rotate(const Sh9& c, const glm::mat3& rotation) {
   // Project g(n) = f(R^T n) with a product quadrature (Gauss-Legendre in z, uniform in phi).
   const glm::dmat3 rt = glm::transpose(glm::dmat3(rotation));
