@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "backend_legacy/blended_draw.hpp"
+#include "backend_legacy/color_pass.hpp"
 #include "backend_legacy/scene_draw.hpp"
 #include "core/view.hpp"
 
@@ -16,12 +18,13 @@ void replace_with_texture(Gl14Device& d, GLenum target, GLuint texture) {
   gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
 }
 
+// Disables `target` and texgen on the active unit, then makes unit 0 active.
 void end_texture(Gl14Device& d, GLenum target) {
-  d.gl.ActiveTexture(GL_TEXTURE0);
   unbind_texgen(d);
   d.gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
   d.gl.BindTexture(target, 0);
   d.gl.Disable(target);
+  d.gl.ActiveTexture(GL_TEXTURE0);
 }
 
 template <class T>
@@ -52,10 +55,27 @@ void ambient_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
                   const LookupTextures& tex) {
   begin_pass(d, plan);
   disable_lighting(d);
-  replace_with_texture(d, GL_TEXTURE_2D, tex.aov());
+  replace_with_texture(d, GL_TEXTURE_2D, tex.get(Table::kLightAov));
   bind_sphere_texgen(d);
-  draw_all(d, plan, lists, [](const core::DrawItem&) {});
+  if (plan.volumes.empty()) {
+    draw_all(d, plan, lists, [](const core::DrawItem&) {});
+  } else {
+    // Both AOV tables share one encoding (core), so the mix decodes with either's range.
+    unit_mix_toward_texture_by_primary_alpha(d, 1, tex.get(Table::kDarkAov));
+    draw_blended(
+        d, plan, lists, [](const core::DrawItem&, float b) { return glm::vec4(1, 1, 1, b); },
+        [](const core::DrawItem&) {});
+    end_texture(d, GL_TEXTURE_2D);  // unit 1
+  }
   end_texture(d, GL_TEXTURE_2D);
+}
+
+void volume_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists) {
+  begin_pass(d, plan);
+  disable_lighting(d);
+  draw_blended(
+      d, plan, lists, [](const core::DrawItem&, float b) { return glm::vec4(b, b, b, 1); },
+      [](const core::DrawItem&) {});
 }
 
 void direct_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists) {
@@ -112,6 +132,18 @@ core::Aov decode_depth(const std::vector<float>& depth, float near, float far) {
   core::Aov aov{1, std::vector<float>(depth.size(), 0.0f)};
   for (size_t p = 0; p < depth.size(); ++p) {
     if (depth[p] < 1.0f) aov.data[p] = core::linear_depth_from_window(depth[p], near, far);
+  }
+  return aov;
+}
+
+}  // namespace legacy
+
+namespace legacy {
+
+core::Aov decode_volume(const std::vector<uint8_t>& rgba, const std::vector<float>& depth) {
+  core::Aov aov{1, std::vector<float>(depth.size(), 0.0f)};
+  for (size_t p = 0; p < depth.size(); ++p) {
+    if (depth[p] < 1.0f) aov.data[p] = rgba[4 * p] / 255.0f;
   }
   return aov;
 }

@@ -4,6 +4,8 @@
 //   direct:  the per-vertex sun alone with white material, light scaled by direct_aov_gain
 //   normal:  the normal cube (texel = its own direction) under GL_NORMAL_MAP texgen
 //   depth:   the depth buffer, linearised by core::linear_depth_from_window
+//   volume:  the per-vertex blend from core as a grey vertex colour
+// With volumes the ambient pass mixes the light and dark AOV tables by the vertex alpha.
 #pragma once
 
 #include "backend_legacy/display_lists.hpp"
@@ -16,6 +18,7 @@ namespace legacy {
 void ambient_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                   const LookupTextures& tex);
 void direct_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists);
+void volume_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists);
 void normal_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                  const LookupTextures& tex);
 
@@ -31,5 +34,6 @@ core::Aov decode_direct(const std::vector<uint8_t>& rgba, const std::vector<floa
                         float gain);
 core::Aov decode_normal(const std::vector<uint8_t>& rgba, const std::vector<float>& depth);
 core::Aov decode_depth(const std::vector<float>& depth, float near, float far);
+core::Aov decode_volume(const std::vector<uint8_t>& rgba, const std::vector<float>& depth);
 
 }  // namespace legacy

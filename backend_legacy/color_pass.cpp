@@ -1,71 +1,112 @@
 #include "backend_legacy/color_pass.hpp"
 
+#include "backend_legacy/blended_draw.hpp"
 #include "backend_legacy/scene_draw.hpp"
 
 namespace legacy {
 namespace {
 
-void unit0_table_times_albedo(Gl14Device& d, GLuint table) {
+void combine(Gl14Device& d, GLenum op, GLenum src0, GLenum src1, float scale) {
   auto& gl = d.gl;
-  gl.ActiveTexture(GL_TEXTURE0);
-  gl.Enable(GL_TEXTURE_2D);
-  gl.BindTexture(GL_TEXTURE_2D, table);
-  bind_sphere_texgen(d);
   gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_MODULATE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, op);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, src0);
   gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_CONSTANT);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, src1);
   gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
-  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 2.0f);
+  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, scale);
   gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
   gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
 }
 
-void unit1_plus_primary(Gl14Device& d, GLuint white) {
-  auto& gl = d.gl;
-  gl.ActiveTexture(GL_TEXTURE1);
-  gl.Enable(GL_TEXTURE_2D);
-  gl.BindTexture(GL_TEXTURE_2D, white);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_ADD);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_PREVIOUS);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
-  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PREVIOUS);
+void bind_unit(Gl14Device& d, int unit, GLuint texture, bool sphere_texgen) {
+  d.gl.ActiveTexture(GL_TEXTURE0 + unit);
+  d.gl.Enable(GL_TEXTURE_2D);
+  d.gl.BindTexture(GL_TEXTURE_2D, texture);
+  if (sphere_texgen) bind_sphere_texgen(d);
 }
 
-void reset_units(Gl14Device& d) {
+void reset_units(Gl14Device& d, int count) {
   auto& gl = d.gl;
-  gl.ActiveTexture(GL_TEXTURE1);
-  gl.Disable(GL_TEXTURE_2D);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  gl.ActiveTexture(GL_TEXTURE0);
-  unbind_texgen(d);
-  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-  gl.Disable(GL_TEXTURE_2D);
+  for (int unit = count - 1; unit >= 0; --unit) {
+    gl.ActiveTexture(GL_TEXTURE0 + unit);
+    unbind_texgen(d);
+    gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    gl.Disable(GL_TEXTURE_2D);
+  }
+}
+
+void set_albedo_constant(Gl14Device& d, int unit, const glm::vec3& albedo) {
+  const float c[4] = {albedo.r, albedo.g, albedo.b, 1.0f};
+  d.gl.ActiveTexture(GL_TEXTURE0 + unit);
+  d.gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, c);
+}
+
+// No volume: two units, geometry from display lists, albedo as the lit material.
+void color_pass_plain(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                      const LookupTextures& tex) {
+  bind_unit(d, 0, tex.get(Table::kLightColor), true);
+  combine(d, GL_MODULATE, GL_TEXTURE, GL_CONSTANT, 2.0f);
+  bind_unit(d, 1, tex.white(), false);
+  combine(d, GL_ADD, GL_PREVIOUS, GL_PRIMARY_COLOR, 1.0f);
+  auto& gl = d.gl;
+  draw_all(d, plan, lists, [&](const core::DrawItem& item) {
+    const float albedo[4] = {item.albedo.r, item.albedo.g, item.albedo.b, 1.0f};
+    gl.Materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, albedo);
+    set_albedo_constant(d, 0, item.albedo);
+  });
+  reset_units(d, 2);
+}
+
+// Volumes: four units, the per-vertex colour is (albedo, blend) through GL_COLOR_MATERIAL.
+void color_pass_volumes(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                        const LookupTextures& tex) {
+  auto& gl = d.gl;
+  bind_unit(d, 0, tex.get(Table::kLightColor), true);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  unit_mix_toward_texture_by_primary_alpha(d, 1, tex.get(Table::kDarkColor));
+  bind_unit(d, 2, tex.white(), false);
+  combine(d, GL_MODULATE, GL_PREVIOUS, GL_CONSTANT, 2.0f);
+  bind_unit(d, 3, tex.white(), false);
+  combine(d, GL_ADD, GL_PREVIOUS, GL_PRIMARY_COLOR, 1.0f);
+  gl.ColorMaterial(GL_FRONT_AND_BACK, GL_DIFFUSE);
+  gl.Enable(GL_COLOR_MATERIAL);
+  draw_blended(
+      d, plan, lists, [](const core::DrawItem& item, float b) { return glm::vec4(item.albedo, b); },
+      [&](const core::DrawItem& item) { set_albedo_constant(d, 2, item.albedo); });
+  gl.Disable(GL_COLOR_MATERIAL);
+  reset_units(d, 4);
 }
 
 }  // namespace
+
+void unit_mix_toward_texture_by_primary_alpha(Gl14Device& d, int unit, GLuint texture) {
+  auto& gl = d.gl;
+  bind_unit(d, unit, texture, true);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);  // a0 * a2 + a1 * (1 - a2)
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PREVIOUS);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_PRIMARY_COLOR);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
+  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
+}
 
 void color_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                 const LookupTextures& tex) {
   begin_pass(d, plan);
   enable_sun(d, plan, plan.exposure);
-  unit0_table_times_albedo(d, tex.color());
-  unit1_plus_primary(d, tex.white());
-  auto& gl = d.gl;
-  draw_all(d, plan, lists, [&](const core::DrawItem& item) {
-    const float albedo[4] = {item.albedo.r, item.albedo.g, item.albedo.b, 1.0f};
-    gl.Materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, albedo);
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, albedo);
-  });
-  reset_units(d);
+  if (plan.volumes.empty()) {
+    color_pass_plain(d, plan, lists, tex);
+  } else {
+    color_pass_volumes(d, plan, lists, tex);
+  }
   disable_lighting(d);
 }
 

@@ -14,7 +14,7 @@
 namespace legacy {
 namespace {
 
-const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth"};
+const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth", "volume"};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -72,7 +72,8 @@ class LegacyBackend final : public core::Backend {
     lists_.sync(*plan.meshes, plan.geometry_revision);
     {
       PassTimer t(d_, &frame, "main", req.time_passes);
-      textures_.upload_color(plan.ambient_lut_color);
+      textures_.upload(Table::kLightColor, plan.ambient_lut_color);
+      if (!plan.volumes.empty()) textures_.upload(Table::kDarkColor, plan.dark_lut_color);
       color_pass(d_, plan, lists_, textures_);
     }
     if (req.read_color) {
@@ -100,13 +101,18 @@ class LegacyBackend final : public core::Backend {
     };
     if (wants("depth")) frame.aovs["depth"] = decode_depth(depth, plan.near, plan.far);
     if (wants("ambient")) {
-      textures_.upload_aov(plan.ambient_lut_aov);
+      textures_.upload(Table::kLightAov, plan.ambient_lut_aov);
+      textures_.upload(Table::kDarkAov, plan.dark_lut_aov);
       ambient_pass(d_, plan, lists_, textures_);
       frame.aovs["ambient"] = decode_ambient(read_rgba8(d_, w, h), depth, plan.ambient_lut_aov);
     }
     if (wants("direct")) {
       direct_pass(d_, plan, lists_);
       frame.aovs["direct"] = decode_direct(read_rgba8(d_, w, h), depth, plan.direct_aov_gain);
+    }
+    if (wants("volume")) {
+      volume_pass(d_, plan, lists_);
+      frame.aovs["volume"] = decode_volume(read_rgba8(d_, w, h), depth);
     }
     if (wants("normal")) {
       normal_pass(d_, plan, lists_, textures_);

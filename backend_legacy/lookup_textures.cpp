@@ -17,8 +17,9 @@ void set_linear_clamp(Gl14Device& d, GLenum target) {
 }  // namespace
 
 LookupTextures::~LookupTextures() {
-  const GLuint all[] = {color_, aov_, white_, cube_};
-  d_.gl.DeleteTextures(4, all);
+  d_.gl.DeleteTextures(int(Table::kCount), tables_);
+  d_.gl.DeleteTextures(1, &white_);
+  d_.gl.DeleteTextures(1, &cube_);
 }
 
 void LookupTextures::init() {
@@ -42,8 +43,10 @@ void LookupTextures::init() {
   gl.BindTexture(GL_TEXTURE_2D, 0);
 }
 
-void LookupTextures::upload(GLuint& tex, int& size, const core::SphereLut& lut) {
+void LookupTextures::upload(Table t, const core::SphereLut& lut) {
   auto& gl = d_.gl;
+  GLuint& tex = tables_[int(t)];
+  int& size = sizes_[int(t)];
   if (!tex) gl.GenTextures(1, &tex);
   gl.BindTexture(GL_TEXTURE_2D, tex);
   if (size != lut.size) {

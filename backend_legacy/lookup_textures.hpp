@@ -1,5 +1,5 @@
-// lookup_textures.hpp: the textures of the fixed-function path: the two per-frame SH sphere tables
-// (colour and AOV encodings, core/sphere_lut.hpp), the normal cube, and a 1x1 white texture that
+// lookup_textures.hpp: the textures of the fixed-function path: the per-frame SH sphere tables
+// (light and dark rig, colour and AOV encodings, core/sphere_lut.hpp), the normal cube, and a 1x1 white texture that
 // keeps a combiner unit enabled. Also the texgen that indexes a sphere table by the eye normal.
 #pragma once
 
@@ -8,24 +8,24 @@
 
 namespace legacy {
 
+enum class Table { kLightColor, kDarkColor, kLightAov, kDarkAov, kCount };
+
 class LookupTextures {
  public:
   explicit LookupTextures(Gl14Device& d) : d_(d) {}
   ~LookupTextures();
   void init();
-  // Uploads a table; the texture is made at the first upload and resized when the size changes.
-  void upload_color(const core::SphereLut& lut) { upload(color_, color_size_, lut); }
-  void upload_aov(const core::SphereLut& lut) { upload(aov_, aov_size_, lut); }
-  GLuint color() const { return color_; }
-  GLuint aov() const { return aov_; }
+  // Uploads a table; its texture is made at the first upload and remade when the size changes.
+  void upload(Table t, const core::SphereLut& lut);
+  GLuint get(Table t) const { return tables_[int(t)]; }
   GLuint white() const { return white_; }
   GLuint normal_cube() const { return cube_; }
 
  private:
-  void upload(GLuint& tex, int& size, const core::SphereLut& lut);
   Gl14Device& d_;
-  GLuint color_ = 0, aov_ = 0, white_ = 0, cube_ = 0;
-  int color_size_ = 0, aov_size_ = 0;
+  GLuint tables_[int(Table::kCount)] = {};
+  int sizes_[int(Table::kCount)] = {};
+  GLuint white_ = 0, cube_ = 0;
 };
 
 // On the active unit: GL_NORMAL_MAP texgen on S and T and core's stereographic texture matrix,

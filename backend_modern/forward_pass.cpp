@@ -16,7 +16,9 @@ enum : GLint {
   kSunDir = 4,
   kSunRadiance = 5,
   kExposure = 6,
-  kSh = 8
+  kUseVolumes = 7,
+  kSh = 8,
+  kDark = 17,
 };
 
 }  // namespace
@@ -37,7 +39,7 @@ core::Result<bool> ForwardPass::init() {
 }
 
 void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets,
-                       bool with_aovs) {
+                       GLuint volume_keep, bool with_aovs) {
   auto& gl = d_.gl;
   const GLuint prog = with_aovs ? with_aovs_ : color_only_;
   gl.BindFramebuffer(GL_FRAMEBUFFER, targets.fbo());
@@ -54,6 +56,9 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, Ren
   gl.ProgramUniform3fv(prog, kSunRadiance, 1, glm::value_ptr(plan.sun_radiance));
   gl.ProgramUniform1f(prog, kExposure, plan.exposure);
   gl.ProgramUniform3fv(prog, kSh, 9, glm::value_ptr(plan.light_poly_view[0]));
+  gl.ProgramUniform3fv(prog, kDark, 4, glm::value_ptr(plan.dark_poly_view[0]));
+  gl.ProgramUniform1i(prog, kUseVolumes, volume_keep != 0);
+  gl.BindTextureUnit(1, volume_keep);
   for (const core::DrawItem& d : plan.draws) {
     const GpuMesh& m = meshes.at(d.mesh);
     gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model_view));
@@ -63,6 +68,7 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, Ren
     gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
   }
   gl.BindVertexArray(0);
+  gl.BindTextureUnit(1, 0);
   gl.UseProgram(0);
 }
 

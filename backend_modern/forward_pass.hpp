@@ -15,7 +15,8 @@ class ForwardPass {
   explicit ForwardPass(GlDevice& d) : d_(d) {}
   ~ForwardPass();
   core::Result<bool> init();
-  void draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets,
+  // volume_keep: the volume pass's buffer, or 0 when the plan has no volume.
+  void draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets, GLuint volume_keep,
             bool with_aovs);
 
  private:

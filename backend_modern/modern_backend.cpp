@@ -4,15 +4,17 @@
 #include <algorithm>
 #include <cstring>
 
+#include "backend_modern/depth_prepass.hpp"
 #include "backend_modern/forward_pass.hpp"
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
 #include "backend_modern/render_targets.hpp"
+#include "backend_modern/volume_pass.hpp"
 
 namespace modern {
 namespace {
 
-const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth"};
+const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth", "volume"};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -34,7 +36,7 @@ void read_rows(GlDevice& d, GLuint fbo, int attachment, int w, int h, GLenum for
 
 class ModernBackend final : public core::Backend {
  public:
-  ModernBackend() : meshes_(d_), targets_(d_), forward_(d_) {}
+  ModernBackend() : meshes_(d_), targets_(d_), prepass_(d_), volumes_(d_), forward_(d_) {}
 
   core::Result<bool> init(const core::GetProcAddress& gpa) {
     const int version =
@@ -47,8 +49,9 @@ class ModernBackend final : public core::Backend {
     d_.software = d_.renderer.find("llvmpipe") != std::string::npos ||
                   d_.renderer.find("softpipe") != std::string::npos;
     d_.install_debug_callback();
-    auto ok = forward_.init();
-    if (!ok) return ok.error();
+    for (auto ok : {forward_.init(), prepass_.init(), volumes_.init()}) {
+      if (!ok) return ok.error();
+    }
     if (auto e = d_.take_errors("modern init"); !e.empty())
       return core::Error{e, core::ErrorKind::kNoGl};
     return true;
@@ -73,9 +76,19 @@ class ModernBackend final : public core::Backend {
     const bool aovs = !req.aovs.empty();
     meshes_.sync(*plan.meshes, plan.geometry_revision);
     targets_.ensure(plan.width, plan.height);
+    GLuint keep = 0;
+    if (!plan.volumes.empty()) {
+      {
+        PassTimer t(d_, &frame, "depth", req.time_passes);
+        prepass_.draw(plan, meshes_);
+      }
+      PassTimer t(d_, &frame, "volumes", req.time_passes);
+      volumes_.draw(plan, prepass_.depth_texture());
+      keep = volumes_.keep_texture();
+    }
     {
       PassTimer t(d_, &frame, "main", req.time_passes);
-      forward_.draw(plan, meshes_, targets_, aovs);
+      forward_.draw(plan, meshes_, targets_, keep, aovs);
     }
     {
       PassTimer t(d_, &frame, "readback", req.time_passes);
@@ -95,9 +108,10 @@ class ModernBackend final : public core::Backend {
     core::Aov aov;
     std::vector<float> rgba;
     const int w = plan.width, h = plan.height;
-    if (name == "depth") {
+    if (name == "depth" || name == "volume") {
       aov.channels = 1;
-      read_rows(d_, targets_.fbo(), kDepthLinear, w, h, GL_RED, GL_FLOAT, 1, aov.data);
+      const int att = name == "depth" ? kDepthLinear : kVolume;
+      read_rows(d_, targets_.fbo(), att, w, h, GL_RED, GL_FLOAT, 1, aov.data);
     } else {
       const int att = name == "ambient" ? kAmbient : name == "direct" ? kDirect : kNormal;
       read_rows(d_, targets_.fbo(), att, w, h, GL_RGB, GL_FLOAT, 3, aov.data);
@@ -109,6 +123,8 @@ class ModernBackend final : public core::Backend {
   GlDevice d_;
   MeshCache meshes_;
   RenderTargets targets_;
+  DepthPrepass prepass_;
+  VolumePass volumes_;
   ForwardPass forward_;
 };
 

@@ -18,8 +18,8 @@ void RenderTargets::ensure(int width, int height) {
   if (fbo_ && width == width_ && height == height_) return;
   release();
   auto& gl = d_.gl;
-  static const GLenum kFormats[kAttachmentCount] = {GL_RGBA8, GL_RGBA32F, GL_RGBA32F, GL_RGBA32F,
-                                                    GL_R32F};
+  static const GLenum kFormats[kAttachmentCount] = {GL_RGBA8,   GL_RGBA32F, GL_RGBA32F,
+                                                    GL_RGBA32F, GL_R32F,    GL_R32F};
   gl.CreateFramebuffers(1, &fbo_);
   gl.CreateTextures(GL_TEXTURE_2D, kAttachmentCount, tex_);
   for (int i = 0; i < kAttachmentCount; ++i) {
@@ -36,7 +36,7 @@ void RenderTargets::ensure(int width, int height) {
 void RenderTargets::select(bool with_aovs) {
   static const GLenum kAll[kAttachmentCount] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
                                                 GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3,
-                                                GL_COLOR_ATTACHMENT4};
+                                                GL_COLOR_ATTACHMENT4, GL_COLOR_ATTACHMENT5};
   d_.gl.NamedFramebufferDrawBuffers(fbo_, with_aovs ? kAttachmentCount : 1, kAll);
 }
 

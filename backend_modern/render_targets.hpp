@@ -1,12 +1,13 @@
 // render_targets.hpp: the offscreen framebuffer of the modern path: sRGB-encoded colour (RGBA8),
-// the float AOV targets (ambient, direct, normal: RGBA32F; linear depth: R32F) and a depth buffer.
+// the float AOV targets (ambient, direct, normal: RGBA32F; linear depth, volume: R32F) and a depth
+// buffer.
 #pragma once
 
 #include "backend_modern/gl_device.hpp"
 
 namespace modern {
 
-enum Attachment { kColor = 0, kAmbient, kDirect, kNormal, kDepthLinear, kAttachmentCount };
+enum Attachment { kColor = 0, kAmbient, kDirect, kNormal, kDepthLinear, kVolume, kAttachmentCount };
 
 class RenderTargets {
  public:

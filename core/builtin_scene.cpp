@@ -79,17 +79,17 @@ Mesh room_mesh() {
 
 Mesh floor_mesh() {
   // A 20 x 20 m slab, top at y = 0, in five pieces: coarse but for the patch under the indoor
-  // volume (x 0.9..6.1, z -5.6..-0.4), tessellated like the room.
+  // volume (x 0.1..6.9, z -5.9..0.9), tessellated like the room.
   Mesh m;
   auto slab = [&](float x0, float x1, float z0, float z1, float cell) {
     append_mesh(m, make_box_tessellated({x1 - x0, 0.2f, z1 - z0}, cell),
                 at({0.5f * (x0 + x1), -0.1f, 0.5f * (z0 + z1)}));
   };
-  slab(-10.0f, 0.9f, -10.0f, 10.0f, 1e30f);
-  slab(6.1f, 10.0f, -10.0f, 10.0f, 1e30f);
-  slab(0.9f, 6.1f, -0.4f, 10.0f, 1e30f);
-  slab(0.9f, 6.1f, -10.0f, -5.6f, 1e30f);
-  slab(0.9f, 6.1f, -5.6f, -0.4f, kIndoorCell);
+  slab(-10.0f, 0.1f, -10.0f, 10.0f, 1e30f);
+  slab(6.9f, 10.0f, -10.0f, 10.0f, 1e30f);
+  slab(0.1f, 6.9f, 0.9f, 10.0f, 1e30f);
+  slab(0.1f, 6.9f, -10.0f, -5.9f, 1e30f);
+  slab(0.1f, 6.9f, -5.9f, 0.9f, kIndoorCell);
   return m;
 }
 
@@ -116,14 +116,15 @@ Scene default_scene() {
   b.object("Ball", make_uv_sphere(0.6f, 32, 20), ball, at({-0.2f, 0.6f, 1.8f}));
   b.object("Hero", hero_mesh(), hero,
            glm::rotate(at({-1.6f, 0, 2.6f}), glm::radians(20.0f), glm::vec3(0, 1, 0)));
-  b.object("Room", room_mesh(), room, at({3.5f, 0, -3.0f}));
+  b.object("Room", room_mesh(), room, at({3.5f, 0, -2.5f}));
 
-  // The indoor area's volume: a box a little larger than the room, with the talk's delayed
-  // falloff, so its walls and floor take the dark rig and the blend fades past the open side.
+  // The indoor area's volume: a box larger than the room, with the talk's delayed falloff, so
+  // that even the room's inner corners (radius 0.87 after the cube-to-ball map) are mostly dark
+  // and the blend fades out over the floor past the open side. It stops short of Wall_North.
   Volume indoor;
   indoor.shape = Volume::Shape::kBox;
-  indoor.center = {3.5f, 1.4f, -3.0f};
-  indoor.size = {5.0f, 3.4f, 5.0f};
+  indoor.center = {3.5f, 1.3f, -2.5f};
+  indoor.size = {6.6f, 4.4f, 6.6f};
   indoor.falloff_start = 0.85f;
   s.volumes.push_back(indoor);
 

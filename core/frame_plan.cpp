@@ -96,6 +96,7 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   p.view = view_matrix(camera);
   p.projection = projection_matrix(camera, float(settings.width) / float(settings.height));
   p.view_projection = p.projection * p.view;
+  p.inverse_projection = glm::inverse(p.projection);
   p.near = camera.near;
   p.far = camera.far;
   p.exposure = scene.settings.exposure;

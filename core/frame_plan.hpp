@@ -53,6 +53,7 @@ struct FramePlan {
   glm::mat4 view{1.0f};
   glm::mat4 projection{1.0f};
   glm::mat4 view_projection{1.0f};
+  glm::mat4 inverse_projection{1.0f};  // clip -> view: positions rebuilt from depth
   float near = 0.1f;
   float far = 200.0f;
   float exposure = 1.0f;

@@ -1,5 +1,6 @@
 #version 450 core
-// The forward pass: per-pixel SH ambient, per-pixel sun Lambert, albedo, linear HDR, the tone map.
+// The forward pass: per-pixel SH ambient (the light rig lerped toward the dark rig by the volume
+// buffer), per-pixel sun Lambert, albedo, linear HDR, the tone map.
 // The SH arrives as the polynomial of core::sh_polynomial, already in view space, so this shader
 // holds no lighting constant of its own. The colour equation mirrors core::shade_color exactly.
 in vec3 v_normal_view;
@@ -9,7 +10,10 @@ layout(location = 3) uniform vec3 u_albedo;
 layout(location = 4) uniform vec3 u_sun_dir_view;
 layout(location = 5) uniform vec3 u_sun_radiance;
 layout(location = 6) uniform float u_exposure;
+layout(location = 7) uniform int u_use_volumes;
 layout(location = 8) uniform vec3 u_sh[9];
+layout(location = 17) uniform vec3 u_dark[4];  // the dark rig: its first 4 coefficients only
+layout(binding = 1) uniform sampler2D u_volume_keep;  // product of (1 - blend) over the volumes
 
 layout(location = 0) out vec4 o_color;
 #if TL_AOVS
@@ -17,6 +21,7 @@ layout(location = 1) out vec4 o_ambient;
 layout(location = 2) out vec4 o_direct;
 layout(location = 3) out vec4 o_normal;
 layout(location = 4) out float o_depth;
+layout(location = 5) out float o_volume;
 #endif
 
 vec3 sh_ambient(vec3 n) {
@@ -30,9 +35,13 @@ vec3 srgb_oetf(vec3 x) {
   return mix(12.92 * x, 1.055 * pow(x, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), x));
 }
 
+vec3 dark_ambient(vec3 n) { return u_dark[0] + u_dark[1] * n.y + u_dark[2] * n.z + u_dark[3] * n.x; }
+
 void main() {
   vec3 n = normalize(v_normal_view);
-  vec3 ambient = sh_ambient(n);
+  float volume = 0.0;
+  if (u_use_volumes != 0) volume = 1.0 - texelFetch(u_volume_keep, ivec2(gl_FragCoord.xy), 0).r;
+  vec3 ambient = mix(sh_ambient(n), dark_ambient(n), volume);
   vec3 direct = u_sun_radiance * max(0.0, dot(n, u_sun_dir_view));
   // core::shade_color: the ambient term within [0, 2] and the sun term within [0, 1] after
   // exposure, as the fixed-function combiners of the legacy path hold them; then clip and sRGB.
@@ -44,5 +53,6 @@ void main() {
   o_direct = vec4(direct, 1.0);
   o_normal = vec4(n, 1.0);
   o_depth = -v_position_view.z;
+  o_volume = volume;
 #endif
 }

@@ -1,0 +1,39 @@
+#include "backend_legacy/blended_draw.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace legacy {
+
+void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                  const VertexColor& color, const std::function<void(const core::DrawItem&)>& per_draw) {
+  auto& gl = d.gl;
+  std::vector<glm::vec4> colors;
+  gl.MatrixMode(GL_MODELVIEW);
+  for (size_t i = 0; i < plan.draws.size(); ++i) {
+    const core::DrawItem& item = plan.draws[i];
+    per_draw(item);
+    gl.LoadMatrixf(glm::value_ptr(item.model_view));
+    const std::vector<float>& blend = plan.vertex_blend[i];
+    if (blend.empty()) {
+      gl.Color4fv(glm::value_ptr(color(item, 0.0f)));
+      lists.call(item.mesh);
+      continue;
+    }
+    const core::Mesh& mesh = (*plan.meshes)[item.mesh];
+    colors.resize(blend.size());
+    for (size_t v = 0; v < blend.size(); ++v) colors[v] = color(item, blend[v]);
+    gl.EnableClientState(GL_VERTEX_ARRAY);
+    gl.EnableClientState(GL_NORMAL_ARRAY);
+    gl.EnableClientState(GL_COLOR_ARRAY);
+    gl.VertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+    gl.NormalPointer(GL_FLOAT, 0, mesh.normals.data());
+    gl.ColorPointer(4, GL_FLOAT, 0, colors.data());
+    gl.DrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, mesh.indices.data());
+    gl.DisableClientState(GL_COLOR_ARRAY);
+    gl.DisableClientState(GL_NORMAL_ARRAY);
+    gl.DisableClientState(GL_VERTEX_ARRAY);
+  }
+  gl.LoadIdentity();
+}
+
+}  // namespace legacy
