@@ -105,6 +105,9 @@ struct BadInput {
   const char* env = "";
 };
 
+// Names the case in ctest's listing instead of printing its bytes.
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.args; }
+
 class CliErrors : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliErrors, exit_with_one_line_naming_the_problem) {
