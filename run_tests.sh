@@ -10,3 +10,8 @@ ctest --preset default
 cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan
+# The fuzzers, briefly (clang 14 + libFuzzer, ASan + UBSan): a crash or hang fails the run.
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz
+bash tests/fuzz/run.sh gltf -max_total_time=20
+bash tests/fuzz/run.sh scene_file -max_total_time=20

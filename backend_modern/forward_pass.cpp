@@ -19,6 +19,7 @@ enum : GLint {
   kUseVolumes = 7,
   kSh = 8,
   kDark = 17,
+  kUseAo = 21,
 };
 
 }  // namespace
@@ -39,7 +40,7 @@ core::Result<bool> ForwardPass::init() {
 }
 
 void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets,
-                       GLuint volume_keep, bool with_aovs) {
+                       GLuint volume_keep, GLuint ao, bool with_aovs) {
   auto& gl = d_.gl;
   const GLuint prog = with_aovs ? with_aovs_ : color_only_;
   gl.BindFramebuffer(GL_FRAMEBUFFER, targets.fbo());
@@ -59,6 +60,8 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, Ren
   gl.ProgramUniform3fv(prog, kDark, 4, glm::value_ptr(plan.dark_poly_view[0]));
   gl.ProgramUniform1i(prog, kUseVolumes, volume_keep != 0);
   gl.BindTextureUnit(1, volume_keep);
+  gl.ProgramUniform1i(prog, kUseAo, ao != 0);
+  gl.BindTextureUnit(2, ao);
   for (const core::DrawItem& d : plan.draws) {
     const GpuMesh& m = meshes.at(d.mesh);
     gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model_view));
@@ -69,6 +72,7 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, Ren
   }
   gl.BindVertexArray(0);
   gl.BindTextureUnit(1, 0);
+  gl.BindTextureUnit(2, 0);
   gl.UseProgram(0);
 }
 

@@ -15,9 +15,9 @@ class ForwardPass {
   explicit ForwardPass(GlDevice& d) : d_(d) {}
   ~ForwardPass();
   core::Result<bool> init();
-  // volume_keep: the volume pass's buffer, or 0 when the plan has no volume.
+  // volume_keep: the volume pass's buffer; ao: the filtered SSAO target (0 when not planned).
   void draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets, GLuint volume_keep,
-            bool with_aovs);
+            GLuint ao, bool with_aovs);
 
  private:
   GlDevice& d_;

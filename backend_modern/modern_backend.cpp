@@ -9,12 +9,13 @@
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
 #include "backend_modern/render_targets.hpp"
+#include "backend_modern/ssao_pass.hpp"
 #include "backend_modern/volume_pass.hpp"
 
 namespace modern {
 namespace {
 
-const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth", "volume"};
+const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth", "volume", "ao_raw", "ao", "ao_reference"};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -36,7 +37,7 @@ void read_rows(GlDevice& d, GLuint fbo, int attachment, int w, int h, GLenum for
 
 class ModernBackend final : public core::Backend {
  public:
-  ModernBackend() : meshes_(d_), targets_(d_), prepass_(d_), volumes_(d_), forward_(d_) {}
+  ModernBackend() : meshes_(d_), targets_(d_), prepass_(d_), volumes_(d_), ssao_(d_), forward_(d_) {}
 
   core::Result<bool> init(const core::GetProcAddress& gpa) {
     const int version =
@@ -49,7 +50,7 @@ class ModernBackend final : public core::Backend {
     d_.software = d_.renderer.find("llvmpipe") != std::string::npos ||
                   d_.renderer.find("softpipe") != std::string::npos;
     d_.install_debug_callback();
-    for (auto ok : {forward_.init(), prepass_.init(), volumes_.init()}) {
+    for (auto ok : {forward_.init(), prepass_.init(), volumes_.init(), ssao_.init()}) {
       if (!ok) return ok.error();
     }
     if (auto e = d_.take_errors("modern init"); !e.empty())
@@ -76,19 +77,25 @@ class ModernBackend final : public core::Backend {
     const bool aovs = !req.aovs.empty();
     meshes_.sync(*plan.meshes, plan.geometry_revision);
     targets_.ensure(plan.width, plan.height);
-    GLuint keep = 0;
+    if (auto e = check_ao_request(plan, req); !e.message.empty()) return e;
+    const bool ssao = plan.ssao.method != core::SsaoMethod::kOff;
+    if (!plan.volumes.empty() || ssao) {
+      PassTimer t(d_, &frame, "depth", req.time_passes);
+      prepass_.draw(plan, meshes_);
+    }
+    GLuint keep = 0, ao = 0;
     if (!plan.volumes.empty()) {
-      {
-        PassTimer t(d_, &frame, "depth", req.time_passes);
-        prepass_.draw(plan, meshes_);
-      }
       PassTimer t(d_, &frame, "volumes", req.time_passes);
       volumes_.draw(plan, prepass_.depth_texture());
       keep = volumes_.keep_texture();
     }
+    if (ssao) {
+      ssao_.draw(plan, prepass_.depth_texture(), &frame, req.time_passes);
+      ao = ssao_.filtered();
+    }
     {
       PassTimer t(d_, &frame, "main", req.time_passes);
-      forward_.draw(plan, meshes_, targets_, keep, aovs);
+      forward_.draw(plan, meshes_, targets_, keep, ao, aovs);
     }
     {
       PassTimer t(d_, &frame, "readback", req.time_passes);
@@ -104,8 +111,38 @@ class ModernBackend final : public core::Backend {
   }
 
  private:
+  // AO AOVs exist only where the plan has SSAO (and ao_reference only where it asked for it).
+  static core::Error check_ao_request(const core::FramePlan& plan, const core::FrameRequest& req) {
+    for (const std::string& a : req.aovs) {
+      if (a.rfind("ao", 0) != 0) continue;
+      if (plan.ssao.method == core::SsaoMethod::kOff) {
+        return core::bad_input("modern backend: AOV '" + a + "' needs SSAO on (--ssao vo)");
+      }
+      if (a == "ao_reference" && !plan.ssao.reference) {
+        return core::bad_input("modern backend: AOV 'ao_reference' was not planned (PlanSettings::ssao_reference)");
+      }
+    }
+    return {};
+  }
+
+  void read_texture_red(GLuint tex, int w, int h, std::vector<float>& out) {
+    std::vector<float> rgba(static_cast<size_t>(w) * h * 4);
+    d_.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    d_.gl.GetTextureImage(tex, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(float)), rgba.data());
+    out.assign(static_cast<size_t>(w) * h, 0.0f);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) out[(h - 1 - y) * size_t(w) + x] = rgba[4 * (y * size_t(w) + x)];
+    }
+  }
+
   void read_aov(const core::FramePlan& plan, const std::string& name, core::Frame& frame) {
     core::Aov aov;
+    if (name.rfind("ao", 0) == 0) {
+      const GLuint tex = name == "ao_raw" ? ssao_.raw() : name == "ao" ? ssao_.filtered() : ssao_.reference();
+      read_texture_red(tex, plan.width, plan.height, aov.data);
+      frame.aovs[name] = std::move(aov);
+      return;
+    }
     std::vector<float> rgba;
     const int w = plan.width, h = plan.height;
     if (name == "depth" || name == "volume") {
@@ -125,6 +162,7 @@ class ModernBackend final : public core::Backend {
   RenderTargets targets_;
   DepthPrepass prepass_;
   VolumePass volumes_;
+  SsaoPass ssao_;
   ForwardPass forward_;
 };
 

@@ -4,6 +4,8 @@
 // About 3k triangles: lean like a Wii level (the legacy path sets up ~1M triangles/s here).
 #include "core/builtin_scene.hpp"
 
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/mesh_builder.hpp"
@@ -77,20 +79,22 @@ Mesh room_mesh() {
   return m;
 }
 
+// Grid lines every 2 m, and every kIndoorCell over [lo, hi] (the indoor volume's footprint).
+std::vector<float> floor_lines(float lo, float hi) {
+  std::vector<float> v;
+  for (float x = -10.0f; x < lo - 0.5f; x += 2.0f) v.push_back(x);
+  for (int k = 0; lo + k * kIndoorCell <= hi + 1e-4f; ++k) v.push_back(lo + k * kIndoorCell);
+  for (float x = 10.0f - 2.0f * std::floor((10.0f - hi - 0.5f) / 2.0f); x <= 10.0f + 1e-4f; x += 2.0f) {
+    if (x > hi + 0.5f) v.push_back(x);
+  }
+  if (v.back() < 10.0f - 1e-4f) v.push_back(10.0f);
+  return v;
+}
+
 Mesh floor_mesh() {
-  // A 20 x 20 m slab, top at y = 0, in five pieces: coarse but for the patch under the indoor
-  // volume (x 0.1..6.9, z -5.9..0.9), tessellated like the room.
-  Mesh m;
-  auto slab = [&](float x0, float x1, float z0, float z1, float cell) {
-    append_mesh(m, make_box_tessellated({x1 - x0, 0.2f, z1 - z0}, cell),
-                at({0.5f * (x0 + x1), -0.1f, 0.5f * (z0 + z1)}));
-  };
-  slab(-10.0f, 0.1f, -10.0f, 10.0f, 1e30f);
-  slab(6.9f, 10.0f, -10.0f, 10.0f, 1e30f);
-  slab(0.1f, 6.9f, 0.9f, 10.0f, 1e30f);
-  slab(0.1f, 6.9f, -10.0f, -5.9f, 1e30f);
-  slab(0.1f, 6.9f, -5.9f, 0.9f, kIndoorCell);
-  return m;
+  // A 20 x 20 m slab, top at y = 0, on one grid: coarse, but 0.2 m cells under the indoor volume
+  // (x 0.1..6.9, z -5.9..0.9), with no T-junction between the two.
+  return make_grid_slab(floor_lines(0.1f, 6.9f), floor_lines(-5.9f, 0.9f), -0.2f, 0.0f);
 }
 
 Scene default_scene() {
@@ -160,11 +164,51 @@ Scene default_scene() {
 }  // namespace
 
 std::vector<std::string> builtin_scene_names() {
-  return {"default"};
+  return {"default", "town"};
+}
+
+// "town", "town?blocks=N", "town?blocks=N&seed=S" (either order): N in 1..kMaxTownBlocks.
+static Result<Scene> town_from_query(const std::string& name) {
+  int blocks = kDefaultTownBlocks;
+  uint64_t seed = 1;
+  const size_t q = name.find('?');
+  std::string query = q == std::string::npos ? "" : name.substr(q + 1);
+  const std::string usage = "builtin:" + name +
+                            ": expected builtin:town?blocks=N&seed=S with N in 1.." +
+                            std::to_string(kMaxTownBlocks);
+  while (q != std::string::npos) {
+    const size_t amp = query.find('&');
+    const std::string item = query.substr(0, amp);
+    const size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq),
+                      value = eq == std::string::npos ? "" : item.substr(eq + 1);
+    bool digits = !value.empty() && value.size() <= 20 &&
+                  value.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits) return bad_input(usage);
+    const unsigned long long v = std::stoull(value);  // throws out_of_range past 2^64 - 1
+    if (key == "blocks") {
+      if (v < 1 || v > static_cast<unsigned long long>(kMaxTownBlocks)) return bad_input(usage);
+      blocks = static_cast<int>(v);
+    } else if (key == "seed") {
+      seed = v;
+    } else {
+      return bad_input(usage);
+    }
+    if (amp == std::string::npos) break;
+    query = query.substr(amp + 1);
+  }
+  return make_town_scene(blocks, seed);
 }
 
 Result<Scene> make_builtin_scene(const std::string& name) {
   if (name == "default") return default_scene();
+  if (name == "town" || name.rfind("town?", 0) == 0) {
+    try {
+      return town_from_query(name);
+    } catch (const std::exception&) {  // std::stoull out of range
+      return bad_input("builtin:" + name + ": a number is out of range");
+    }
+  }
   std::string known;
   for (const std::string& n : builtin_scene_names()) known += (known.empty() ? "" : ", ") + n;
   return bad_input("builtin:" + name + ": no such builtin scene (known: " + known + ")");

@@ -15,7 +15,10 @@ ConsistencyReport compare_backends(const Frame& ref, const Frame& test) {
   for (size_t p = 0; p < n; ++p) {
     const bool a = dr.data[p] > 0.0f, b = dt.data[p] > 0.0f;
     if (!a && !b) continue;
-    if (a != b || std::abs(dr.data[p] - dt.data[p]) > 0.005f * dr.data[p]) {
+    const float* na = &normal.data[3 * p];
+    const float* nb = &test.aovs.at("normal").data[3 * p];
+    const float agree = na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2];
+    if (a != b || std::abs(dr.data[p] - dt.data[p]) > 0.005f * dr.data[p] || agree < 0.9f) {
       ++r.coverage_mismatch;
       continue;
     }

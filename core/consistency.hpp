@@ -1,8 +1,9 @@
 // consistency.hpp: DESIGN.md's "What consistent means", computed one way for tests, bench and
 // report. Two frames of the same plan, each with ambient, direct, normal and depth AOVs; the first
-// is the reference (modern). Pixels count where both backends saw a surface at the same depth
-// (within 0.5%: the rasterisers agree but for rounding on silhouettes, and those pixels compare
-// different surfaces, not lighting; their number is reported). The front band is the reference
+// is the reference (modern). Pixels count where both backends saw the same surface: at the same
+// depth (within 0.5%) with normals within 25 degrees. The rasterisers agree but for rounding on
+// silhouettes and at contact lines (a leg standing on the floor), and such pixels compare
+// different surfaces, not lighting; their number is reported. The front band is the reference
 // normal's z >= 0.3, the steep band the rest; both are reported.
 #pragma once
 

@@ -125,6 +125,8 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   p.direct_aov_gain = sun_max > 0.0f ? 1.0f / sun_max : 1.0f;
 
   p.draws = plan_draws(scene, p.view);
+  p.ssao = plan_ssao(settings.ssao, settings.ssao_reference, scene.settings.ssao_radius, p.projection,
+                     settings.height);
   if (settings.volumes) {
     p.volumes = plan_volumes(scene, p.view);
     p.vertex_blend = plan_vertex_blend(scene, p.draws);

@@ -10,6 +10,7 @@
 
 #include "core/scene.hpp"
 #include "core/sh.hpp"
+#include "core/ssao_plan.hpp"
 #include "core/sphere_lut.hpp"
 
 namespace core {
@@ -28,6 +29,8 @@ struct PlanSettings {
   int sphere_lut_size = 64;  // the legacy path's SH texture, texels a side
   RigBlend light_blend;
   bool volumes = true;  // false: plan as if the scene had no ambient volume
+  SsaoMethod ssao = SsaoMethod::kOff;
+  bool ssao_reference = false;  // also compute ao_reference (dense; for tests and the report)
 };
 
 // One ambient volume, ready for the modern volume pass.
@@ -72,6 +75,9 @@ struct FramePlan {
   // legacy path takes `vertex_blend[d]`, the blend at each vertex of draw d (empty: 0 there).
   std::vector<PlannedVolume> volumes;
   std::vector<std::vector<float>> vertex_blend;
+
+  // Screen-space obscurance (modern path only; core/ssao_plan.hpp).
+  SsaoPlan ssao;
 
   // The legacy path's per-frame lookup textures (core/sphere_lut.hpp) and fixed-point scales.
   // Light and dark tables of one kind share their encoding, so the combiner may interpolate them.

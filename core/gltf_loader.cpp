@@ -1,12 +1,11 @@
 #include "core/gltf_loader.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <initializer_list>
 #include <map>
 #include <numeric>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -14,28 +13,13 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-// The one translation unit that compiles tinygltf. Images are not used yet: no stb_image, external
-// images are not even read, and embedded ones are skipped by skip_image below.
-#define TINYGLTF_IMPLEMENTATION
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#define TINYGLTF_NO_EXTERNAL_IMAGE
-#include <tiny_gltf.h>
-
+#include "core/gltf_accessors.hpp"
+#include "core/gltf_parse.hpp"
 #include "core/scene_file.hpp"
-#include "core/scene_loader.hpp"
+#include "core/texture_decode.hpp"
 
 namespace core {
 namespace {
-
-// A problem with the file, thrown inside this file only; load_gltf turns it into an Error.
-struct GltfError {
-  std::string problem;
-};
-
-[[noreturn]] void fail(std::string problem) {
-  throw GltfError{std::move(problem)};
-}
 
 std::string str(size_t n) {
   return std::to_string(n);
@@ -57,156 +41,23 @@ std::string one_line(std::string s) {
 // `i` when it names one of the `n` things called `what`, else an error.
 size_t checked_index(int i, size_t n, const std::string& what) {
   if (i < 0 || static_cast<size_t>(i) >= n) {
-    fail(what + " " + std::to_string(i) + " does not exist (" + str(n) + " defined)");
+    gltf_fail(what + " " + std::to_string(i) + " does not exist (" + str(n) + " defined)");
   }
   return static_cast<size_t>(i);
 }
 
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                const unsigned char*, int, void*) {
-  return true;
-}
+constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
+constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
+constexpr int kUByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT;
+constexpr int kUShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
 
-bool is_glb(const std::string& bytes) {
-  return bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-}
-
-tinygltf::Model parse_model(const std::string& bytes, const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".glb" && !is_glb(bytes))
-    fail("not a binary glTF: the file does not start with 'glTF'");
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skip_image, nullptr);
-  std::string base_dir = std::filesystem::path(path).parent_path().string();
-  std::string err, warn;
-  tinygltf::Model model;
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  const auto size = static_cast<unsigned int>(bytes.size());
-  bool ok = is_glb(bytes)
-                ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, size, base_dir)
-                : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, base_dir);
-  if (!ok) fail(err.empty() ? "tinygltf could not read the file" : err);
-  return model;
-}
-
-const char* type_name(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return "SCALAR";
-    case TINYGLTF_TYPE_VEC2:
-      return "VEC2";
-    case TINYGLTF_TYPE_VEC3:
-      return "VEC3";
-    case TINYGLTF_TYPE_VEC4:
-      return "VEC4";
-    case TINYGLTF_TYPE_MAT2:
-      return "MAT2";
-    case TINYGLTF_TYPE_MAT3:
-      return "MAT3";
-    case TINYGLTF_TYPE_MAT4:
-      return "MAT4";
-    default:
-      return "unknown";
-  }
-}
-
-// Where an accessor's elements lie, checked to fit inside its buffer view and buffer.
-struct ElementSpan {
-  const unsigned char* first = nullptr;  // null: an accessor without a buffer view is all zeros
-  size_t count = 0;
-  size_t stride = 0;
-  int component_type = 0;
-};
-
-const tinygltf::Accessor& checked_accessor(const tinygltf::Model& m, int index, int type,
-                                           std::initializer_list<int> component_types,
-                                           const std::string& what) {
-  const auto& a = m.accessors[checked_index(index, m.accessors.size(), what + ": accessor")];
-  std::string name = what + " (accessor " + std::to_string(index) + ")";
-  if (a.type != type) fail(name + " is " + type_name(a.type) + ", expected " + type_name(type));
-  bool known = false;
-  for (int ct : component_types) known = known || a.componentType == ct;
-  if (!known) fail(name + " has unsupported component type " + std::to_string(a.componentType));
-  if (a.sparse.isSparse) fail(name + " is sparse, which is not supported");
-  if (a.count == 0) fail(name + " has no elements");
-  return a;
-}
-
-// The view [byteOffset, byteOffset + byteLength) inside its buffer's loaded bytes.
-const unsigned char* checked_view(const tinygltf::Model& m, int index, const std::string& what) {
-  const auto& view =
-      m.bufferViews[checked_index(index, m.bufferViews.size(), what + ": bufferView")];
-  std::string name = "bufferView " + std::to_string(index);
-  const auto& buffer = m.buffers[checked_index(view.buffer, m.buffers.size(), name + ": buffer")];
-  size_t size = buffer.data.size();
-  if (view.byteLength > size || view.byteOffset > size - view.byteLength) {
-    fail(name + " (offset " + str(view.byteOffset) + ", length " + str(view.byteLength) +
-         ") overruns buffer " + std::to_string(view.buffer) + " of " + str(size) + " bytes");
-  }
-  return buffer.data.data() + view.byteOffset;
-}
-
-ElementSpan accessor_span(const tinygltf::Model& m, int index, int type,
-                          std::initializer_list<int> component_types, const std::string& what) {
-  const auto& a = checked_accessor(m, index, type, component_types, what);
-  size_t element = static_cast<size_t>(tinygltf::GetComponentSizeInBytes(a.componentType) *
-                                       tinygltf::GetNumComponentsInType(a.type));
-  ElementSpan span{nullptr, a.count, element, a.componentType};
-  if (a.bufferView < 0) return span;
-  const unsigned char* view_data = checked_view(m, a.bufferView, what);
-  const auto& view = m.bufferViews[a.bufferView];
-  std::string name = what + " (accessor " + std::to_string(index) + ")";
-  if (view.byteStride != 0) span.stride = view.byteStride;
-  if (span.stride < element) {
-    fail(name + ": byteStride " + str(span.stride) + " is less than its element size " +
-         str(element));
-  }
-  size_t len = view.byteLength;
-  if (a.byteOffset > len || element > len - a.byteOffset ||
-      (a.count - 1) > (len - a.byteOffset - element) / span.stride) {
-    fail(name + ": " + str(a.count) + " elements from offset " + str(a.byteOffset) +
-         " overrun bufferView " + std::to_string(a.bufferView) + " of " + str(len) + " bytes");
-  }
-  span.first = view_data + a.byteOffset;
-  return span;
-}
-
-std::vector<glm::vec3> read_vec3s(const tinygltf::Model& m, int index, const std::string& what) {
-  ElementSpan span =
-      accessor_span(m, index, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, what);
-  std::vector<glm::vec3> out(span.count, glm::vec3(0.0f));
-  if (span.first == nullptr) return out;
-  for (size_t i = 0; i < span.count; ++i) {
-    std::memcpy(&out[i], span.first + i * span.stride, sizeof(glm::vec3));
-    if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z)) {
-      fail(what + " element " + str(i) + " is not finite");
-    }
-  }
-  return out;
-}
-
-uint32_t read_index(const unsigned char* p, int component_type) {
-  if (component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) return *p;
-  if (component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
-    uint16_t v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
-  uint32_t v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-std::vector<uint32_t> read_indices(const tinygltf::Model& m, int index, const std::string& what) {
-  ElementSpan span =
-      accessor_span(m, index, TINYGLTF_TYPE_SCALAR,
-                    {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-                    what);
-  std::vector<uint32_t> out(span.count, 0);
-  if (span.first == nullptr) return out;
-  for (size_t i = 0; i < span.count; ++i) {
-    out[i] = read_index(span.first + i * span.stride, span.component_type);
+template <class Vec>
+std::vector<Vec> as_vectors(const std::vector<float>& f) {
+  constexpr size_t n = sizeof(Vec) / sizeof(float);
+  std::vector<Vec> out(f.size() / n);
+  for (size_t i = 0; i < out.size(); ++i) {
+    for (size_t c = 0; c < n; ++c) out[i][static_cast<int>(c)] = f[i * n + c];
   }
   return out;
 }
@@ -214,12 +65,12 @@ std::vector<uint32_t> read_indices(const tinygltf::Model& m, int index, const st
 void check_triangles(const std::vector<uint32_t>& indices, size_t vertex_count,
                      const std::string& what) {
   if (indices.size() % 3 != 0) {
-    fail(what + ": " + str(indices.size()) + " indices do not make whole triangles");
+    gltf_fail(what + ": " + str(indices.size()) + " indices do not make whole triangles");
   }
   for (size_t i = 0; i < indices.size(); ++i) {
     if (indices[i] >= vertex_count) {
-      fail(what + ": index " + str(i) + " is " + std::to_string(indices[i]) +
-           ", out of range for " + str(vertex_count) + " vertices");
+      gltf_fail(what + ": index " + str(i) + " is " + std::to_string(indices[i]) +
+                ", out of range for " + str(vertex_count) + " vertices");
     }
   }
 }
@@ -227,16 +78,23 @@ void check_triangles(const std::vector<uint32_t>& indices, size_t vertex_count,
 void normalize_normals(std::vector<glm::vec3>& normals, const std::string& what) {
   for (size_t i = 0; i < normals.size(); ++i) {
     float len = glm::length(normals[i]);
-    if (!(len > 1e-20f)) fail(what + " element " + str(i) + " has zero length");
+    if (!(len > 1e-20f)) gltf_fail(what + " element " + str(i) + " has zero length");
     normals[i] /= len;
   }
 }
 
-// Un-indexes the triangles and gives each its face normal, for primitives without NORMAL.
+// Un-indexes the triangles (positions and uvs alike) and gives each its face normal, for
+// primitives without NORMAL.
 void make_flat_normals(Mesh& mesh) {
   std::vector<glm::vec3> positions;
   positions.reserve(mesh.indices.size());
   for (uint32_t i : mesh.indices) positions.push_back(mesh.positions[i]);
+  if (!mesh.uvs.empty()) {
+    std::vector<glm::vec2> uvs;
+    uvs.reserve(mesh.indices.size());
+    for (uint32_t i : mesh.indices) uvs.push_back(mesh.uvs[i]);
+    mesh.uvs = std::move(uvs);
+  }
   mesh.normals.assign(positions.size(), glm::vec3(0.0f, 1.0f, 0.0f));
   for (size_t t = 0; t + 2 < positions.size(); t += 3) {
     glm::vec3 n = glm::cross(positions[t + 1] - positions[t], positions[t + 2] - positions[t]);
@@ -258,30 +116,72 @@ Bounds bounds_of(const std::vector<glm::vec3>& positions) {
   return b;
 }
 
+// An attribute in the component formats glTF 2.0 allows it, widened by KHR_mesh_quantization
+// (integer positions and texture coordinates, normalised or not; normalised byte/short normals).
+std::vector<float> read_attribute(const GltfModel& g, int index, int type, const char* semantic,
+                                  const std::string& what, uint64_t cap) {
+  const tinygltf::Model& m = g.model;
+  const std::string name = what + " " + semantic;
+  const std::string s = semantic;
+  if (!g.quantized) {
+    if (s == "TEXCOORD_0") {
+      return read_float_elements(m, index, type, {{kFloat, false}, {kUByte, true}, {kUShort, true}},
+                                 name, cap);
+    }
+    return read_float_elements(m, index, type, {{kFloat, false}}, name, cap);
+  }
+  if (s == "NORMAL") {
+    return read_float_elements(m, index, type, {{kFloat, false}, {kByte, true}, {kShort, true}},
+                               name, cap);
+  }
+  return read_float_elements(m, index, type,
+                             {{kFloat, false},
+                              {kByte, true},
+                              {kByte, false},
+                              {kUByte, true},
+                              {kUByte, false},
+                              {kShort, true},
+                              {kShort, false},
+                              {kUShort, true},
+                              {kUShort, false}},
+                             name, cap);
+}
+
 // A triangle primitive as a Mesh; nullopt for other modes and for primitives without POSITION,
 // which glTF says to skip.
-std::optional<Mesh> convert_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p,
-                                      const std::string& what) {
+std::optional<Mesh> convert_primitive(const GltfModel& g, const tinygltf::Primitive& p,
+                                      const std::string& what, uint64_t cap) {
   if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES) return std::nullopt;
   auto position = p.attributes.find("POSITION");
   if (position == p.attributes.end()) return std::nullopt;
   Mesh mesh;
-  mesh.positions = read_vec3s(m, position->second, what + " POSITION");
+  mesh.positions = as_vectors<glm::vec3>(
+      read_attribute(g, position->second, TINYGLTF_TYPE_VEC3, "POSITION", what, cap));
   if (p.indices >= 0) {
-    mesh.indices = read_indices(m, p.indices, what + " indices");
+    mesh.indices = read_index_elements(g.model, p.indices, what + " indices", cap);
   } else {
     mesh.indices.resize(mesh.positions.size());
     std::iota(mesh.indices.begin(), mesh.indices.end(), 0u);
   }
   check_triangles(mesh.indices, mesh.positions.size(), what);
+  auto uv = p.attributes.find("TEXCOORD_0");
+  if (uv != p.attributes.end()) {
+    mesh.uvs = as_vectors<glm::vec2>(
+        read_attribute(g, uv->second, TINYGLTF_TYPE_VEC2, "TEXCOORD_0", what, cap));
+    if (mesh.uvs.size() != mesh.positions.size()) {
+      gltf_fail(what + ": TEXCOORD_0 has " + str(mesh.uvs.size()) + " elements, POSITION has " +
+                str(mesh.positions.size()));
+    }
+  }
   auto normal = p.attributes.find("NORMAL");
   if (normal == p.attributes.end()) {
     make_flat_normals(mesh);
   } else {
-    mesh.normals = read_vec3s(m, normal->second, what + " NORMAL");
+    mesh.normals = as_vectors<glm::vec3>(
+        read_attribute(g, normal->second, TINYGLTF_TYPE_VEC3, "NORMAL", what, cap));
     if (mesh.normals.size() != mesh.positions.size()) {
-      fail(what + ": NORMAL has " + str(mesh.normals.size()) + " elements, POSITION has " +
-           str(mesh.positions.size()));
+      gltf_fail(what + ": NORMAL has " + str(mesh.normals.size()) + " elements, POSITION has " +
+                str(mesh.positions.size()));
     }
     normalize_normals(mesh.normals, what + " NORMAL");
   }
@@ -291,10 +191,10 @@ std::optional<Mesh> convert_primitive(const tinygltf::Model& m, const tinygltf::
 
 void check_finite(const std::vector<double>& v, size_t expected_size, const std::string& what) {
   if (v.size() != expected_size) {
-    fail(what + " has " + str(v.size()) + " numbers, expected " + str(expected_size));
+    gltf_fail(what + " has " + str(v.size()) + " numbers, expected " + str(expected_size));
   }
   for (double x : v) {
-    if (!std::isfinite(x)) fail(what + " is not finite");
+    if (!std::isfinite(x) || std::abs(x) > 3.4e38) gltf_fail(what + " is not a finite float");
   }
 }
 
@@ -312,7 +212,7 @@ glm::mat4 local_matrix(const tinygltf::Node& n, const std::string& what) {
     check_finite(n.rotation, 4, what + " rotation");
     glm::quat q(static_cast<float>(n.rotation[3]), static_cast<float>(n.rotation[0]),
                 static_cast<float>(n.rotation[1]), static_cast<float>(n.rotation[2]));
-    if (!(glm::length(q) > 1e-6f)) fail(what + " rotation is a zero quaternion");
+    if (!(glm::length(q) > 1e-6f)) gltf_fail(what + " rotation is a zero quaternion");
     r = glm::mat4_cast(glm::normalize(q));
   }
   if (!n.scale.empty()) {
@@ -330,8 +230,8 @@ std::vector<int> parents_of(const tinygltf::Model& m) {
     for (int c : m.nodes[p].children) {
       size_t ci = checked_index(c, m.nodes.size(), "node " + str(p) + ": child node");
       if (parent[ci] != -1) {
-        fail("node " + str(ci) + " is a child of both node " + std::to_string(parent[ci]) +
-             " and node " + str(p));
+        gltf_fail("node " + str(ci) + " is a child of both node " + std::to_string(parent[ci]) +
+                  " and node " + str(p));
       }
       parent[ci] = static_cast<int>(p);
     }
@@ -345,7 +245,8 @@ std::vector<int> parents_of(const tinygltf::Model& m) {
       walk.push_back(j);
     }
     if (j != -1 && state[j] == 1) {
-      fail("the node hierarchy has a cycle: node " + std::to_string(j) + " is its own ancestor");
+      gltf_fail("the node hierarchy has a cycle: node " + std::to_string(j) +
+                " is its own ancestor");
     }
     for (int w : walk) state[w] = 2;
   }
@@ -367,20 +268,42 @@ std::vector<int> root_nodes(const tinygltf::Model& m, const std::vector<int>& pa
   for (int r : roots) {
     size_t ri = checked_index(r, m.nodes.size(), "scene root node");
     if (parent[ri] != -1) {
-      fail("the scene lists node " + str(ri) + " as a root, but it is a child of node " +
-           std::to_string(parent[ri]));
+      gltf_fail("the scene lists node " + str(ri) + " as a root, but it is a child of node " +
+                std::to_string(parent[ri]));
     }
-    if (listed[ri]) fail("the scene lists node " + str(ri) + " twice");
+    if (listed[ri]) gltf_fail("the scene lists node " + str(ri) + " twice");
     listed[ri] = 1;
   }
   return roots;
 }
 
-// Fills a Scene from a checked model: meshes and materials are converted once, when a node
-// first uses them.
+std::string node_label(const tinygltf::Model& m, int index) {
+  const std::string& name = m.nodes[index].name;
+  return "node " + std::to_string(index) + (name.empty() ? "" : " '" + name + "'");
+}
+
+// The index a node's KHR_lights_punctual extension names, or -1.
+int light_of(const tinygltf::Node& node) {
+  auto ext = node.extensions.find("KHR_lights_punctual");
+  if (ext == node.extensions.end() || !ext->second.IsObject()) return -1;
+  const tinygltf::Value& light = ext->second.Get("light");
+  if (!light.IsInt()) return -2;  // present but not an index
+  return light.Get<int>();
+}
+
+// A camera placed by a node, before its far plane is known for an infinite projection.
+struct PlacedCamera {
+  std::string name;
+  Camera camera;
+  bool infinite = false;
+};
+
+// Fills a Scene from a checked model: meshes, materials and textures are converted once, when a
+// node first uses them.
 class SceneBuilder {
  public:
-  SceneBuilder(const tinygltf::Model& m, Scene& scene) : m_(m), scene_(scene) {}
+  SceneBuilder(GltfModel& g, Scene& scene, const LoadOptions& options)
+      : g_(g), m_(g.model), scene_(scene), options_(options) {}
 
   // Walks the tree under `root` (a forest, after parents_of and root_nodes) without recursion.
   void add_tree(int root) {
@@ -391,9 +314,57 @@ class SceneBuilder {
       const tinygltf::Node& node = m_.nodes[index];
       glm::mat4 world = parent_world * local_matrix(node, "node " + std::to_string(index));
       if (node.mesh >= 0) add_objects(index, world);
+      if (node.camera >= 0) add_camera(index, world);
+      if (node.extensions.count("KHR_lights_punctual")) add_light(index, world);
       for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) {
         stack.emplace_back(*c, world);
       }
+    }
+  }
+
+  // Meshes no node places are checked as well (indices in range, counts that agree), then dropped:
+  // a file is refused as a whole whether or not its broken part is drawn.
+  void check_unused_meshes() {
+    for (size_t mesh = 0; mesh < m_.meshes.size(); ++mesh) {
+      if (mesh_cache_.count(mesh)) continue;
+      const tinygltf::Mesh& gm = m_.meshes[mesh];
+      for (size_t k = 0; k < gm.primitives.size(); ++k) {
+        convert_primitive(g_, gm.primitives[k], "mesh " + str(mesh) + " primitive " + str(k),
+                          options_.memory_cap_bytes);
+      }
+    }
+  }
+
+  // After every object is placed: far planes of infinite cameras, and the notes.
+  void finish() {
+    const Bounds b = scene_bounds(scene_);
+    for (PlacedCamera& c : cameras_) {
+      if (c.infinite) {
+        float reach = 0.0f;
+        for (int corner = 0; corner < 8; ++corner) {
+          glm::vec3 p((corner & 1) ? b.max.x : b.min.x, (corner & 2) ? b.max.y : b.min.y,
+                      (corner & 4) ? b.max.z : b.min.z);
+          reach = std::max(reach, glm::length(p - c.camera.position));
+        }
+        c.camera.far = std::max(2.0f * reach, 1000.0f * c.camera.near);
+      }
+      scene_.cameras.emplace_back(c.name, c.camera);
+    }
+    if (!m_.skins.empty()) {
+      scene_.notes.push_back(str(m_.skins.size()) +
+                             " skin(s) ignored: skinned meshes are drawn in their rest pose, "
+                             "placed by their nodes");
+    }
+    if (!m_.animations.empty()) {
+      scene_.notes.push_back(str(m_.animations.size()) +
+                             " animation(s) ignored: the scene is drawn at rest");
+    }
+    if (extra_suns_ > 0) {
+      scene_.notes.push_back(str(extra_suns_) +
+                             " more directional light(s) ignored: the first one is the sun");
+    }
+    if (other_lights_ > 0) {
+      scene_.notes.push_back(str(other_lights_) + " point or spot light(s) ignored");
     }
   }
 
@@ -416,6 +387,83 @@ class SceneBuilder {
     }
   }
 
+  // A perspective camera looks down its node's -Z with +Y up (glTF's convention).
+  void add_camera(int node_index, const glm::mat4& world) {
+    const std::string what = node_label(m_, node_index) + ": camera";
+    const size_t ci = checked_index(m_.nodes[node_index].camera, m_.cameras.size(), what);
+    const tinygltf::Camera& gc = m_.cameras[ci];
+    PlacedCamera c;
+    c.name = !gc.name.empty()                     ? gc.name
+             : !m_.nodes[node_index].name.empty() ? m_.nodes[node_index].name
+                                                  : "camera " + str(ci);
+    if (gc.type != "perspective") {
+      scene_.notes.push_back("camera '" + c.name + "' (" + gc.type +
+                             ") skipped: only "
+                             "perspective cameras are supported");
+      return;
+    }
+    const tinygltf::PerspectiveCamera& p = gc.perspective;
+    const glm::vec3 forward = glm::vec3(world * glm::vec4(0, 0, -1, 0));
+    const glm::vec3 up = glm::vec3(world * glm::vec4(0, 1, 0, 0));
+    const float fl = glm::length(forward), ul = glm::length(up);
+    std::string problem;
+    if (!(p.yfov > 0.0 && p.yfov < 3.1415)) problem = "yfov is not in (0, pi)";
+    if (!(p.znear > 0.0 && p.znear < 1e30)) problem = "znear is not positive";
+    if (p.zfar != 0.0 && !(p.zfar > p.znear && p.zfar < 1e30)) problem = "zfar is not beyond znear";
+    if (!(fl > 1e-12f && ul > 1e-12f) || !std::isfinite(fl) || !std::isfinite(ul) ||
+        glm::length(glm::cross(forward / fl, up / ul)) < 1e-6f) {
+      problem = "its node's transform is degenerate";
+    }
+    if (!problem.empty()) {
+      scene_.notes.push_back("camera '" + c.name + "' skipped: " + problem);
+      return;
+    }
+    c.camera.position = glm::vec3(world[3]);
+    c.camera.target = c.camera.position + forward / fl;
+    c.camera.up = up / ul;
+    c.camera.fov_y_deg = static_cast<float>(glm::degrees(p.yfov));
+    c.camera.near = static_cast<float>(p.znear);
+    c.camera.far = static_cast<float>(p.zfar);
+    c.infinite = p.zfar == 0.0;
+    cameras_.push_back(std::move(c));
+  }
+
+  // A KHR_lights_punctual directional light becomes the sun: it shines down its node's -Z, so it
+  // comes *from* the node's +Z. glTF gives a directional light's intensity in lux; it is used as
+  // it is, as the sun's intensity multiplier (a unit-intensity white sun lights a facing albedo-1
+  // surface to 1), with no photometric conversion.
+  void add_light(int node_index, const glm::mat4& world) {
+    const std::string what = node_label(m_, node_index) + ": KHR_lights_punctual light";
+    const int li = light_of(m_.nodes[node_index]);
+    const tinygltf::Light& light = m_.lights[checked_index(li, m_.lights.size(), what)];
+    if (light.type != "directional") {
+      ++other_lights_;
+      return;
+    }
+    if (has_sun_) {
+      ++extra_suns_;
+      return;
+    }
+    glm::vec3 color(1.0f);
+    if (!light.color.empty()) {
+      check_finite(light.color, 3, what + " color");
+      color = glm::vec3(light.color[0], light.color[1], light.color[2]);
+    }
+    if (color.r < 0 || color.g < 0 || color.b < 0) gltf_fail(what + " color is negative");
+    if (!std::isfinite(light.intensity) || light.intensity < 0 || light.intensity > 3.4e38) {
+      gltf_fail(what + " intensity is not a finite non-negative number");
+    }
+    const glm::vec3 from = glm::vec3(world * glm::vec4(0, 0, 1, 0));
+    const float len = glm::length(from);
+    if (!(len > 1e-12f) || !std::isfinite(len)) {
+      scene_.notes.push_back(what + " skipped: its node's transform is degenerate");
+      return;
+    }
+    scene_.sun = {from / len, color, static_cast<float>(light.intensity)};
+    scene_.sun_from_file = true;
+    has_sun_ = true;
+  }
+
   // The Mesh index of each primitive of glTF mesh `mesh`, -1 for skipped primitives.
   const std::vector<int>& meshes_of(size_t mesh) {
     auto found = mesh_cache_.find(mesh);
@@ -424,7 +472,8 @@ class SceneBuilder {
     std::vector<int> out;
     for (size_t k = 0; k < gm.primitives.size(); ++k) {
       std::string what = "mesh " + str(mesh) + " primitive " + str(k);
-      std::optional<Mesh> converted = convert_primitive(m_, gm.primitives[k], what);
+      std::optional<Mesh> converted =
+          convert_primitive(g_, gm.primitives[k], what, options_.memory_cap_bytes);
       if (!converted) {
         out.push_back(-1);
         continue;
@@ -444,33 +493,89 @@ class SceneBuilder {
     auto found = material_cache_.find(index);
     if (found != material_cache_.end()) return found->second;
     const tinygltf::Material& gm = m_.materials[index];
+    const std::string label = "material " + str(index);
     const std::vector<double>& f = gm.pbrMetallicRoughness.baseColorFactor;
-    check_finite(f, 4, "material " + str(index) + " baseColorFactor");
-    scene_.materials.push_back(Material{gm.name, glm::vec3(f[0], f[1], f[2])});
+    check_finite(f, 4, label + " baseColorFactor");
+    Material mat;
+    mat.name = gm.name;
+    mat.base_color = glm::vec3(f[0], f[1], f[2]);
+    const tinygltf::TextureInfo& tex = gm.pbrMetallicRoughness.baseColorTexture;
+    if (tex.index >= 0) {
+      mat.base_color_texture = texture_of(tex.index, label + " baseColorTexture");
+      if (tex.texCoord != 0) {
+        scene_.notes.push_back(label + " samples its base colour with TEXCOORD_" +
+                               std::to_string(tex.texCoord) + "; only TEXCOORD_0 is read");
+      }
+    }
+    scene_.materials.push_back(std::move(mat));
     return material_cache_[index] = static_cast<int>(scene_.materials.size() - 1);
+  }
+
+  // glTF texture -> image -> one decoded Texture per image, shared by the materials using it.
+  int texture_of(int texture, const std::string& what) {
+    const size_t ti = checked_index(texture, m_.textures.size(), what + ": texture");
+    const int source = m_.textures[ti].source;
+    const size_t ii =
+        checked_index(source, g_.images.size(), what + ": texture " + str(ti) + " source: image");
+    auto found = texture_cache_.find(ii);
+    if (found != texture_cache_.end()) return found->second;
+    GltfImage& image = g_.images[ii];
+    std::vector<uint8_t> file_bytes;
+    std::span<const uint8_t> encoded(image.bytes);
+    if (!image.file.empty()) {
+      Result<std::string> read = read_input_file(image.file, options_.memory_cap_bytes);
+      if (!read) gltf_fail(image.label + ": " + read.error().message);
+      file_bytes.assign(read->begin(), read->end());
+      encoded = file_bytes;
+    } else if (image.buffer_view >= 0) {
+      const size_t vi =
+          checked_index(image.buffer_view, m_.bufferViews.size(), image.label + ": bufferView");
+      const tinygltf::BufferView& v = m_.bufferViews[vi];
+      // check_views_and_accessors has checked every view against its buffer.
+      encoded =
+          std::span<const uint8_t>(m_.buffers[v.buffer].data.data() + v.byteOffset, v.byteLength);
+    }
+    Result<Texture> decoded =
+        decode_texture(encoded, image.label, kMaxTextureSide, &texture_budget_);
+    if (!decoded) gltf_fail(decoded.error().message);
+    scene_.textures.push_back(std::move(*decoded));
+    image.bytes = {};
+    return texture_cache_[ii] = static_cast<int>(scene_.textures.size() - 1);
   }
 
   int default_material() {
     if (default_material_ < 0) {
       default_material_ = static_cast<int>(scene_.materials.size());
-      scene_.materials.push_back(Material{"default", glm::vec3(0.8f)});
+      Material mat;
+      mat.name = "default";
+      scene_.materials.push_back(mat);
     }
     return default_material_;
   }
 
+  GltfModel& g_;
   const tinygltf::Model& m_;
   Scene& scene_;
+  LoadOptions options_;
   std::map<size_t, std::vector<int>> mesh_cache_;
   std::map<size_t, int> material_cache_;
+  std::map<size_t, int> texture_cache_;
   int default_material_ = -1;
+  uint64_t texture_budget_ = kMaxTextureBytes;
+  std::vector<PlacedCamera> cameras_;
+  bool has_sun_ = false;
+  size_t extra_suns_ = 0;
+  size_t other_lights_ = 0;
 };
 
-Scene build_scene(const tinygltf::Model& m, const std::string& path) {
+Scene build_scene(GltfModel& g, const std::string& path, const LoadOptions& options) {
   Scene scene;
   scene.source = path;
-  std::vector<int> parent = parents_of(m);
-  SceneBuilder builder(m, scene);
-  for (int root : root_nodes(m, parent)) builder.add_tree(root);
+  std::vector<int> parent = parents_of(g.model);
+  SceneBuilder builder(g, scene, options);
+  for (int root : root_nodes(g.model, parent)) builder.add_tree(root);
+  builder.check_unused_meshes();
+  builder.finish();
   scene.camera = frame_bounds(scene_bounds(scene));
   return scene;
 }
@@ -478,13 +583,25 @@ Scene build_scene(const tinygltf::Model& m, const std::string& path) {
 }  // namespace
 
 Result<Scene> load_gltf(const std::string& path) {
-  Result<std::string> bytes = read_input_file(path, kMaxGltfFileBytes);
+  return load_gltf(path, LoadOptions{});
+}
+
+Result<Scene> load_gltf(const std::string& path, const LoadOptions& options) {
+  Result<std::string> bytes =
+      read_input_file(path, std::min<uint64_t>(kMaxGltfFileBytes, options.memory_cap_bytes));
   if (!bytes) return bytes.error();
+  return load_gltf_from_memory(*bytes, path, std::filesystem::path(path).parent_path().string(),
+                               options);
+}
+
+Result<Scene> load_gltf_from_memory(std::string_view bytes, const std::string& path,
+                                    const std::string& model_dir, const LoadOptions& options) {
   try {
-    return build_scene(parse_model(*bytes, path), path);
+    GltfModel model = parse_gltf_model(bytes, path, model_dir, options);
+    return build_scene(model, path, options);
   } catch (const GltfError& e) {
     return bad_input(path + ": " + one_line(e.problem));
-  } catch (const std::exception& e) {  // tinygltf's JSON library, or memory
+  } catch (const std::exception& e) {  // the JSON library, or memory
     return bad_input(path + ": " + one_line(e.what()));
   }
 }

@@ -125,6 +125,31 @@ Mesh make_cylinder(float radius, float height, int segments) {
   return m;
 }
 
+Mesh make_grid_slab(const std::vector<float>& xs, const std::vector<float>& zs, float y0, float y1) {
+  Mesh m;
+  m.name = "slab";
+  const float x0 = xs.front(), x1 = xs.back(), z0 = zs.front(), z1 = zs.back();
+  for (size_t i = 0; i + 1 < xs.size(); ++i) {
+    for (size_t j = 0; j + 1 < zs.size(); ++j) {
+      const float a = xs[i], b = xs[i + 1], c = zs[j], d = zs[j + 1];
+      add_quad(m, {a, y1, d}, {b, y1, d}, {b, y1, c}, {a, y1, c}, {0, 1, 0});   // top
+      add_quad(m, {a, y0, c}, {b, y0, c}, {b, y0, d}, {a, y0, d}, {0, -1, 0});  // bottom
+    }
+  }
+  for (size_t j = 0; j + 1 < zs.size(); ++j) {
+    const float c = zs[j], d = zs[j + 1];
+    add_quad(m, {x1, y0, d}, {x1, y0, c}, {x1, y1, c}, {x1, y1, d}, {1, 0, 0});
+    add_quad(m, {x0, y0, c}, {x0, y0, d}, {x0, y1, d}, {x0, y1, c}, {-1, 0, 0});
+  }
+  for (size_t i = 0; i + 1 < xs.size(); ++i) {
+    const float a = xs[i], b = xs[i + 1];
+    add_quad(m, {a, y0, z1}, {b, y0, z1}, {b, y1, z1}, {a, y1, z1}, {0, 0, 1});
+    add_quad(m, {b, y0, z0}, {a, y0, z0}, {a, y1, z0}, {b, y1, z0}, {0, 0, -1});
+  }
+  compute_bounds(m);
+  return m;
+}
+
 void append_mesh(Mesh& into, const Mesh& part, const glm::mat4& m) {
   const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(m)));
   const uint32_t base = static_cast<uint32_t>(into.positions.size());

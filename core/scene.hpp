@@ -4,8 +4,10 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -24,11 +26,13 @@ struct Mesh {
   std::vector<glm::vec3> normals;  // unit, one per position
   std::vector<uint32_t> indices;   // triangles
   Bounds bounds;                   // of positions, in the mesh's own space
+  std::vector<glm::vec2> uvs;      // TEXCOORD_0, one per position, or empty when the mesh has none
 };
 
 struct Material {
   std::string name;
-  glm::vec3 base_color{0.8f};  // linear RGB albedo
+  glm::vec3 base_color{0.8f};   // linear RGB albedo
+  int base_color_texture = -1;  // index into Scene::textures (multiplies base_color), or -1
 };
 
 // One placed mesh: what a draw call draws.
@@ -80,6 +84,17 @@ struct Volume {
 
 struct RenderSettings {
   float exposure = 1.0f;  // linear multiplier before the tone map (core/tone_map.hpp)
+  float ssao_radius =
+      0.5f;  // world radius of the obscurance sphere (scene file settings.ssao.radius)
+};
+
+// A decoded base-colour image: RGBA8, rows top first, sRGB-encoded bytes as the file stored them
+// (alpha linear). Backends do not sample textures yet.
+struct Texture {
+  std::string name;
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgba;
 };
 
 struct Scene {
@@ -94,6 +109,12 @@ struct Scene {
   std::vector<Volume> volumes;
   RenderSettings settings;
   uint64_t geometry_revision = 1;  // bumped when meshes change, so backends re-upload
+
+  std::vector<Texture> textures;                        // Material::base_color_texture
+  std::vector<std::pair<std::string, Camera>> cameras;  // a glTF's cameras by name, world placed
+  std::vector<std::string>
+      notes;                   // what the loader left out (skins, animations, ...), one line each
+  bool sun_from_file = false;  // `sun` came from the file (a glTF directional light)
 
   int find_object(const std::string& name) const;
   size_t triangle_count() const;

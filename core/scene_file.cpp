@@ -32,8 +32,8 @@ constexpr std::string_view kLightKeys[] = {"from", "color", "intensity"};
 constexpr std::string_view kRigsKeys[] = {"light", "dark"};
 constexpr std::string_view kRigKeys[] = {"axes", "lights", "sh9_radiance"};
 constexpr std::string_view kAxisKeys[] = {"+x", "-x", "+y", "-y", "+z", "-z"};  // RigDesc::Axis
-constexpr std::string_view kVolumeKeys[] = {"shape",         "center",       "size",
-                                            "rotation_deg",  "falloff_start", "scale_bias"};
+constexpr std::string_view kVolumeKeys[] = {"shape",        "center",        "size",
+                                            "rotation_deg", "falloff_start", "scale_bias"};
 constexpr std::string_view kDropShadowKeys[] = {"node", "width", "height"};
 constexpr std::string_view kSettingsKeys[] = {"exposure", "ssao", "shadows"};
 constexpr std::string_view kSsaoKeys[] = {"radius"};
@@ -92,6 +92,8 @@ class StrictDomBuilder : public Json::json_sax_t {
   bool binary(Json::binary_t& v) override { return add(Json::binary(std::move(v))); }
   bool start_object(std::size_t) override { return open(Json::object()); }
   bool start_array(std::size_t) override { return open(Json::array()); }
+  // A scene file nests a few levels; deeper is refused before it costs time or stack.
+  static constexpr size_t kMaxDepth = 64;
   bool end_object() override { return close(); }
   bool end_array() override { return close(); }
 
@@ -136,6 +138,9 @@ class StrictDomBuilder : public Json::json_sax_t {
     return true;
   }
   bool open(Json v) {
+    if (frames_.size() >= kMaxDepth) {
+      return stop(path(), "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    }
     frames_.push_back({place(std::move(v)), ""});
     return true;
   }
@@ -467,7 +472,7 @@ void read_settings(const Json& j, const std::string& path, RenderSettings& setti
 }
 
 // `gltf` is `builtin:NAME` or a glTF path relative to the scene file's folder.
-Scene load_base_scene(const Json& root, const std::string& base_dir) {
+Scene load_base_scene(const Json& root, const std::string& base_dir, const LoadOptions& options) {
   const Json* gltf = find(root, "gltf");
   if (!gltf) fail("gltf", "required key is missing");
   expect(*gltf, "gltf", gltf->is_string(), "a string");
@@ -476,7 +481,8 @@ Scene load_base_scene(const Json& root, const std::string& base_dir) {
   Result<Scene> base =
       spec.rfind(kBuiltinPrefix, 0) == 0
           ? make_builtin_scene(spec.substr(kBuiltinPrefix.size()))
-          : load_gltf((std::filesystem::path(base_dir) / spec).lexically_normal().string());
+          : load_gltf((std::filesystem::path(base_dir) / spec).lexically_normal().string(),
+                      options);
   if (!base) fail("gltf", base.error().message);
   if (spec.rfind(kBuiltinPrefix, 0) != 0) apply_default_lighting(*base);
   return std::move(*base);
@@ -484,10 +490,11 @@ Scene load_base_scene(const Json& root, const std::string& base_dir) {
 
 // Everything is read and checked first; keys of techniques not built yet are refused last, so
 // that their errors (a type, a missing node) are reported before "not supported yet".
-Scene read_scene(const Json& root, const std::string& file, const std::string& base_dir) {
+Scene read_scene(const Json& root, const std::string& file, const std::string& base_dir,
+                 const LoadOptions& options) {
   expect_object(root, "");
   check_keys(root, "", kTopKeys);
-  Scene scene = load_base_scene(root, base_dir);
+  Scene scene = load_base_scene(root, base_dir, options);
   if (const Json* v = find(root, "camera")) read_camera(*v, "camera", scene.camera);
   if (const Json* v = find(root, "sun")) read_sun(*v, "sun", scene.sun);
   if (const Json* v = find(root, "rigs")) read_rigs(*v, "rigs", scene);
@@ -505,20 +512,30 @@ Scene read_scene(const Json& root, const std::string& file, const std::string& b
 
 Result<Scene> parse_scene_json(const std::string& text, const std::string& path_for_messages,
                                const std::string& base_dir) {
+  return parse_scene_json(text, path_for_messages, base_dir, LoadOptions{});
+}
+
+Result<Scene> parse_scene_json(const std::string& text, const std::string& path_for_messages,
+                               const std::string& base_dir, const LoadOptions& options) {
   try {
-    return read_scene(parse_strict(text), path_for_messages, base_dir);
+    return read_scene(parse_strict(text), path_for_messages, base_dir, options);
   } catch (const KeyError& e) {
+    // A key may hold a newline ("a\n"): the key path is made one line too.
     std::string at = e.path.empty() ? "" : e.path + ": ";
-    return bad_input(path_for_messages + ": " + at + one_line(e.problem));
+    return bad_input(path_for_messages + ": " + one_line(at + e.problem));
   } catch (const Json::exception& e) {
     return bad_input(path_for_messages + ": " + one_line(without_exception_id(e.what())));
   }
 }
 
 Result<Scene> load_scene_file(const std::string& path) {
+  return load_scene_file(path, LoadOptions{});
+}
+
+Result<Scene> load_scene_file(const std::string& path, const LoadOptions& options) {
   Result<std::string> text = read_input_file(path, kMaxSceneFileBytes);
   if (!text) return text.error();
-  return parse_scene_json(*text, path, std::filesystem::path(path).parent_path().string());
+  return parse_scene_json(*text, path, std::filesystem::path(path).parent_path().string(), options);
 }
 
 Result<std::string> read_input_file(const std::string& path, uint64_t max_bytes) {
@@ -532,8 +549,9 @@ Result<std::string> read_input_file(const std::string& path, uint64_t max_bytes)
   uint64_t size = fs::file_size(path, ec);
   if (ec) return bad_input(path + ": cannot read: " + ec.message());
   if (size > max_bytes) {
+    const bool mib = max_bytes % (1ull << 20) == 0;
     return bad_input(path + ": is " + std::to_string(size) + " bytes, over the limit of " +
-                     std::to_string(max_bytes >> 20) + " MiB");
+                     std::to_string(mib ? max_bytes >> 20 : max_bytes) + (mib ? " MiB" : " bytes"));
   }
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return bad_input(path + ": cannot open: " + std::strerror(errno));

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/scene.hpp"
+#include "core/scene_loader.hpp"
 
 namespace core {
 
@@ -17,11 +18,14 @@ namespace core {
 inline constexpr uint64_t kMaxSceneFileBytes = 64ull << 20;
 
 Result<Scene> load_scene_file(const std::string& path);
+Result<Scene> load_scene_file(const std::string& path, const LoadOptions& options);
 
 // `text` is the file's contents; `path_for_messages` starts every error message; a relative
-// `gltf` path is taken from `base_dir`.
+// `gltf` path is taken from `base_dir`; `options` are passed to the glTF loader.
 Result<Scene> parse_scene_json(const std::string& text, const std::string& path_for_messages,
                                const std::string& base_dir);
+Result<Scene> parse_scene_json(const std::string& text, const std::string& path_for_messages,
+                               const std::string& base_dir, const LoadOptions& options);
 
 // The whole of a regular file, or an error `<path>: <problem>` when it is missing, a directory,
 // unreadable or larger than `max_bytes`. Shared by the scene-file and glTF loaders.

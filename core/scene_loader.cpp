@@ -26,18 +26,22 @@ bool ends_with_ci(const std::string& s, std::string_view suffix) {
 
 void apply_default_lighting(Scene& scene) {
   const Scene lit = make_builtin_scene("default").value();
-  scene.sun = lit.sun;
+  if (!scene.sun_from_file) scene.sun = lit.sun;
   scene.light_rig = lit.light_rig;
   scene.dark_rig = lit.dark_rig;
   scene.settings = lit.settings;
 }
 
 Result<Scene> load_scene(const std::string& spec) {
+  return load_scene(spec, LoadOptions{});
+}
+
+Result<Scene> load_scene(const std::string& spec, const LoadOptions& options) {
   if (spec.rfind(kBuiltinPrefix, 0) == 0)
     return make_builtin_scene(spec.substr(kBuiltinPrefix.size()));
-  if (ends_with_ci(spec, ".json")) return load_scene_file(spec);
+  if (ends_with_ci(spec, ".json")) return load_scene_file(spec, options);
   if (ends_with_ci(spec, ".gltf") || ends_with_ci(spec, ".glb")) {
-    auto scene = load_gltf(spec);
+    auto scene = load_gltf(spec, options);
     if (scene) apply_default_lighting(*scene);
     return scene;
   }

@@ -2,6 +2,7 @@
 // `builtin:NAME`, `*.scene.json` (or any .json), `*.gltf`, `*.glb`.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "core/error.hpp"
@@ -9,13 +10,23 @@
 
 namespace core {
 
+// What a loader may read. A glTF's external URIs (buffers, images) resolve only inside its own
+// folder unless `allow_outside_files` (the CLI's --allow-outside-files); the file and its buffers
+// together may not exceed `memory_cap_bytes`, checked before anything is allocated.
+struct LoadOptions {
+  bool allow_outside_files = false;
+  uint64_t memory_cap_bytes = 1ull << 30;
+};
+
 Result<Scene> load_scene(const std::string& spec);
+Result<Scene> load_scene(const std::string& spec, const LoadOptions& options);
 
 // A camera that frames `b` from the front-right and above, for glTF files without a scene file.
 Camera frame_bounds(const Bounds& b, float fov_y_deg = 60.0f);
 Bounds scene_bounds(const Scene& scene);
 // A glTF carries no rigs: one loaded from a file (alone or under a scene file) is lit as
-// builtin:default is (sun, both rigs, exposure) until a scene file says otherwise.
+// builtin:default is (both rigs, exposure, and the sun unless the glTF had a directional light)
+// until a scene file says otherwise.
 void apply_default_lighting(Scene& scene);
 
 }  // namespace core

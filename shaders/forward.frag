@@ -14,6 +14,8 @@ layout(location = 7) uniform int u_use_volumes;
 layout(location = 8) uniform vec3 u_sh[9];
 layout(location = 17) uniform vec3 u_dark[4];  // the dark rig: its first 4 coefficients only
 layout(binding = 1) uniform sampler2D u_volume_keep;  // product of (1 - blend) over the volumes
+layout(location = 21) uniform int u_use_ao;
+layout(binding = 2) uniform sampler2D u_ao;  // filtered obscurance; 0.5 = nothing in the way
 
 layout(location = 0) out vec4 o_color;
 #if TL_AOVS
@@ -45,7 +47,10 @@ void main() {
   vec3 direct = u_sun_radiance * max(0.0, dot(n, u_sun_dir_view));
   // core::shade_color: the ambient term within [0, 2] and the sun term within [0, 1] after
   // exposure, as the fixed-function combiners of the legacy path hold them; then clip and sRGB.
-  vec3 lit = u_albedo * clamp(ambient * u_exposure, 0.0, 2.0) +
+  // core/ssao_plan.hpp: visibility = clamp(2 (1 - ao), 0, 1) scales the ambient in the colour only.
+  float visibility = 1.0;
+  if (u_use_ao != 0) visibility = clamp(2.0 * (1.0 - texelFetch(u_ao, ivec2(gl_FragCoord.xy), 0).r), 0.0, 1.0);
+  vec3 lit = u_albedo * clamp(ambient * visibility * u_exposure, 0.0, 2.0) +
              min(u_albedo * direct * u_exposure, vec3(1.0));
   o_color = vec4(srgb_oetf(lit), 1.0);
 #if TL_AOVS

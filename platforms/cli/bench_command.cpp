@@ -42,8 +42,9 @@ int run_bench(const BenchOptions& o) {
   if (!size) return report(size.error());
   if (o.frames < 1 || o.frames > 100000)
     return report(core::bad_input("--frames must be 1..100000"));
-  if (auto s = check_ssao(o.ssao); !s) return report(s.error());
-  auto scene = core::load_scene(o.scene);
+  auto ssao = parse_ssao(o.ssao);
+  if (!ssao) return report(ssao.error());
+  auto scene = core::load_scene(o.scene, core::LoadOptions{o.allow_outside_files});
   if (!scene) return report(scene.error());
   auto session = platform::open_session({o.backend, o.platform, size->first, size->second});
   if (!session) return report(session.error());
@@ -52,6 +53,7 @@ int run_bench(const BenchOptions& o) {
   core::PlanSettings ps;
   ps.width = size->first;
   ps.height = size->second;
+  ps.ssao = *ssao;
   core::FrameRequest req;
   req.time_passes = true;
   std::vector<double> frame_ms, plan_ms;
@@ -81,6 +83,7 @@ int run_bench(const BenchOptions& o) {
   j["fps_median"] = fs.median > 0 ? 1000.0 / fs.median : 0.0;
   j["plan_ms"] = stats_of(plan_ms).median;
   j["timing"] = session->backend->timing_method();
+  if (*ssao != core::SsaoMethod::kOff) j["ssao"] = {{"method", o.ssao}};  // RMSE needs ao_truth: not built yet
   for (const auto& [name, v] : pass_ms) j["passes"][name] = stats_of(v).median;
   const std::string text = j.dump(2);
   std::printf("%s\n", text.c_str());

@@ -9,5 +9,6 @@ namespace cli {
 void add_render_command(CLI::App& app, int* exit_code);
 void add_sh_command(CLI::App& app, int* exit_code);
 void add_bench_command(CLI::App& app, int* exit_code);
+void add_pattern_command(CLI::App& app, int* exit_code);
 
 }  // namespace cli

@@ -16,6 +16,12 @@ void add_session_options(CLI::App* cmd, SessionOptions& o) {
       ->capture_default_str();
   cmd->add_option("--size", o.size, "WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--ssao", o.ssao, "vo|points|horizon|off")->capture_default_str();
+  add_allow_outside_files(cmd, o.allow_outside_files);
+}
+
+void add_allow_outside_files(CLI::App* cmd, bool& allow) {
+  cmd->add_flag("--allow-outside-files", allow,
+                "let a glTF's buffers and images come from outside its own folder");
 }
 
 int report(const core::Error& e) {
@@ -53,10 +59,11 @@ core::Result<std::vector<std::string>> parse_aovs(const std::string& text) {
   return names;
 }
 
-core::Result<bool> check_ssao(const std::string& mode) {
-  if (mode == "off") return true;
-  if (mode == "vo" || mode == "points" || mode == "horizon") {
-    return core::bad_input("--ssao " + mode + ": SSAO is not supported yet (only 'off')");
+core::Result<core::SsaoMethod> parse_ssao(const std::string& mode) {
+  if (mode == "off") return core::SsaoMethod::kOff;
+  if (mode == "vo") return core::SsaoMethod::kVolumetric;
+  if (mode == "points" || mode == "horizon") {
+    return core::bad_input("--ssao " + mode + ": this rival method is not supported yet (vo or off)");
   }
   return core::bad_input("--ssao '" + mode + "': expected vo, points, horizon or off");
 }

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.hpp"
+#include "core/ssao_plan.hpp"
 
 namespace cli {
 
@@ -18,8 +19,11 @@ struct SessionOptions {
   std::string platform = "auto";
   std::string size = "640x480";
   std::string ssao = "off";
+  bool allow_outside_files = false;  // a glTF's URIs may leave its folder (core::LoadOptions)
 };
 void add_session_options(CLI::App* cmd, SessionOptions& o);
+// --allow-outside-files, shared by every command that loads a scene.
+void add_allow_outside_files(CLI::App* cmd, bool& allow);
 
 // Prints "twinlight: MESSAGE" on stderr and returns the exit code of the error's kind.
 int report(const core::Error& e);
@@ -27,7 +31,8 @@ int report(const core::Error& e);
 core::Result<std::pair<int, int>> parse_size(const std::string& text);
 // A comma-separated list of DESIGN.md AOV names.
 core::Result<std::vector<std::string>> parse_aovs(const std::string& text);
-// --ssao: the spine has no SSAO yet, so only "off" is accepted, and the rest says so.
-core::Result<bool> check_ssao(const std::string& mode);
+// --ssao: vo (the talk's line integrals) or off; the rivals (points, horizon) are refused as not
+// supported yet.
+core::Result<core::SsaoMethod> parse_ssao(const std::string& mode);
 
 }  // namespace cli

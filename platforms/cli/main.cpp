@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   cli::add_render_command(app, &exit_code);
   cli::add_sh_command(app, &exit_code);
   cli::add_bench_command(app, &exit_code);
+  cli::add_pattern_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

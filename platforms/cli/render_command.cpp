@@ -1,4 +1,5 @@
 // twinlight render: one frame of a scene to a PNG and, with --aov, float EXRs.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -27,16 +28,32 @@ core::Result<bool> ensure_parent(const std::string& path) {
   return true;
 }
 
+// --camera NAME: the scene's glTF camera of that name (the first, if several share it).
+core::Result<core::Camera> pick_camera(const core::Scene& scene, const std::string& name) {
+  std::string known;
+  for (const auto& [n, cam] : scene.cameras) {
+    if (n == name) return cam;
+    known += (known.empty() ? "" : ", ") + n;
+  }
+  return core::bad_input("--camera " + name + ": " + scene.source +
+                         " has no camera of that name (" +
+                         (known.empty() ? "it has no cameras" : "known: " + known) + ")");
+}
+
 int run_render(const RenderOptions& o) {
   auto size = parse_size(o.size);
   if (!size) return report(size.error());
   auto aovs = parse_aovs(o.aovs);
   if (!aovs) return report(aovs.error());
-  if (auto s = check_ssao(o.ssao); !s) return report(s.error());
-  if (!o.camera.empty())
-    return report(core::bad_input("--camera " + o.camera + ": glTF cameras are not supported yet"));
-  auto scene = core::load_scene(o.scene);
+  auto ssao = parse_ssao(o.ssao);
+  if (!ssao) return report(ssao.error());
+  auto scene = core::load_scene(o.scene, core::LoadOptions{o.allow_outside_files});
   if (!scene) return report(scene.error());
+  if (!o.camera.empty()) {
+    auto cam = pick_camera(*scene, o.camera);
+    if (!cam) return report(cam.error());
+    scene->camera = *cam;
+  }
   auto session = platform::open_session({o.backend, o.platform, size->first, size->second});
   if (!session) return report(session.error());
   std::printf("twinlight: backend %s\n", session->reason.c_str());
@@ -44,6 +61,8 @@ int run_render(const RenderOptions& o) {
   core::PlanSettings ps;
   ps.width = size->first;
   ps.height = size->second;
+  ps.ssao = *ssao;
+  ps.ssao_reference = std::find(aovs->begin(), aovs->end(), "ao_reference") != aovs->end();
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
   core::FrameRequest req;
   req.aovs = *aovs;

@@ -13,6 +13,7 @@ struct ShOptions {
   std::string scene = "builtin:default";
   std::string rig = "light";
   std::vector<std::string> normals;
+  bool allow_outside_files = false;
 };
 
 core::Result<glm::vec3> parse_normal(const std::string& text) {
@@ -35,7 +36,7 @@ int run_sh(const ShOptions& o) {
     if (!n) return report(n.error());
     normals.push_back(*n);
   }
-  auto scene = core::load_scene(o.scene);
+  auto scene = core::load_scene(o.scene, core::LoadOptions{o.allow_outside_files});
   if (!scene) return report(scene.error());
   const core::Sh9 light = core::rig_to_sh(scene->light_rig);
   const core::Sh4 dark = core::sh_truncate4(core::rig_to_sh(scene->dark_rig));
@@ -55,6 +56,7 @@ void add_sh_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--rig", o->rig, "light|dark (dark: its first 4 coefficients)")
       ->capture_default_str();
   cmd->add_option("--normal", o->normals, "x,y,z (repeatable)")->required();
+  add_allow_outside_files(cmd, o->allow_outside_files);
   cmd->callback([o, exit_code] { *exit_code = run_sh(*o); });
 }
 

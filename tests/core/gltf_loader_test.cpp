@@ -18,63 +18,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scene_loader.hpp"
-
-namespace fs = std::filesystem;
-using Json = nlohmann::json;
+#include "gltf_test_support.hpp"
 
 namespace {
 
-const std::string kModels = TWINLIGHT_ASSETS "/models/";
-const std::string kMalformed = TWINLIGHT_ASSETS "/malformed/";
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The JSON of a .gltf, or of a .glb's first chunk: the test's own reading of the file, to check
-// the loader against.
-Json gltf_json(const std::string& path) {
-  std::string bytes = read_bytes(path);
-  if (bytes.compare(0, 4, "glTF") != 0) return Json::parse(bytes);
-  uint32_t length = 0;
-  std::memcpy(&length, bytes.data() + 12, 4);
-  return Json::parse(bytes.substr(20, length));
-}
-
-glm::vec3 vec3_of(const Json& j) {
-  return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
-}
-
-void expect_near3(const glm::vec3& a, const glm::vec3& b, float tol = 1e-5f) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
-
-core::Scene load_ok(const std::string& path) {
-  core::Result<core::Scene> r = core::load_gltf(path);
-  EXPECT_TRUE(r.ok()) << r.error().message;
-  return r.ok() ? std::move(*r) : core::Scene{};
-}
-
-std::string load_error(const std::string& path) {
-  core::Result<core::Scene> r = core::load_gltf(path);
-  EXPECT_FALSE(r.ok()) << path << " should not load";
-  if (r.ok()) return "";
-  const std::string& m = r.error().message;
-  std::printf("  error: %s\n", m.c_str());
-  EXPECT_EQ(m.rfind(path + ": ", 0), 0u) << "starts with the file: " << m;
-  EXPECT_EQ(m.find('\n'), std::string::npos) << "one line: " << m;
-  return m;
-}
-
-void expect_unit_normals(const core::Mesh& mesh) {
-  ASSERT_EQ(mesh.normals.size(), mesh.positions.size());
-  for (const glm::vec3& n : mesh.normals) ASSERT_NEAR(glm::length(n), 1.0f, 1e-5f);
-}
+using namespace gltf_test;
 
 TEST(GltfLoader, box_gltf_matches_its_accessors_node_matrix_and_material) {
   std::string path = kModels + "Box/Box.gltf";
@@ -188,74 +136,6 @@ TEST(GltfLoader, cornell_box_objects_are_named_after_nodes_with_triangles_from_a
   for (size_t i = 0; i < names.size(); ++i) EXPECT_EQ(s.objects[i].name, names[i]);
   EXPECT_GE(s.find_object("Floor"), 0);
 }
-
-// A small glTF written by the tests: 4 positions, then the same 2 triangles as u8, u16 and u32
-// indices, in one data-URI buffer. Tests change the JSON to make the case they need.
-class SmallGltf : public ::testing::Test {
- protected:
-  static inline const glm::vec3 kP[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  static constexpr uint32_t kIndices[6] = {0, 1, 2, 0, 3, 1};
-
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("twinlight_" + std::string(info->name()) + "_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    model_ = Json::parse(R"({
-      "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
-      "nodes": [{"name": "corner", "mesh": 0, "translation": [1, 2, 3], "scale": [2, 2, 2]}],
-      "meshes": [{"name": "two_triangles", "primitives": [{"attributes": {"POSITION": 0},
-                                                          "indices": 1}]}],
-      "accessors": [
-        {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
-        {"bufferView": 1, "componentType": 5121, "count": 6, "type": "SCALAR"},
-        {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"},
-        {"bufferView": 3, "componentType": 5125, "count": 6, "type": "SCALAR"}],
-      "bufferViews": [
-        {"buffer": 0, "byteOffset": 0, "byteLength": 48},
-        {"buffer": 0, "byteOffset": 48, "byteLength": 6},
-        {"buffer": 0, "byteOffset": 56, "byteLength": 12},
-        {"buffer": 0, "byteOffset": 68, "byteLength": 24}],
-      "buffers": [{"byteLength": 92}]})");
-    model_["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(buffer());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  static std::string buffer() {
-    std::string b(reinterpret_cast<const char*>(kP), sizeof kP);
-    for (uint32_t i : kIndices) b.push_back(static_cast<char>(i));
-    b.append(2, '\0');
-    for (uint32_t i : kIndices) b.append(reinterpret_cast<const char*>(&i), 2);
-    b.append(reinterpret_cast<const char*>(kIndices), sizeof kIndices);
-    return b;
-  }
-
-  static std::string base64(const std::string& in) {
-    static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < in.size(); i += 3) {
-      uint32_t n = static_cast<uint8_t>(in[i]) << 16;
-      if (i + 1 < in.size()) n |= static_cast<uint8_t>(in[i + 1]) << 8;
-      if (i + 2 < in.size()) n |= static_cast<uint8_t>(in[i + 2]);
-      out += k[(n >> 18) & 63];
-      out += k[(n >> 12) & 63];
-      out += i + 1 < in.size() ? k[(n >> 6) & 63] : '=';
-      out += i + 2 < in.size() ? k[n & 63] : '=';
-    }
-    return out;
-  }
-
-  std::string write(const std::string& name = "small.gltf") {
-    std::ofstream(dir_ / name) << model_.dump(1);
-    return (dir_ / name).string();
-  }
-
-  Json& prim() { return model_["meshes"][0]["primitives"][0]; }
-
-  fs::path dir_;
-  Json model_;
-};
 
 TEST_F(SmallGltf, u8_indices_without_normals_give_flat_face_normals) {
   core::Scene s = load_ok(write());
@@ -487,7 +367,8 @@ TEST(GltfLoaderMalformed, bad_references_and_values_are_errors) {
       {"assimp/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
        "POSITION element 0 is not finite"},
       {"assimp/BoxBadNormals-glTF-Binary/BoxBadNormals.glb", "NORMAL element 0 has zero length"},
-      {"assimp/IncorrectVertexArrays/Cube.gltf", "35 indices do not make whole triangles"},
+      {"assimp/IncorrectVertexArrays/Cube.gltf",
+       "bufferView 2 (offset 504, length 432) overruns buffer 0 of 514 bytes"},
       {"gltf-validator/node/infinite_transform.gltf", "number overflow"},
       {"gltf-validator/glb/invalid_magic.glb", "not a binary glTF"},
   };

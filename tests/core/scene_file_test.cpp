@@ -340,9 +340,10 @@ TEST(SceneFile, bad_volumes_name_the_key_path_and_problem) {
       {R"("volumes": [{"shape": "cone"}])",
        "volumes[0].shape: unknown shape 'cone' (expected sphere or box)"},
       {R"("volumes": [{"shape": 1}])", "volumes[0].shape: expected a string, got number"},
-      {R"("volumes": [{}, {"radius": 2}])", "volumes[1].radius: unknown key (expected one of: "
-                                            "shape, center, size, rotation_deg, falloff_start, "
-                                            "scale_bias)"},
+      {R"("volumes": [{}, {"radius": 2}])",
+       "volumes[1].radius: unknown key (expected one of: "
+       "shape, center, size, rotation_deg, falloff_start, "
+       "scale_bias)"},
       {R"("volumes": [{"size": [1, 0, 1]}])", "volumes[0].size[1]: must be > 0, got 0"},
       {R"("volumes": [{"size": [1, 1, -2]}])", "volumes[0].size[2]: must be > 0, got -2"},
       {R"("volumes": [{"size": [1, 1]}])",
@@ -352,14 +353,14 @@ TEST(SceneFile, bad_volumes_name_the_key_path_and_problem) {
       {R"("volumes": [{"center": [0, 1e39, 0]}])",
        "volumes[0].center[1]: number 1e+39 is out of range for a 32-bit float"},
       {R"("volumes": [{"rotation_deg": [0, 1e400, 0]}])", "volumes[0].rotation_deg[1]:"},
-      {R"("volumes": [{"falloff_start": 1}])", "volumes[0].falloff_start: must be in [0, 1), got 1"},
+      {R"("volumes": [{"falloff_start": 1}])",
+       "volumes[0].falloff_start: must be in [0, 1), got 1"},
       {R"("volumes": [{"falloff_start": -0.1}])",
        "volumes[0].falloff_start: must be in [0, 1), got -0.1"},
       {R"("volumes": [{"scale_bias": 0.99}])", "volumes[0].scale_bias: must be >= 1, got 0.99"},
       {R"("volumes": [{"scale_bias": true}])",
        "volumes[0].scale_bias: expected a number, got boolean"},
-      {R"("volumes": [{"shape": "box", "shape": "sphere"}])",
-       "volumes[0].shape: duplicate key"},
+      {R"("volumes": [{"shape": "box", "shape": "sphere"}])", "volumes[0].shape: duplicate key"},
   };
   for (const Case& c : cases) {
     std::string m = error_of(box_scene(c.body));
@@ -416,6 +417,14 @@ TEST(SceneFile, drop_shadow_and_cookie_names_must_be_nodes_of_the_loaded_scene) 
   m = error_of(box_scene(R"("shadow_cookie": ["Hero"])"));
   EXPECT_EQ(m, kFile + ": shadow_cookie[0]: no node named 'Hero' in " +
                    fs::path(kBox).lexically_normal().string());
+}
+
+// Found by tests/fuzz/scene_file_fuzz.cpp: a key with an escaped newline made a two-line error.
+TEST(SceneFile, key_with_a_newline_still_gives_a_one_line_error) {
+  std::string m = error_of("{\n  \"a\\n\": [2.1, 1.17, 4.6]0.1[]\xc4\n}\n");
+  EXPECT_EQ(m.rfind(kFile + ": a ", 0), 0u) << m;
+  m = error_of(box_scene(R"("rigs": {"li\nght": {}})"));
+  EXPECT_EQ(m.rfind(kFile + ": rigs.li ght: unknown key", 0), 0u) << m;
 }
 
 TEST(SceneFile, missing_gltf_key_is_an_error) {

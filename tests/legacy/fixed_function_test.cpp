@@ -13,7 +13,11 @@ using namespace testing_gl;
 constexpr int kW = 320, kH = 240;
 
 TEST(Legacy, floor_ambient_and_direct_match_the_closed_form_within_their_8_bit_steps) {
-  const core::FramePlan plan = plan_for(default_scene(), kW, kH);
+  core::PlanSettings ps;  // the SH and sun path alone: no volume
+  ps.width = kW;
+  ps.height = kH;
+  ps.volumes = false;
+  const core::FramePlan plan = core::plan_frame(default_scene(), default_scene().camera, ps);
   platform::Session s = open_or_fail("legacy", "osmesa", kW, kH);
   const core::Frame f = render_or_fail(s, plan, {"ambient", "direct", "normal", "depth"});
   const glm::vec3 up_view = glm::mat3(plan.view) * glm::vec3(0, 1, 0);

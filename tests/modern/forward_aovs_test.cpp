@@ -15,7 +15,11 @@ constexpr int kW = 320, kH = 240;
 class ModernAovs : public ::testing::Test {
  protected:
   void SetUp() override {
-    plan_ = plan_for(default_scene(), kW, kH);
+    core::PlanSettings ps;  // the SH and sun path alone: no volume
+    ps.width = kW;
+    ps.height = kH;
+    ps.volumes = false;
+    plan_ = core::plan_frame(default_scene(), default_scene().camera, ps);
     platform::Session s = open_or_fail("modern", "egl", kW, kH);
     frame_ = render_or_fail(s, plan_, {"ambient", "direct", "normal", "depth"});
   }

@@ -1,0 +1,131 @@
+#include "backend_modern/ssao_pass.hpp"
+
+#include <algorithm>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "backend_modern/program.hpp"
+#include "core/ssao_plan.hpp"
+
+namespace modern {
+namespace {
+
+// Uniform locations fixed by layout(location) in ssao.frag and bilateral.frag.
+enum : GLint {
+  kProjection = 0,
+  kRadius = 1,
+  kPixelsPerUnit = 2,
+  kMaxRadiusPx = 3,
+  kPairs = 4,
+  kTileSize = 5,
+  kGrid = 6,
+  kPoints = 8,
+  kWeights = 25,
+  kTile = 42,
+};
+enum : GLint { kBilateralProjection = 0, kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };
+
+}  // namespace
+
+SsaoPass::~SsaoPass() {
+  auto& gl = d_.gl;
+  for (GLuint p : {vo_, reference_, bilateral_}) gl.DeleteProgram(p);
+  gl.DeleteVertexArrays(1, &vao_);
+  gl.DeleteFramebuffers(kTargets, fbo_);
+  gl.DeleteTextures(kTargets, tex_);
+}
+
+core::Result<bool> SsaoPass::init() {
+  auto vo = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 0\n");
+  if (!vo) return vo.error();
+  vo_ = *vo;
+  auto ref = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 1\n");
+  if (!ref) return ref.error();
+  reference_ = *ref;
+  auto bil = build_program(d_, "fullscreen.vert", "bilateral.frag", "");
+  if (!bil) return bil.error();
+  bilateral_ = *bil;
+  d_.gl.CreateVertexArrays(1, &vao_);  // the full-screen triangle needs no attribute
+  return true;
+}
+
+void SsaoPass::ensure(int width, int height) {
+  if (tex_[0] && width == width_ && height == height_) return;
+  auto& gl = d_.gl;
+  gl.DeleteFramebuffers(kTargets, fbo_);
+  gl.DeleteTextures(kTargets, tex_);
+  gl.CreateTextures(GL_TEXTURE_2D, kTargets, tex_);
+  gl.CreateFramebuffers(kTargets, fbo_);
+  for (int i = 0; i < kTargets; ++i) {
+    gl.TextureStorage2D(tex_[i], 1, GL_RGBA32F, width, height);
+    gl.TextureParameteri(tex_[i], GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TextureParameteri(tex_[i], GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TextureParameteri(tex_[i], GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TextureParameteri(tex_[i], GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.NamedFramebufferTexture(fbo_[i], GL_COLOR_ATTACHMENT0, tex_[i], 0);
+  }
+  width_ = width;
+  height_ = height;
+}
+
+void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, int target) {
+  auto& gl = d_.gl;
+  const core::SsaoPlan& s = plan.ssao;
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_[target]);
+  gl.UseProgram(prog);
+  gl.BindTextureUnit(0, depth);
+  gl.ProgramUniformMatrix4fv(prog, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
+  gl.ProgramUniform1f(prog, kRadius, s.radius);
+  gl.ProgramUniform1f(prog, kPixelsPerUnit, s.pixels_per_unit);
+  gl.ProgramUniform1f(prog, kMaxRadiusPx, s.max_radius_px);
+  gl.ProgramUniform1i(prog, kPairs, int(s.points.size() / 2));
+  gl.ProgramUniform1i(prog, kTileSize, s.tile_size);
+  gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
+  gl.ProgramUniform2fv(prog, kPoints, GLsizei(std::min<size_t>(s.points.size(), 17)), glm::value_ptr(s.points[0]));
+  gl.ProgramUniform1fv(prog, kWeights, GLsizei(std::min<size_t>(s.weights.size(), 17)), s.weights.data());
+  gl.ProgramUniform1fv(prog, kTile, GLsizei(std::min<size_t>(s.tile_angles.size(), 64)), s.tile_angles.data());
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void SsaoPass::filter(const core::FramePlan& plan, GLuint depth, int from, int to, glm::vec2 direction) {
+  auto& gl = d_.gl;
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_[to]);
+  gl.UseProgram(bilateral_);
+  gl.BindTextureUnit(0, tex_[from]);
+  gl.BindTextureUnit(1, depth);
+  gl.ProgramUniformMatrix4fv(bilateral_, kBilateralProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
+  gl.ProgramUniform2f(bilateral_, kDirection, direction.x, direction.y);
+  gl.ProgramUniform1f(bilateral_, kThreshold, plan.ssao.depth_threshold);
+  gl.ProgramUniform1fv(bilateral_, kBilateralWeights, 5, core::kBilateralWeights);
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* frame, bool time_passes) {
+  ensure(plan.width, plan.height);
+  auto& gl = d_.gl;
+  gl.Viewport(0, 0, plan.width, plan.height);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_CULL_FACE);
+  gl.Disable(GL_BLEND);
+  gl.BindVertexArray(vao_);
+  {
+    PassTimer t(d_, frame, "ssao", time_passes);
+    estimate(vo_, plan, depth, kRaw);
+  }
+  {
+    PassTimer t(d_, frame, "bilateral", time_passes);
+    filter(plan, depth, kRaw, kPing, {1, 0});
+    filter(plan, depth, kPing, kFiltered, {0, 1});
+  }
+  if (plan.ssao.reference) {
+    PassTimer t(d_, frame, "ssao_reference", time_passes);
+    estimate(reference_, plan, depth, kReference);
+  }
+  gl.BindVertexArray(0);
+  gl.BindTextureUnit(0, 0);
+  gl.BindTextureUnit(1, 0);
+  gl.UseProgram(0);
+  gl.Enable(GL_CULL_FACE);
+}
+
+}  // namespace modern

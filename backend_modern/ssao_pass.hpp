@@ -1,0 +1,36 @@
+// ssao_pass.hpp: line-integral SSAO (shaders/ssao.frag) from the pre-pass depth into a
+// three-channel target (AO; the two shadow channels later), then the shared 5x5 cross-bilateral
+// filter (shaders/bilateral.frag, two separable passes). With plan.ssao.reference it also fills
+// ao_reference, the same estimator over a dense grid of lines.
+#pragma once
+
+#include "backend_modern/gl_device.hpp"
+#include "core/error.hpp"
+#include "core/frame.hpp"
+#include "core/frame_plan.hpp"
+
+namespace modern {
+
+class SsaoPass {
+ public:
+  explicit SsaoPass(GlDevice& d) : d_(d) {}
+  ~SsaoPass();
+  core::Result<bool> init();
+  // Fills ao_raw (and ao_reference when planned), then filters into filtered().
+  void draw(const core::FramePlan& plan, GLuint depth_texture, core::Frame* frame, bool time_passes);
+  GLuint raw() const { return tex_[kRaw]; }
+  GLuint filtered() const { return tex_[kFiltered]; }
+  GLuint reference() const { return tex_[kReference]; }
+
+ private:
+  enum { kRaw, kPing, kFiltered, kReference, kTargets };
+  void ensure(int width, int height);
+  void estimate(GLuint program, const core::FramePlan& plan, GLuint depth, int target);
+  void filter(const core::FramePlan& plan, GLuint depth, int from, int to, glm::vec2 direction);
+  GlDevice& d_;
+  GLuint vo_ = 0, reference_ = 0, bilateral_ = 0, vao_ = 0;
+  GLuint tex_[kTargets] = {}, fbo_[kTargets] = {};
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace modern

@@ -1,0 +1,52 @@
+// ssao_plan.hpp: what the modern SSAO pass needs for a frame, computed in core: the method, the
+// sphere radius and its projection to pixels, the paired sample pattern with each sample's volume
+// (core/ssao_pattern.hpp, the `twinlight pattern` tool's output), the rotation tile, the dense
+// reference grid, and the cross-bilateral filter's depth threshold.
+//
+// The estimator (the talk's line integrals, DESIGN.md "Obscurance"): for a pixel at view depth z
+// with sphere radius R, a sample at unit-disk offset p stands for the line through the sphere at
+// p, of half-length h = R sqrt(1 - |p|^2), parallel to the view axis. The depth z_s read at the
+// sample's texel lies on the view ray through it, not on the line: taking the surface planar from
+// the centre to that point, it crosses the line d = z (1 - z / z_s) behind the centre (similar
+// triangles). Plain z_s - z makes the pairs on a tilted plane asymmetric under perspective
+// (measured at 60 degrees: mean 0.4933, 99th-percentile error 0.038, against the 0.03 the issue
+// allows; see tests/modern/ssao_test.cpp). A sample off the screen is invalid too. The line's occupied share
+// is clamp((h - d) / (2h), 0, 1). A sample entirely in front of the sphere
+// (d < -h: a foreground occluder) is invalid and takes 1 minus its mirrored partner's value; both
+// invalid give 0.5 each. The centre adds 0.5. Weights are the samples' volumes, summing to 1, so a
+// flat plane reads 0.5.
+//
+// Visibility in the final colour: ambient * clamp(2 (1 - ao), 0, 1), so 0.5 (a plane: nothing in
+// the way) is fully visible and 1 is black; the `ambient` AOV stays unoccluded (the legacy path
+// has no SSAO, and the AOV compares the rigs).
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace core {
+
+enum class SsaoMethod { kOff, kVolumetric };
+
+struct SsaoPlan {
+  SsaoMethod method = SsaoMethod::kOff;
+  bool reference = false;      // also compute ao_reference (dense lines; slow, for tests and reports)
+  float radius = 0.5f;         // world metres
+  float pixels_per_unit = 1;   // radius_px = radius * pixels_per_unit / z, from the projection
+  float max_radius_px = 64.0f;
+  std::vector<glm::vec2> points;  // sample 0 the centre, then mirrored pairs
+  std::vector<float> weights;     // the samples' volumes, summing to 1
+  int tile_size = 4;
+  std::vector<float> tile_angles;  // row-major tile_size^2 rotations
+  int reference_grid = 64;         // ao_reference: G x G lines over the disk, chord-weighted
+  float depth_threshold = 0.05f;   // bilateral: a tap is kept when |z - z0| < threshold * z0
+};
+
+// The 5-tap Gaussian of the cross-bilateral filter (sigma 1), normalised.
+inline constexpr float kBilateralWeights[5] = {0.05449f, 0.24420f, 0.40262f, 0.24420f, 0.05449f};
+
+SsaoPlan plan_ssao(SsaoMethod method, bool reference, float radius, const glm::mat4& projection,
+                   int height);
+
+}  // namespace core

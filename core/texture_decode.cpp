@@ -1,0 +1,80 @@
+#include "core/texture_decode.hpp"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+namespace core {
+namespace {
+
+// glTF 2.0 allows PNG and JPEG; the bytes say which, whatever the mimeType claims.
+const char* format_of(std::span<const uint8_t> b) {
+  static constexpr uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (b.size() >= 8 && std::equal(kPng, kPng + 8, b.begin())) return "png";
+  if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) return "jpeg";
+  return nullptr;
+}
+
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+Result<Texture> decode_texture(std::span<const uint8_t> encoded, const std::string& name,
+                               int max_side, uint64_t* budget_bytes) {
+  const char* format = format_of(encoded);
+  if (!format) return bad_input(name + ": not a PNG or JPEG image");
+  OIIO::Filesystem::IOMemReader proxy(encoded.data(), encoded.size());
+  auto in = OIIO::ImageInput::create(format, false, nullptr, &proxy);
+  if (!in) return bad_input(name + ": no " + format + " reader: " + one_line(OIIO::geterror()));
+  if (!in->set_ioproxy(&proxy))
+    return bad_input(name + ": the " + format + " reader cannot read memory");
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // keep the stored colour, not premultiplied
+  OIIO::ImageSpec spec;
+  if (!in->open(std::string("memory.") + format, spec, config)) {
+    return bad_input(name + ": cannot decode: " + one_line(in->geterror()));
+  }
+  if (spec.width < 1 || spec.height < 1 || spec.width > max_side || spec.height > max_side) {
+    return bad_input(name + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                     " is over the limit of " + std::to_string(max_side) + " a side");
+  }
+  if (spec.nchannels < 1 || spec.nchannels > 4) {
+    return bad_input(name + ": " + std::to_string(spec.nchannels) + " channels");
+  }
+  const uint64_t bytes = static_cast<uint64_t>(spec.width) * spec.height * 4;
+  if (bytes > *budget_bytes) {
+    return bad_input(name + ": decoding " + std::to_string(spec.width) + "x" +
+                     std::to_string(spec.height) + " would take the textures over their cap of " +
+                     std::to_string(kMaxTextureBytes >> 20) + " MiB");
+  }
+  const int nc = spec.nchannels;
+  std::vector<uint8_t> pixels(static_cast<size_t>(spec.width) * spec.height * nc);
+  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, pixels.data())) {
+    return bad_input(name + ": cannot decode: " + one_line(in->geterror()));
+  }
+  in->close();
+  Texture t;
+  t.name = name;
+  t.width = spec.width;
+  t.height = spec.height;
+  t.rgba.resize(bytes);
+  const size_t n = static_cast<size_t>(spec.width) * spec.height;
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t* p = &pixels[i * nc];
+    uint8_t* q = &t.rgba[i * 4];
+    const bool grey = nc <= 2;
+    q[0] = p[0];
+    q[1] = grey ? p[0] : p[1];
+    q[2] = grey ? p[0] : p[2];
+    q[3] = nc == 2 ? p[1] : nc == 4 ? p[3] : 255;
+  }
+  *budget_bytes -= bytes;
+  return t;
+}
+
+}  // namespace core

@@ -1,0 +1,95 @@
+#version 450 core
+// Line-integral SSAO with paired samples (the talk's volumetric obscurance). Every constant comes
+// from core::SsaoPlan (core/ssao_plan.hpp, which states the estimator); this file only evaluates it.
+// TL_REFERENCE 1 builds ao_reference instead: the same estimator over a dense G x G grid of lines,
+// chord-weighted, grid point (i, j) paired with its mirror (G-1-i, G-1-j), no rotation.
+#ifndef TL_REFERENCE
+#define TL_REFERENCE 0
+#endif
+layout(binding = 0) uniform sampler2D u_depth;  // window depth of the pre-pass
+
+layout(location = 0) uniform mat4 u_projection;
+layout(location = 1) uniform float u_radius;
+layout(location = 2) uniform float u_pixels_per_unit;
+layout(location = 3) uniform float u_max_radius_px;
+layout(location = 4) uniform int u_pairs;
+layout(location = 5) uniform int u_tile_size;
+layout(location = 6) uniform int u_grid;
+layout(location = 8) uniform vec2 u_points[17];
+layout(location = 25) uniform float u_weights[17];
+layout(location = 42) uniform float u_tile[64];
+
+layout(location = 0) out vec4 o_ao;  // r: AO; g, b: the shadow channels (1 until shadows land)
+
+float view_depth(ivec2 p) {
+  p = clamp(p, ivec2(0), textureSize(u_depth, 0) - 1);
+  float d = texelFetch(u_depth, p, 0).r;
+  if (d >= 1.0) return 1e30;  // background: infinitely far behind
+  float ndc = 2.0 * d - 1.0;  // invert the GL perspective depth
+  return u_projection[3][2] / (ndc + u_projection[2][2]);
+}
+
+// The occupied share of the line at unit-disk offset `p`; `valid` false when it lies in front.
+float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid) {
+  float h = u_radius * sqrt(max(0.0, 1.0 - dot(p, p)));
+  // The fetched point lies on the view ray through the sample's texel; the line is parallel to
+  // the view axis. Where the surface, taken planar from the centre to that point, crosses the
+  // line: d = z (1 - z / z_s), by similar triangles (core/ssao_plan.hpp). A sample off the
+  // screen has no depth at all: it is invalid, and the pair rule fills it in.
+  ivec2 texel = ivec2(floor(center_px + p * r_px));
+  if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, textureSize(u_depth, 0)))) {
+    valid = false;
+    return 0.5;
+  }
+  float zs = view_depth(texel);
+  float d = z * (1.0 - z / zs);
+  valid = d >= -h;
+  return clamp((h - d) / (2.0 * h), 0.0, 1.0);
+}
+
+// A mirrored pair of samples with weights w1, w2: the pair rule for invalid samples.
+float pair_value(vec2 c, float z, float r_px, vec2 p, float w1, float w2) {
+  bool v1, v2;
+  float f1 = line_share(c, z, r_px, p, v1);
+  float f2 = line_share(c, z, r_px, -p, v2);
+  if (v1 && v2) return w1 * f1 + w2 * f2;
+  if (v1) return w1 * f1 + w2 * (1.0 - f1);
+  if (v2) return w1 * (1.0 - f2) + w2 * f2;
+  return 0.5 * (w1 + w2);
+}
+
+void main() {
+  ivec2 pix = ivec2(gl_FragCoord.xy);
+  float z = view_depth(pix);
+  if (z > 1e29) {
+    o_ao = vec4(0.5, 1.0, 1.0, 1.0);
+    return;
+  }
+  float r_px = min(u_radius * u_pixels_per_unit / z, u_max_radius_px);
+  vec2 c = vec2(pix) + 0.5;
+  float ao = 0.0;
+#if TL_REFERENCE
+  float total = 0.0;
+  for (int j = 0; j < u_grid; ++j) {
+    for (int i = 0; i < u_grid; ++i) {
+      vec2 p = (vec2(i, j) + 0.5) / float(u_grid) * 2.0 - 1.0;
+      float r2 = dot(p, p);
+      if (r2 >= 1.0) continue;
+      float w = sqrt(1.0 - r2);  // chord length / 2: the line's share of the volume
+      total += w;
+      if (j * u_grid + i >= (u_grid * u_grid) / 2) continue;  // the mirror half adds itself below
+      ao += pair_value(c, z, r_px, p, w, w);
+    }
+  }
+  ao /= total;
+#else
+  int t = u_tile_size;
+  float a = u_tile[(pix.y % t) * t + (pix.x % t)];
+  mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
+  ao = 0.5 * u_weights[0];
+  for (int i = 0; i < u_pairs; ++i) {
+    ao += pair_value(c, z, r_px, rot * u_points[1 + 2 * i], u_weights[1 + 2 * i], u_weights[2 + 2 * i]);
+  }
+#endif
+  o_ao = vec4(ao, 1.0, 1.0, 1.0);
+}

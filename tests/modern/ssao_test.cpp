@@ -1,0 +1,186 @@
+// Line-integral SSAO against closed forms (issue 4's analytic tests): a plane reads 0.5 at any
+// tilt, a concave edge follows the dense reference, a floating ball leaves no halo, and the
+// cross-bilateral filter keeps depth steps while cutting the noise.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/mesh_builder.hpp"
+#include "gl_test_support.hpp"
+
+namespace {
+
+using namespace testing_gl;
+constexpr int kW = 256, kH = 192;
+constexpr float kR = 0.5f;  // the obscurance sphere's radius
+
+core::Scene empty_scene() {
+  core::Scene s = default_scene();
+  s.meshes.clear();
+  s.objects.clear();
+  s.volumes.clear();
+  s.materials = {{"grey", glm::vec3(0.6f)}};
+  s.camera.position = {0, 0, 0};
+  s.camera.target = {0, 0, -1};
+  s.camera.up = {0, 1, 0};
+  s.camera.fov_y_deg = 50.0f;
+  s.camera.near = 0.1f;
+  s.camera.far = 50.0f;
+  s.settings.ssao_radius = kR;
+  ++s.geometry_revision;
+  return s;
+}
+
+void add_box(core::Scene& s, glm::vec3 size, glm::mat4 m) {
+  s.meshes.push_back(core::make_box(size));
+  s.objects.push_back({"box" + std::to_string(s.objects.size()), int(s.meshes.size() - 1), 0, m});
+}
+
+core::Frame render_ao(const core::Scene& s, bool reference = false) {
+  core::PlanSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  ps.ssao = core::SsaoMethod::kVolumetric;
+  ps.ssao_reference = reference;
+  std::vector<std::string> aovs = {"ao_raw", "ao", "depth"};
+  if (reference) aovs.push_back("ao_reference");
+  platform::Session session = open_or_fail("modern", "egl", kW, kH);
+  return render_or_fail(session, core::plan_frame(s, s.camera, ps), aovs);
+}
+
+// View-space position of a pixel centre from the linear depth AOV.
+glm::vec3 view_position(const core::FramePlan& plan, const core::Aov& depth, int x, int y) {
+  const glm::vec4 v = plan.inverse_projection * glm::vec4((x + 0.5f) / kW * 2 - 1, 1 - (y + 0.5f) / kH * 2, 1, 1);
+  const glm::vec3 dir = glm::vec3(v) / v.w;
+  return dir * (depth.data[y * kW + x] / -dir.z);
+}
+
+TEST(Ssao, a_plane_reads_one_half_at_tilts_up_to_60_degrees) {
+  for (float tilt : {0.0f, 15.0f, 30.0f, 45.0f, 60.0f, 75.0f}) {
+    core::Scene s = empty_scene();
+    // A 40 m plane through (0, 0, -6), its normal turned `tilt` degrees away from the camera.
+    add_box(s, {40, 40, 0.1f},
+            glm::rotate(glm::translate(glm::mat4(1), {0, 0, -6.05f}), glm::radians(tilt), glm::vec3(1, 0, 0)));
+    const core::Frame f = render_ao(s);
+    std::vector<float> dev;
+    double sum = 0;
+    for (int y = 8; y < kH - 8; ++y) {  // the interior: away from the frame's edge
+      for (int x = 8; x < kW - 8; ++x) {
+        if (f.aovs.at("depth").data[y * kW + x] <= 0) continue;
+        const float a = f.aovs.at("ao_raw").data[y * kW + x];
+        sum += a;
+        dev.push_back(std::abs(a - 0.5f));
+      }
+    }
+    ASSERT_GT(dev.size(), 10000u);
+    std::sort(dev.begin(), dev.end());
+    const double mean = sum / dev.size(), p99 = dev[dev.size() * 99 / 100];
+    std::printf("plane tilted %2.0f deg: ao_raw mean %.4f, 99th-percentile |ao - 0.5| %.4f (%zu px)\n", tilt, mean,
+                p99, dev.size());
+    if (tilt <= 60.0f) {
+      EXPECT_NEAR(mean, 0.5, 0.01) << tilt;
+      EXPECT_LE(p99, 0.03) << tilt;
+    }
+  }
+}
+
+TEST(Ssao, a_floating_ball_leaves_no_halo_on_the_wall_behind_it) {
+  core::Scene s = empty_scene();
+  add_box(s, {40, 40, 0.1f}, glm::translate(glm::mat4(1), {0, 0, -6.05f}));  // the wall at 6 m
+  s.meshes.push_back(core::make_uv_sphere(0.6f, 32, 20));                     // 2.4 m in front of it
+  s.objects.push_back({"ball", int(s.meshes.size() - 1), 0, glm::translate(glm::mat4(1), {0, 0, -3.0f})});
+  ++s.geometry_revision;
+  const core::Frame f = render_ao(s);
+  double worst = 0;
+  int n = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const float z = f.aovs.at("depth").data[y * kW + x];
+      if (z < 5.9f) continue;  // the ball itself
+      // Wall pixels within 40 px of the ball's outline (it is ~40 px in radius at the centre).
+      const float r = std::hypot(x + 0.5f - kW / 2.0f, y + 0.5f - kH / 2.0f);
+      if (r > 95.0f) continue;
+      worst = std::max(worst, double(std::abs(f.aovs.at("ao_raw").data[y * kW + x] - 0.5f)));
+      ++n;
+    }
+  }
+  std::printf("wall around a floating ball: max |ao_raw - 0.5| %.4f over %d px\n", worst, n);
+  ASSERT_GT(n, 5000);
+  EXPECT_LE(worst, 0.02);
+}
+
+TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_noise_4x) {
+  core::Scene s = empty_scene();
+  // A floor (y = -1.2) meeting a wall (z = -5) along a line across the view.
+  add_box(s, {40, 0.2f, 40}, glm::translate(glm::mat4(1), {0, -1.3f, -5.0f}));
+  add_box(s, {40, 40, 0.2f}, glm::translate(glm::mat4(1), {0, 0, -5.1f}));
+  s.camera.position = {0, 0.8f, 0};
+  s.camera.target = {0, -0.6f, -5};
+  const core::Frame f = render_ao(s, true);
+  core::PlanSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  const core::FramePlan plan = core::plan_frame(s, s.camera, ps);
+  const glm::mat4 to_world = glm::inverse(plan.view);
+  constexpr int kBins = 10;
+  std::vector<double> ao(kBins), ref(kBins);
+  std::vector<int> count(kBins);
+  double noise_raw = 0, noise_filtered = 0;  // squared deviation from the dense reference, t < R
+  int noise_n = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 8; x < kW - 8; ++x) {
+      if (f.aovs.at("depth").data[y * kW + x] <= 0) continue;
+      const glm::vec3 p = glm::vec3(to_world * glm::vec4(view_position(plan, f.aovs.at("depth"), x, y), 1));
+      const float t = std::max(std::abs(p.y + 1.2f), std::abs(p.z + 5.0f));  // distance from the edge
+      const int b = int(t / (1.2f * kR) * kBins);
+      if (b >= kBins) continue;
+      const float a = f.aovs.at("ao").data[y * kW + x], r = f.aovs.at("ao_reference").data[y * kW + x];
+      ao[b] += a;
+      ref[b] += r;
+      ++count[b];
+      if (t < kR) {
+        noise_raw += std::pow(f.aovs.at("ao_raw").data[y * kW + x] - r, 2);
+        noise_filtered += std::pow(a - r, 2);
+        ++noise_n;
+      }
+    }
+  }
+  std::printf("  t/R    ao     ao_reference  exact volumetric   pixels\n");
+  for (int b = 0; b < kBins; ++b) {
+    if (count[b] < 20) continue;
+    const double t = (b + 0.5) * 1.2 * kR / kBins;
+    const double exact = t < kR ? 0.5 + 0.5 * std::pow(kR - t, 2) * (2 * kR + t) / (4 * std::pow(kR, 3)) : 0.5;
+    std::printf("  %.2f  %.4f  %.4f        %.4f          %d\n", t / kR, ao[b] / count[b], ref[b] / count[b], exact,
+                count[b]);
+    EXPECT_NEAR(ao[b] / count[b], ref[b] / count[b], 0.03) << "bin " << b;
+  }
+  // The 6 rotated samples' noise around the dense limit, before and after the 5x5 filter.
+  const double rms_raw = std::sqrt(noise_raw / noise_n), rms_filtered = std::sqrt(noise_filtered / noise_n);
+  std::printf("near the edge: RMS(ao_raw - ao_reference) %.4f, RMS(ao - ao_reference) %.4f: variance cut %.1fx\n",
+              rms_raw, rms_filtered, std::pow(rms_raw / rms_filtered, 2));
+  EXPECT_GE(std::pow(rms_raw / rms_filtered, 2), 4.0);
+}
+
+TEST(Ssao, the_filter_keeps_a_depth_step_sharp) {
+  // A depth step: a near plane on the left half of the view, a far one behind it everywhere.
+  core::Scene s = empty_scene();
+  add_box(s, {40, 40, 0.1f}, glm::rotate(glm::translate(glm::mat4(1), {0, 0, -8.05f}), glm::radians(70.0f),
+                                         glm::vec3(1, 0, 0)));
+  add_box(s, {20, 40, 0.1f}, glm::translate(glm::mat4(1), {-10.0f, 0, -3.05f}));
+  const core::Frame f = render_ao(s);
+  // Beside the step, on the far side, the filter must not pull the near side's AO across.
+  double worst_step = 0;
+  for (int y = 16; y < kH - 16; ++y) {
+    for (int x = kW / 2 + 1; x < kW / 2 + 4; ++x) {
+      if (f.aovs.at("depth").data[y * kW + x] < 6.0f) continue;  // only far-side pixels
+      const float raw_far = f.aovs.at("ao_raw").data[y * kW + x + 3];
+      worst_step = std::max(worst_step, double(std::abs(f.aovs.at("ao").data[y * kW + x] - raw_far)));
+    }
+  }
+  std::printf("depth step: max move of ao beside it from the far side's ao_raw: %.4f\n", worst_step);
+  EXPECT_LT(worst_step, 0.01 + 1e-9);
+}
+
+}  // namespace
