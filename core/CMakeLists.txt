@@ -2,8 +2,9 @@
 file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(twinlight_core STATIC ${core_sources})
 target_include_directories(twinlight_core PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(embree 3 REQUIRED)
 target_link_libraries(twinlight_core PUBLIC glm::glm nlohmann_json::nlohmann_json
-                      PRIVATE PkgConfig::OIIO)
+                      PRIVATE PkgConfig::OIIO embree Threads::Threads)
 # core must never see a GL header: fail the build if a source includes one.
 add_custom_target(core_has_no_gl ALL
   COMMAND ! grep -rnE "include[[:space:]]*[<\"](GL|EGL|GLES|glad|KHR)/" ${CMAKE_CURRENT_SOURCE_DIR}

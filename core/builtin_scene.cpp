@@ -92,9 +92,9 @@ std::vector<float> floor_lines(float lo, float hi) {
 }
 
 Mesh floor_mesh() {
-  // A 20 x 20 m slab, top at y = 0, on one grid: coarse, but 0.2 m cells under the indoor volume
+  // A 20 x 20 m slab 1 m thick (solid ground for the ray-cast ao_truth), top at y = 0, on one grid: coarse, but 0.2 m cells under the indoor volume
   // (x 0.1..6.9, z -5.9..0.9), with no T-junction between the two.
-  return make_grid_slab(floor_lines(0.1f, 6.9f), floor_lines(-5.9f, 0.9f), -0.2f, 0.0f);
+  return make_grid_slab(floor_lines(0.1f, 6.9f), floor_lines(-5.9f, 0.9f), -1.0f, 0.0f);
 }
 
 Scene default_scene() {
@@ -111,8 +111,8 @@ Scene default_scene() {
   const int room = b.material("room", {0.60f, 0.66f, 0.56f});
 
   b.object("Floor", floor_mesh(), floor, glm::mat4(1.0f));
-  b.object("Wall_North", make_box({18.0f, 4.0f, 0.3f}), wall, at({1.0f, 2.0f, -6.15f}));
-  b.object("Wall_West", make_box({0.3f, 4.0f, 14.0f}), wall, at({-8.15f, 2.0f, 0.7f}));
+  b.object("Wall_North", make_box({18.0f, 4.0f, 1.0f}), wall, at({1.0f, 2.0f, -6.5f}));
+  b.object("Wall_West", make_box({1.0f, 4.0f, 14.0f}), wall, at({-8.5f, 2.0f, 0.7f}));
   b.object("Stairs", stairs_mesh(6), wood, at({-6.5f, 0, -4.6f}));
   b.object("Columns", columns_mesh(6), stone, at({-6.5f, 0, -4.6f}));
   b.object("Crate", make_box({1.0f, 1.0f, 1.0f}), crate,

@@ -3,12 +3,14 @@
 // GL_TIME_ELAPSED. The JSON says which ("timing").
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 
 #include <nlohmann/json.hpp>
 
+#include "core/ao_truth.hpp"
 #include "core/frame_plan.hpp"
 #include "core/scene_loader.hpp"
 #include "platforms/cli/commands.hpp"
@@ -83,7 +85,31 @@ int run_bench(const BenchOptions& o) {
   j["fps_median"] = fs.median > 0 ? 1000.0 / fs.median : 0.0;
   j["plan_ms"] = stats_of(plan_ms).median;
   j["timing"] = session->backend->timing_method();
-  if (*ssao != core::SsaoMethod::kOff) j["ssao"] = {{"method", o.ssao}};  // RMSE needs ao_truth: not built yet
+  if (*ssao != core::SsaoMethod::kOff) {
+    // Error beside cost: one more frame's ao_raw and ao against the ray-cast truth.
+    core::FrameRequest aov_req;
+    aov_req.aovs = {"ao_raw", "ao", "depth"};
+    const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
+    auto frame = session->backend->render(plan, aov_req);
+    if (!frame) return report(frame.error());
+    constexpr int kTruthSamples = 64;
+    const core::Aov truth =
+        core::ao_truth(*scene, plan, frame->aovs.at("depth"), scene->settings.ssao_radius, kTruthSamples);
+    auto rmse = [&](const core::Aov& a) {
+      double sum = 0;
+      size_t n = 0;
+      for (size_t p = 0; p < truth.data.size(); ++p) {
+        if (frame->aovs.at("depth").data[p] <= 0.0f) continue;
+        sum += std::pow(a.data[p] - truth.data[p], 2);
+        ++n;
+      }
+      return n ? std::sqrt(sum / n) : 0.0;
+    };
+    j["ssao"] = {{"method", o.ssao},
+                 {"rmse_raw", rmse(frame->aovs.at("ao_raw"))},
+                 {"rmse", rmse(frame->aovs.at("ao"))},
+                 {"truth", "ao_truth, Embree ray parity, " + std::to_string(kTruthSamples) + " Halton points a pixel"}};
+  }
   for (const auto& [name, v] : pass_ms) j["passes"][name] = stats_of(v).median;
   const std::string text = j.dump(2);
   std::printf("%s\n", text.c_str());

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/ao_truth.hpp"
 #include "core/frame_plan.hpp"
 #include "core/image_io.hpp"
 #include "core/scene_loader.hpp"
@@ -64,10 +65,16 @@ int run_render(const RenderOptions& o) {
   ps.ssao = *ssao;
   ps.ssao_reference = std::find(aovs->begin(), aovs->end(), "ao_reference") != aovs->end();
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
+  // ao_truth is no backend's: it is ray-cast on the CPU (core/ao_truth.hpp) over the depth AOV.
+  const bool truth = std::find(aovs->begin(), aovs->end(), "ao_truth") != aovs->end();
   core::FrameRequest req;
-  req.aovs = *aovs;
+  for (const std::string& a : *aovs) {
+    if (a != "ao_truth") req.aovs.push_back(a);
+  }
+  if (truth && std::find(req.aovs.begin(), req.aovs.end(), "depth") == req.aovs.end()) req.aovs.push_back("depth");
   auto frame = session->backend->render(plan, req);
   if (!frame) return report(frame.error());
+  if (truth) frame->aovs["ao_truth"] = core::ao_truth(*scene, plan, frame->aovs.at("depth"), scene->settings.ssao_radius);
 
   if (auto r = ensure_parent(o.out); !r) return report(r.error());
   if (auto r = core::write_png_rgba8(o.out, frame->width, frame->height, frame->color); !r)

@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/ao_truth.hpp"
 #include "core/mesh_builder.hpp"
 #include "gl_test_support.hpp"
 
@@ -113,9 +114,10 @@ TEST(Ssao, a_floating_ball_leaves_no_halo_on_the_wall_behind_it) {
 
 TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_noise_4x) {
   core::Scene s = empty_scene();
-  // A floor (y = -1.2) meeting a wall (z = -5) along a line across the view.
-  add_box(s, {40, 0.2f, 40}, glm::translate(glm::mat4(1), {0, -1.3f, -5.0f}));
-  add_box(s, {40, 40, 0.2f}, glm::translate(glm::mat4(1), {0, 0, -5.1f}));
+  // A floor (y = -1.2) meeting a wall (z = -5) along a line across the view, both 2 m thick so
+  // that the ray-cast truth sees solid matter behind them (a depth buffer assumes it).
+  add_box(s, {40, 2, 40}, glm::translate(glm::mat4(1), {0, -2.2f, -5.0f}));
+  add_box(s, {40, 40, 2}, glm::translate(glm::mat4(1), {0, 0, -6.0f}));
   s.camera.position = {0, 0.8f, 0};
   s.camera.target = {0, -0.6f, -5};
   const core::Frame f = render_ao(s, true);
@@ -124,8 +126,9 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
   ps.height = kH;
   const core::FramePlan plan = core::plan_frame(s, s.camera, ps);
   const glm::mat4 to_world = glm::inverse(plan.view);
+  const core::Aov truth = core::ao_truth(s, plan, f.aovs.at("depth"), kR, 256);
   constexpr int kBins = 10;
-  std::vector<double> ao(kBins), ref(kBins);
+  std::vector<double> ao(kBins), ref(kBins), tru(kBins);
   std::vector<int> count(kBins);
   double noise_raw = 0, noise_filtered = 0;  // squared deviation from the dense reference, t < R
   int noise_n = 0;
@@ -139,6 +142,7 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
       const float a = f.aovs.at("ao").data[y * kW + x], r = f.aovs.at("ao_reference").data[y * kW + x];
       ao[b] += a;
       ref[b] += r;
+      tru[b] += truth.data[y * kW + x];
       ++count[b];
       if (t < kR) {
         noise_raw += std::pow(f.aovs.at("ao_raw").data[y * kW + x] - r, 2);
@@ -147,14 +151,16 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
       }
     }
   }
-  std::printf("  t/R    ao     ao_reference  exact volumetric   pixels\n");
+  std::printf("  t/R    ao     ao_reference  ao_truth  exact volumetric   pixels\n");
   for (int b = 0; b < kBins; ++b) {
     if (count[b] < 20) continue;
     const double t = (b + 0.5) * 1.2 * kR / kBins;
     const double exact = t < kR ? 0.5 + 0.5 * std::pow(kR - t, 2) * (2 * kR + t) / (4 * std::pow(kR, 3)) : 0.5;
-    std::printf("  %.2f  %.4f  %.4f        %.4f          %d\n", t / kR, ao[b] / count[b], ref[b] / count[b], exact,
-                count[b]);
+    std::printf("  %.2f  %.4f  %.4f        %.4f    %.4f          %d\n", t / kR, ao[b] / count[b], ref[b] / count[b],
+                tru[b] / count[b], exact, count[b]);
     EXPECT_NEAR(ao[b] / count[b], ref[b] / count[b], 0.03) << "bin " << b;
+    // The ray-cast truth is the closed form (up to the bin's width and 256 samples a pixel).
+    EXPECT_NEAR(tru[b] / count[b], exact, 0.02) << "bin " << b;
   }
   // The 6 rotated samples' noise around the dense limit, before and after the 5x5 filter.
   const double rms_raw = std::sqrt(noise_raw / noise_n), rms_filtered = std::sqrt(noise_filtered / noise_n);

@@ -1,0 +1,122 @@
+#include "core/ao_truth.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <limits>
+#include <thread>
+#include <vector>
+
+namespace core {
+
+struct SceneRaycaster::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  unsigned geometries = 0;
+};
+
+SceneRaycaster::SceneRaycaster(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  impl_->device = rtcNewDevice("threads=1");
+  impl_->scene = rtcNewScene(impl_->device);
+  for (const Object& o : scene.objects) {
+    const Mesh& m = scene.meshes[o.mesh];
+    RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                          3 * sizeof(float), m.positions.size()));
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+      const glm::vec3 w = glm::vec3(o.world * glm::vec4(m.positions[i], 1.0f));
+      v[3 * i] = w.x, v[3 * i + 1] = w.y, v[3 * i + 2] = w.z;
+    }
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                               3 * sizeof(unsigned), m.indices.size() / 3));
+    for (size_t i = 0; i < m.indices.size(); ++i) idx[i] = m.indices[i];
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(impl_->scene, g);
+    rtcReleaseGeometry(g);
+    ++impl_->geometries;
+  }
+  rtcCommitScene(impl_->scene);
+}
+
+SceneRaycaster::~SceneRaycaster() {
+  rtcReleaseScene(impl_->scene);
+  rtcReleaseDevice(impl_->device);
+}
+
+bool SceneRaycaster::inside(const glm::vec3& p) const {
+  // Parity of crossings per object along one ray; an irrational-looking direction avoids edges.
+  static const glm::vec3 dir = glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5404f));
+  std::vector<uint8_t> parity(impl_->geometries, 0);
+  RTCIntersectContext ctx;
+  float tnear = 0.0f;
+  for (int hits = 0; hits < 256; ++hits) {
+    RTCRayHit rh{};
+    rh.ray.org_x = p.x, rh.ray.org_y = p.y, rh.ray.org_z = p.z;
+    rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
+    rh.ray.tnear = tnear;
+    rh.ray.tfar = std::numeric_limits<float>::infinity();
+    rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcInitIntersectContext(&ctx);
+    rtcIntersect1(impl_->scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
+    parity[rh.hit.geomID] ^= 1;
+    tnear = rh.ray.tfar * (1.0f + 1e-6f) + 1e-6f;
+  }
+  for (uint8_t b : parity) {
+    if (b) return true;
+  }
+  return false;
+}
+
+namespace {
+
+float halton(uint32_t i, uint32_t base) {
+  float f = 1.0f, r = 0.0f;
+  for (; i > 0; i /= base) {
+    f /= float(base);
+    r += f * float(i % base);
+  }
+  return r;
+}
+
+// The i-th of N points of the unit ball: Halton (2, 3, 5) turned by a per-pixel offset, mapped
+// to the ball by radius cbrt(u) and a uniform direction.
+glm::vec3 ball_point(uint32_t i, const glm::vec3& shift) {
+  const glm::vec3 u = glm::fract(glm::vec3(halton(i + 1, 2), halton(i + 1, 3), halton(i + 1, 5)) + shift);
+  const float r = std::cbrt(u.x), z = 2.0f * u.y - 1.0f, phi = 6.2831853f * u.z;
+  const float s = std::sqrt(std::max(0.0f, 1.0f - z * z));
+  return r * glm::vec3(s * std::cos(phi), s * std::sin(phi), z);
+}
+
+}  // namespace
+
+Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius, int samples) {
+  const SceneRaycaster caster(scene);
+  const int w = plan.width, h = plan.height;
+  Aov out{1, std::vector<float>(static_cast<size_t>(w) * h, 0.5f)};
+  const glm::mat4 to_world = glm::inverse(plan.view);
+  auto rows = [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const float z = depth.data[size_t(y) * w + x];
+        if (z <= 0.0f) continue;
+        const glm::vec4 v = plan.inverse_projection * glm::vec4((x + 0.5f) / w * 2 - 1, 1 - (y + 0.5f) / h * 2, 1, 1);
+        const glm::vec3 dir = glm::vec3(v) / v.w;
+        const glm::vec3 p = glm::vec3(to_world * glm::vec4(dir * (z / -dir.z), 1.0f));
+        const glm::vec3 shift(halton(uint32_t(y * w + x) + 7, 7), halton(uint32_t(y * w + x) + 7, 11),
+                              halton(uint32_t(y * w + x) + 7, 13));
+        int in = 0;
+        for (int i = 0; i < samples; ++i) in += caster.inside(p + radius * ball_point(uint32_t(i), shift));
+        out.data[size_t(y) * w + x] = float(in) / float(samples);
+      }
+    }
+  };
+  const int threads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(rows, h * t / threads, h * (t + 1) / threads);
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+}  // namespace core

@@ -1,0 +1,35 @@
+// ao_truth.hpp: the scene's true volumetric obscurance, the ground truth SSAO is measured against
+// (DESIGN.md "Obscurance", ao_truth). For each pixel's surface point (from a linear-depth AOV), the
+// share of the ball of radius R around it that lies inside closed geometry: N low-discrepancy
+// points in the ball (a Halton sequence turned per pixel), each tested for insideness by ray
+// parity with Embree. Parity is counted per object (one Embree geometry each), a point inside any
+// object is inside, so objects may overlap; parts merged into one mesh that overlap each other
+// would read outside in their overlap (builtin:default's room corners and the Hero's neck, a few
+// cm^3). It knows what a depth buffer cannot: what lies behind a foreground object.
+#pragma once
+
+#include <memory>
+
+#include "core/frame.hpp"
+#include "core/frame_plan.hpp"
+#include "core/scene.hpp"
+
+namespace core {
+
+class SceneRaycaster {
+ public:
+  explicit SceneRaycaster(const Scene& scene);
+  ~SceneRaycaster();
+  SceneRaycaster(const SceneRaycaster&) = delete;
+  SceneRaycaster& operator=(const SceneRaycaster&) = delete;
+  bool inside(const glm::vec3& p) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// ao_truth for every pixel of `depth` (linear view depth, 0 = background -> 0.5, as ao there).
+Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius, int samples = 256);
+
+}  // namespace core
