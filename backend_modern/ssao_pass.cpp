@@ -22,6 +22,7 @@ enum : GLint {
   kPoints = 8,
   kWeights = 25,
   kTile = 42,
+  kBall = 106,
 };
 enum : GLint { kBilateralProjection = 0, kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };
 
@@ -29,7 +30,7 @@ enum : GLint { kBilateralProjection = 0, kDirection = 1, kThreshold = 2, kBilate
 
 SsaoPass::~SsaoPass() {
   auto& gl = d_.gl;
-  for (GLuint p : {vo_, reference_, bilateral_}) gl.DeleteProgram(p);
+  for (GLuint p : {vo_, points_, reference_, bilateral_}) gl.DeleteProgram(p);
   gl.DeleteVertexArrays(1, &vao_);
   gl.DeleteFramebuffers(kTargets, fbo_);
   gl.DeleteTextures(kTargets, tex_);
@@ -39,6 +40,9 @@ core::Result<bool> SsaoPass::init() {
   auto vo = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 0\n");
   if (!vo) return vo.error();
   vo_ = *vo;
+  auto pts = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 0\n#define TL_POINTS 1\n");
+  if (!pts) return pts.error();
+  points_ = *pts;
   auto ref = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 1\n");
   if (!ref) return ref.error();
   reference_ = *ref;
@@ -84,6 +88,9 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
   gl.ProgramUniform2fv(prog, kPoints, GLsizei(std::min<size_t>(s.points.size(), 17)), glm::value_ptr(s.points[0]));
   gl.ProgramUniform1fv(prog, kWeights, GLsizei(std::min<size_t>(s.weights.size(), 17)), s.weights.data());
   gl.ProgramUniform1fv(prog, kTile, GLsizei(std::min<size_t>(s.tile_angles.size(), 64)), s.tile_angles.data());
+  if (!s.ball_points.empty()) {
+    gl.ProgramUniform3fv(prog, kBall, GLsizei(std::min<size_t>(s.ball_points.size(), 16)), glm::value_ptr(s.ball_points[0]));
+  }
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
@@ -110,7 +117,7 @@ void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* fram
   gl.BindVertexArray(vao_);
   {
     PassTimer t(d_, frame, "ssao", time_passes);
-    estimate(vo_, plan, depth, kRaw);
+    estimate(plan.ssao.method == core::SsaoMethod::kPoints ? points_ : vo_, plan, depth, kRaw);
   }
   {
     PassTimer t(d_, frame, "bilateral", time_passes);

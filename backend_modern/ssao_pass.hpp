@@ -28,7 +28,7 @@ class SsaoPass {
   void estimate(GLuint program, const core::FramePlan& plan, GLuint depth, int target);
   void filter(const core::FramePlan& plan, GLuint depth, int from, int to, glm::vec2 direction);
   GlDevice& d_;
-  GLuint vo_ = 0, reference_ = 0, bilateral_ = 0, vao_ = 0;
+  GLuint vo_ = 0, points_ = 0, reference_ = 0, bilateral_ = 0, vao_ = 0;
   GLuint tex_[kTargets] = {}, fbo_[kTargets] = {};
   int width_ = 0, height_ = 0;
 };

@@ -27,7 +27,9 @@
 
 namespace core {
 
-enum class SsaoMethod { kOff, kVolumetric };
+// kVolumetric: the talk's line integrals (--ssao vo). kPoints: the classic rival it is compared
+// against, 16 points in the sphere each fully occluded or not (--ssao points).
+enum class SsaoMethod { kOff, kVolumetric, kPoints };
 
 struct SsaoPlan {
   SsaoMethod method = SsaoMethod::kOff;
@@ -41,6 +43,10 @@ struct SsaoPlan {
   std::vector<float> tile_angles;  // row-major tile_size^2 rotations
   int reference_grid = 64;         // ao_reference: G x G lines over the disk, chord-weighted
   float depth_threshold = 0.05f;   // bilateral: a tap is kept when |z - z0| < threshold * z0
+  // kPoints: 16 points of the unit ball (8 Halton 2, 3, 5 and their mirrors, so that a plane reads
+  // 0.5: the rival at its best), turned per pixel about the view axis by
+  // the same tile; a point is occluded when the depth buffer's surface there is in front of it.
+  std::vector<glm::vec3> ball_points;
 };
 
 // The 5-tap Gaussian of the cross-bilateral filter (sigma 1), normalised.

@@ -36,8 +36,10 @@ Result<Texture> decode_texture(std::span<const uint8_t> encoded, const std::stri
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // keep the stored colour, not premultiplied
   OIIO::ImageSpec spec;
+  // The reader's own message is not asked for (ImageInput::geterror): OpenImageIO 2.4 keeps a
+  // per-thread copy of it that LeakSanitizer reports. The cause is one of these two.
   if (!in->open(std::string("memory.") + format, spec, config)) {
-    return bad_input(name + ": cannot decode: " + one_line(in->geterror()));
+    return bad_input(name + ": cannot decode: its " + format + " header is invalid or cut short");
   }
   if (spec.width < 1 || spec.height < 1 || spec.width > max_side || spec.height > max_side) {
     return bad_input(name + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
@@ -55,7 +57,7 @@ Result<Texture> decode_texture(std::span<const uint8_t> encoded, const std::stri
   const int nc = spec.nchannels;
   std::vector<uint8_t> pixels(static_cast<size_t>(spec.width) * spec.height * nc);
   if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, pixels.data())) {
-    return bad_input(name + ": cannot decode: " + one_line(in->geterror()));
+    return bad_input(name + ": cannot decode: its " + format + " data is invalid or cut short");
   }
   in->close();
   Texture t;

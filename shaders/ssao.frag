@@ -6,6 +6,11 @@
 #ifndef TL_REFERENCE
 #define TL_REFERENCE 0
 #endif
+// TL_POINTS 1 builds the classic rival: 16 points in the sphere (core::SsaoPlan::ball_points),
+// each fully occluded when the depth buffer's surface lies in front of it.
+#ifndef TL_POINTS
+#define TL_POINTS 0
+#endif
 layout(binding = 0) uniform sampler2D u_depth;  // window depth of the pre-pass
 
 layout(location = 0) uniform mat4 u_projection;
@@ -18,6 +23,7 @@ layout(location = 6) uniform int u_grid;
 layout(location = 8) uniform vec2 u_points[17];
 layout(location = 25) uniform float u_weights[17];
 layout(location = 42) uniform float u_tile[64];
+layout(location = 106) uniform vec3 u_ball[16];
 
 layout(location = 0) out vec4 o_ao;  // r: AO; g, b: the shadow channels (1 until shadows land)
 
@@ -82,6 +88,23 @@ void main() {
     }
   }
   ao /= total;
+#elif TL_POINTS
+  int t = u_tile_size;
+  float a = u_tile[(pix.y % t) * t + (pix.x % t)];
+  mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
+  int occluded = 0;
+  for (int i = 0; i < 16; ++i) {
+    vec3 s = u_ball[i];
+    s.xy = rot * s.xy;
+    // The point at view depth z + R s.z (behind is +), seen at screen offset R s.xy (at depth z).
+    ivec2 texel = ivec2(floor(c + s.xy * r_px));
+    if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, textureSize(u_depth, 0)))) {
+      occluded += (s.z > 0.0) ? 1 : 0;  // off screen: assume the plane continues
+      continue;
+    }
+    occluded += view_depth(texel) < z + u_radius * s.z ? 1 : 0;
+  }
+  ao = float(occluded) / 16.0;
 #else
   int t = u_tile_size;
   float a = u_tile[(pix.y % t) * t + (pix.x % t)];

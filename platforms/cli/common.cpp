@@ -62,8 +62,9 @@ core::Result<std::vector<std::string>> parse_aovs(const std::string& text) {
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode) {
   if (mode == "off") return core::SsaoMethod::kOff;
   if (mode == "vo") return core::SsaoMethod::kVolumetric;
-  if (mode == "points" || mode == "horizon") {
-    return core::bad_input("--ssao " + mode + ": this rival method is not supported yet (vo or off)");
+  if (mode == "points") return core::SsaoMethod::kPoints;
+  if (mode == "horizon") {
+    return core::bad_input("--ssao horizon: this rival method is not supported yet (vo, points or off)");
   }
   return core::bad_input("--ssao '" + mode + "': expected vo, points, horizon or off");
 }

@@ -190,3 +190,25 @@ TEST(Ssao, the_filter_keeps_a_depth_step_sharp) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Ssao, the_points_rival_reads_one_half_on_a_facing_plane_in_the_same_harness) {
+  core::Scene s = empty_scene();
+  add_box(s, {40, 40, 0.1f}, glm::translate(glm::mat4(1), {0, 0, -6.05f}));
+  core::PlanSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  ps.ssao = core::SsaoMethod::kPoints;
+  platform::Session session = open_or_fail("modern", "egl", kW, kH);
+  const core::Frame f = render_or_fail(session, core::plan_frame(s, s.camera, ps), {"ao_raw", "ao"});
+  double sum = 0, spread = 0;
+  for (float a : f.aovs.at("ao_raw").data) sum += a;
+  const double mean = sum / f.aovs.at("ao_raw").data.size();
+  for (float a : f.aovs.at("ao_raw").data) spread = std::max(spread, std::abs(a - mean));
+  std::printf("points rival on a facing plane: ao_raw mean %.4f, max deviation %.4f (16 binary samples)\n", mean,
+              spread);
+  EXPECT_NEAR(mean, 0.5, 0.01);  // 8 points and their mirrors: 8 behind any plane through the centre
+}
+
+}  // namespace
