@@ -1,5 +1,7 @@
 #include "core/texture_decode.hpp"
 
+#include <string_view>
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -12,6 +14,24 @@ const char* format_of(std::span<const uint8_t> b) {
   if (b.size() >= 8 && std::equal(kPng, kPng + 8, b.begin())) return "png";
   if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) return "jpeg";
   return nullptr;
+}
+
+// A PNG's chunks (length, type, data, CRC) must all lie inside the bytes and end with IEND. Checked
+// here because OpenImageIO 2.4's PNG reader leaks a string (it longjmps past it) when libpng reads
+// past the end of a cut-short file; with whole chunks libpng never does.
+std::string png_structure_problem(std::span<const uint8_t> b) {
+  size_t at = 8;
+  while (true) {
+    if (b.size() - at < 12) return "its PNG chunks are cut short at byte " + std::to_string(at);
+    const uint32_t length = (uint32_t{b[at]} << 24) | (uint32_t{b[at + 1]} << 16) |
+                            (uint32_t{b[at + 2]} << 8) | uint32_t{b[at + 3]};
+    const bool iend = b[at + 4] == 'I' && b[at + 5] == 'E' && b[at + 6] == 'N' && b[at + 7] == 'D';
+    if (length > b.size() - at - 12) {
+      return "its PNG chunk at byte " + std::to_string(at) + " overruns the data";
+    }
+    at += 12 + static_cast<size_t>(length);
+    if (iend) return "";
+  }
 }
 
 std::string one_line(std::string s) {
@@ -28,6 +48,10 @@ Result<Texture> decode_texture(std::span<const uint8_t> encoded, const std::stri
                                int max_side, uint64_t* budget_bytes) {
   const char* format = format_of(encoded);
   if (!format) return bad_input(name + ": not a PNG or JPEG image");
+  if (format == std::string_view("png")) {
+    const std::string problem = png_structure_problem(encoded);
+    if (!problem.empty()) return bad_input(name + ": cannot decode: " + problem);
+  }
   OIIO::Filesystem::IOMemReader proxy(encoded.data(), encoded.size());
   auto in = OIIO::ImageInput::create(format, false, nullptr, &proxy);
   if (!in) return bad_input(name + ": no " + format + " reader: " + one_line(OIIO::geterror()));

@@ -294,6 +294,8 @@ TEST_F(SmallGltfTextured, oversized_missing_and_undecodable_images_are_errors) {
       std::string::npos);
   set_image({{"uri", "data:image/png;base64," + base64("not an image at all")}});
   EXPECT_NE(load_error(write()).find("image 0: not a PNG or JPEG image"), std::string::npos);
+  // A PNG cut short is refused before OpenImageIO reads it (its reader leaks when libpng reads past
+  // the end, found by LeakSanitizer in the asan build).
   std::string cut = png_bytes(dir_, 16, 16);
   cut.resize(cut.size() / 2);
   set_image({{"uri", "data:image/png;base64," + base64(cut)}});
