@@ -5,7 +5,8 @@
 namespace legacy {
 
 void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-                  const VertexColor& color, const std::function<void(const core::DrawItem&)>& per_draw) {
+                  const VertexColor& color,
+                  const std::function<void(const core::DrawItem&)>& per_draw) {
   auto& gl = d.gl;
   std::vector<glm::vec4> colors;
   gl.MatrixMode(GL_MODELVIEW);
@@ -28,7 +29,8 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
     gl.VertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
     gl.NormalPointer(GL_FLOAT, 0, mesh.normals.data());
     gl.ColorPointer(4, GL_FLOAT, 0, colors.data());
-    gl.DrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT, mesh.indices.data());
+    gl.DrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT,
+                    mesh.indices.data());
     gl.DisableClientState(GL_COLOR_ARRAY);
     gl.DisableClientState(GL_NORMAL_ARRAY);
     gl.DisableClientState(GL_VERTEX_ARRAY);

@@ -17,6 +17,7 @@ namespace legacy {
 using VertexColor = std::function<glm::vec4(const core::DrawItem&, float blend)>;
 
 void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-                  const VertexColor& color, const std::function<void(const core::DrawItem&)>& per_draw);
+                  const VertexColor& color,
+                  const std::function<void(const core::DrawItem&)>& per_draw);
 
 }  // namespace legacy

@@ -16,8 +16,8 @@ class ForwardPass {
   ~ForwardPass();
   core::Result<bool> init();
   // volume_keep: the volume pass's buffer; ao: the filtered SSAO target (0 when not planned).
-  void draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets, GLuint volume_keep,
-            GLuint ao, bool with_aovs);
+  void draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets,
+            GLuint volume_keep, GLuint ao, bool with_aovs);
 
  private:
   GlDevice& d_;

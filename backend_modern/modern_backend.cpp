@@ -15,7 +15,8 @@
 namespace modern {
 namespace {
 
-const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth", "volume", "ao_raw", "ao", "ao_reference"};
+const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth",
+                                        "volume",  "ao_raw", "ao",     "ao_reference"};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -37,7 +38,8 @@ void read_rows(GlDevice& d, GLuint fbo, int attachment, int w, int h, GLenum for
 
 class ModernBackend final : public core::Backend {
  public:
-  ModernBackend() : meshes_(d_), targets_(d_), prepass_(d_), volumes_(d_), ssao_(d_), forward_(d_) {}
+  ModernBackend()
+      : meshes_(d_), targets_(d_), prepass_(d_), volumes_(d_), ssao_(d_), forward_(d_) {}
 
   core::Result<bool> init(const core::GetProcAddress& gpa) {
     const int version =
@@ -119,7 +121,8 @@ class ModernBackend final : public core::Backend {
         return core::bad_input("modern backend: AOV '" + a + "' needs SSAO on (--ssao vo)");
       }
       if (a == "ao_reference" && !plan.ssao.reference) {
-        return core::bad_input("modern backend: AOV 'ao_reference' was not planned (PlanSettings::ssao_reference)");
+        return core::bad_input(
+            "modern backend: AOV 'ao_reference' was not planned (PlanSettings::ssao_reference)");
       }
     }
     return {};
@@ -128,7 +131,8 @@ class ModernBackend final : public core::Backend {
   void read_texture_red(GLuint tex, int w, int h, std::vector<float>& out) {
     std::vector<float> rgba(static_cast<size_t>(w) * h * 4);
     d_.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    d_.gl.GetTextureImage(tex, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(float)), rgba.data());
+    d_.gl.GetTextureImage(tex, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(float)),
+                          rgba.data());
     out.assign(static_cast<size_t>(w) * h, 0.0f);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) out[(h - 1 - y) * size_t(w) + x] = rgba[4 * (y * size_t(w) + x)];
@@ -138,7 +142,9 @@ class ModernBackend final : public core::Backend {
   void read_aov(const core::FramePlan& plan, const std::string& name, core::Frame& frame) {
     core::Aov aov;
     if (name.rfind("ao", 0) == 0) {
-      const GLuint tex = name == "ao_raw" ? ssao_.raw() : name == "ao" ? ssao_.filtered() : ssao_.reference();
+      const GLuint tex = name == "ao_raw" ? ssao_.raw()
+                         : name == "ao"   ? ssao_.filtered()
+                                          : ssao_.reference();
       read_texture_red(tex, plan.width, plan.height, aov.data);
       frame.aovs[name] = std::move(aov);
       return;

@@ -40,7 +40,8 @@ core::Result<bool> SsaoPass::init() {
   auto vo = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 0\n");
   if (!vo) return vo.error();
   vo_ = *vo;
-  auto pts = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 0\n#define TL_POINTS 1\n");
+  auto pts = build_program(d_, "fullscreen.vert", "ssao.frag",
+                           "#define TL_REFERENCE 0\n#define TL_POINTS 1\n");
   if (!pts) return pts.error();
   points_ = *pts;
   auto ref = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 1\n");
@@ -85,29 +86,36 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
   gl.ProgramUniform1i(prog, kPairs, int(s.points.size() / 2));
   gl.ProgramUniform1i(prog, kTileSize, s.tile_size);
   gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
-  gl.ProgramUniform2fv(prog, kPoints, GLsizei(std::min<size_t>(s.points.size(), 17)), glm::value_ptr(s.points[0]));
-  gl.ProgramUniform1fv(prog, kWeights, GLsizei(std::min<size_t>(s.weights.size(), 17)), s.weights.data());
-  gl.ProgramUniform1fv(prog, kTile, GLsizei(std::min<size_t>(s.tile_angles.size(), 64)), s.tile_angles.data());
+  gl.ProgramUniform2fv(prog, kPoints, GLsizei(std::min<size_t>(s.points.size(), 17)),
+                       glm::value_ptr(s.points[0]));
+  gl.ProgramUniform1fv(prog, kWeights, GLsizei(std::min<size_t>(s.weights.size(), 17)),
+                       s.weights.data());
+  gl.ProgramUniform1fv(prog, kTile, GLsizei(std::min<size_t>(s.tile_angles.size(), 64)),
+                       s.tile_angles.data());
   if (!s.ball_points.empty()) {
-    gl.ProgramUniform3fv(prog, kBall, GLsizei(std::min<size_t>(s.ball_points.size(), 16)), glm::value_ptr(s.ball_points[0]));
+    gl.ProgramUniform3fv(prog, kBall, GLsizei(std::min<size_t>(s.ball_points.size(), 16)),
+                         glm::value_ptr(s.ball_points[0]));
   }
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void SsaoPass::filter(const core::FramePlan& plan, GLuint depth, int from, int to, glm::vec2 direction) {
+void SsaoPass::filter(const core::FramePlan& plan, GLuint depth, int from, int to,
+                      glm::vec2 direction) {
   auto& gl = d_.gl;
   gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_[to]);
   gl.UseProgram(bilateral_);
   gl.BindTextureUnit(0, tex_[from]);
   gl.BindTextureUnit(1, depth);
-  gl.ProgramUniformMatrix4fv(bilateral_, kBilateralProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
+  gl.ProgramUniformMatrix4fv(bilateral_, kBilateralProjection, 1, GL_FALSE,
+                             glm::value_ptr(plan.projection));
   gl.ProgramUniform2f(bilateral_, kDirection, direction.x, direction.y);
   gl.ProgramUniform1f(bilateral_, kThreshold, plan.ssao.depth_threshold);
   gl.ProgramUniform1fv(bilateral_, kBilateralWeights, 5, core::kBilateralWeights);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* frame, bool time_passes) {
+void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* frame,
+                    bool time_passes) {
   ensure(plan.width, plan.height);
   auto& gl = d_.gl;
   gl.Viewport(0, 0, plan.width, plan.height);

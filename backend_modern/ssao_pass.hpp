@@ -17,7 +17,8 @@ class SsaoPass {
   ~SsaoPass();
   core::Result<bool> init();
   // Fills ao_raw (and ao_reference when planned), then filters into filtered().
-  void draw(const core::FramePlan& plan, GLuint depth_texture, core::Frame* frame, bool time_passes);
+  void draw(const core::FramePlan& plan, GLuint depth_texture, core::Frame* frame,
+            bool time_passes);
   GLuint raw() const { return tex_[kRaw]; }
   GLuint filtered() const { return tex_[kFiltered]; }
   GLuint reference() const { return tex_[kReference]; }

@@ -9,8 +9,15 @@ namespace modern {
 namespace {
 
 // Uniform locations fixed by layout(location) in volume.vert / volume.frag.
-enum : GLint { kProxyModelView = 0, kProjection = 1, kInverseProjection = 2, kViewToVolume = 3,
-               kShape = 4, kFalloffStart = 5, kViewport = 6 };
+enum : GLint {
+  kProxyModelView = 0,
+  kProjection = 1,
+  kInverseProjection = 2,
+  kViewToVolume = 3,
+  kShape = 4,
+  kFalloffStart = 5,
+  kViewport = 6
+};
 
 }  // namespace
 
@@ -30,9 +37,11 @@ VolumePass::Proxy VolumePass::upload(const core::Mesh& mesh) {
   auto& gl = d_.gl;
   Proxy p;
   gl.CreateBuffers(1, &p.vbo);
-  gl.NamedBufferStorage(p.vbo, GLsizeiptr(mesh.positions.size() * sizeof(glm::vec3)), mesh.positions.data(), 0);
+  gl.NamedBufferStorage(p.vbo, GLsizeiptr(mesh.positions.size() * sizeof(glm::vec3)),
+                        mesh.positions.data(), 0);
   gl.CreateBuffers(1, &p.ibo);
-  gl.NamedBufferStorage(p.ibo, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(), 0);
+  gl.NamedBufferStorage(p.ibo, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
+                        mesh.indices.data(), 0);
   gl.CreateVertexArrays(1, &p.vao);
   gl.VertexArrayVertexBuffer(p.vao, 0, p.vbo, 0, sizeof(glm::vec3));
   gl.VertexArrayElementBuffer(p.vao, p.ibo);
@@ -83,12 +92,15 @@ void VolumePass::draw(const core::FramePlan& plan, GLuint depth_texture) {
   gl.UseProgram(program_);
   gl.BindTextureUnit(0, depth_texture);
   gl.ProgramUniformMatrix4fv(program_, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
-  gl.ProgramUniformMatrix4fv(program_, kInverseProjection, 1, GL_FALSE, glm::value_ptr(plan.inverse_projection));
+  gl.ProgramUniformMatrix4fv(program_, kInverseProjection, 1, GL_FALSE,
+                             glm::value_ptr(plan.inverse_projection));
   gl.ProgramUniform2f(program_, kViewport, float(plan.width), float(plan.height));
   for (const core::PlannedVolume& v : plan.volumes) {
     const Proxy& p = v.shape == 0 ? ball_ : cube_;
-    gl.ProgramUniformMatrix4fv(program_, kProxyModelView, 1, GL_FALSE, glm::value_ptr(v.proxy_model_view));
-    gl.ProgramUniformMatrix4fv(program_, kViewToVolume, 1, GL_FALSE, glm::value_ptr(v.view_to_volume));
+    gl.ProgramUniformMatrix4fv(program_, kProxyModelView, 1, GL_FALSE,
+                               glm::value_ptr(v.proxy_model_view));
+    gl.ProgramUniformMatrix4fv(program_, kViewToVolume, 1, GL_FALSE,
+                               glm::value_ptr(v.view_to_volume));
     gl.ProgramUniform1i(program_, kShape, v.shape);
     gl.ProgramUniform1f(program_, kFalloffStart, v.falloff_start);
     gl.BindVertexArray(p.vao);

@@ -21,14 +21,14 @@ SceneRaycaster::SceneRaycaster(const Scene& scene) : impl_(std::make_unique<Impl
   for (const Object& o : scene.objects) {
     const Mesh& m = scene.meshes[o.mesh];
     RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), m.positions.size()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.positions.size()));
     for (size_t i = 0; i < m.positions.size(); ++i) {
       const glm::vec3 w = glm::vec3(o.world * glm::vec4(m.positions[i], 1.0f));
       v[3 * i] = w.x, v[3 * i + 1] = w.y, v[3 * i + 2] = w.z;
     }
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                               3 * sizeof(unsigned), m.indices.size() / 3));
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.indices.size() / 3));
     for (size_t i = 0; i < m.indices.size(); ++i) idx[i] = m.indices[i];
     rtcCommitGeometry(g);
     rtcAttachGeometry(impl_->scene, g);
@@ -83,7 +83,8 @@ float halton(uint32_t i, uint32_t base) {
 // The i-th of N points of the unit ball: Halton (2, 3, 5) turned by a per-pixel offset, mapped
 // to the ball by radius cbrt(u) and a uniform direction.
 glm::vec3 ball_point(uint32_t i, const glm::vec3& shift) {
-  const glm::vec3 u = glm::fract(glm::vec3(halton(i + 1, 2), halton(i + 1, 3), halton(i + 1, 5)) + shift);
+  const glm::vec3 u =
+      glm::fract(glm::vec3(halton(i + 1, 2), halton(i + 1, 3), halton(i + 1, 5)) + shift);
   const float r = std::cbrt(u.x), z = 2.0f * u.y - 1.0f, phi = 6.2831853f * u.z;
   const float s = std::sqrt(std::max(0.0f, 1.0f - z * z));
   return r * glm::vec3(s * std::cos(phi), s * std::sin(phi), z);
@@ -91,7 +92,8 @@ glm::vec3 ball_point(uint32_t i, const glm::vec3& shift) {
 
 }  // namespace
 
-Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius, int samples) {
+Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius,
+             int samples) {
   const SceneRaycaster caster(scene);
   const int w = plan.width, h = plan.height;
   Aov out{1, std::vector<float>(static_cast<size_t>(w) * h, 0.5f)};
@@ -101,13 +103,16 @@ Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float 
       for (int x = 0; x < w; ++x) {
         const float z = depth.data[size_t(y) * w + x];
         if (z <= 0.0f) continue;
-        const glm::vec4 v = plan.inverse_projection * glm::vec4((x + 0.5f) / w * 2 - 1, 1 - (y + 0.5f) / h * 2, 1, 1);
+        const glm::vec4 v = plan.inverse_projection *
+                            glm::vec4((x + 0.5f) / w * 2 - 1, 1 - (y + 0.5f) / h * 2, 1, 1);
         const glm::vec3 dir = glm::vec3(v) / v.w;
         const glm::vec3 p = glm::vec3(to_world * glm::vec4(dir * (z / -dir.z), 1.0f));
-        const glm::vec3 shift(halton(uint32_t(y * w + x) + 7, 7), halton(uint32_t(y * w + x) + 7, 11),
+        const glm::vec3 shift(halton(uint32_t(y * w + x) + 7, 7),
+                              halton(uint32_t(y * w + x) + 7, 11),
                               halton(uint32_t(y * w + x) + 7, 13));
         int in = 0;
-        for (int i = 0; i < samples; ++i) in += caster.inside(p + radius * ball_point(uint32_t(i), shift));
+        for (int i = 0; i < samples; ++i)
+          in += caster.inside(p + radius * ball_point(uint32_t(i), shift));
         out.data[size_t(y) * w + x] = float(in) / float(samples);
       }
     }

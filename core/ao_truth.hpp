@@ -30,6 +30,7 @@ class SceneRaycaster {
 };
 
 // ao_truth for every pixel of `depth` (linear view depth, 0 = background -> 0.5, as ao there).
-Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius, int samples = 256);
+Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius,
+             int samples = 256);
 
 }  // namespace core

@@ -4,8 +4,8 @@
 #include <tuple>
 
 #include "core/rig.hpp"
-#include "core/volume.hpp"
 #include "core/view.hpp"
+#include "core/volume.hpp"
 
 namespace core {
 namespace {
@@ -44,7 +44,8 @@ bool overlaps(const Bounds& a, const Bounds& b) {
 }
 
 // The blend at every vertex of every draw that a volume's proxy touches (legacy path).
-std::vector<std::vector<float>> plan_vertex_blend(const Scene& scene, const std::vector<DrawItem>& draws) {
+std::vector<std::vector<float>> plan_vertex_blend(const Scene& scene,
+                                                  const std::vector<DrawItem>& draws) {
   std::vector<std::vector<float>> out(draws.size());
   if (scene.volumes.empty()) return out;
   std::vector<Bounds> proxies;
@@ -117,7 +118,8 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
 
   const Sh9 dark9 = sh_pad9(p.dark_sh_view);
   const int n = settings.sphere_lut_size;
-  std::tie(p.ambient_lut_aov, p.dark_lut_aov) = bake_sphere_lut_range_pair(p.light_sh_view, dark9, n);
+  std::tie(p.ambient_lut_aov, p.dark_lut_aov) =
+      bake_sphere_lut_range_pair(p.light_sh_view, dark9, n);
   p.color_lut_gain = 0.5f * p.exposure;
   p.ambient_lut_color = bake_sphere_lut_gain(p.light_sh_view, n, p.color_lut_gain);
   p.dark_lut_color = bake_sphere_lut_gain(dark9, n, p.color_lut_gain);
@@ -125,8 +127,8 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   p.direct_aov_gain = sun_max > 0.0f ? 1.0f / sun_max : 1.0f;
 
   p.draws = plan_draws(scene, p.view);
-  p.ssao = plan_ssao(settings.ssao, settings.ssao_reference, scene.settings.ssao_radius, p.projection,
-                     settings.height);
+  p.ssao = plan_ssao(settings.ssao, settings.ssao_reference, scene.settings.ssao_radius,
+                     p.projection, settings.height);
   if (settings.volumes) {
     p.volumes = plan_volumes(scene, p.view);
     p.vertex_blend = plan_vertex_blend(scene, p.draws);

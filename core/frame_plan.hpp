@@ -10,8 +10,8 @@
 
 #include "core/scene.hpp"
 #include "core/sh.hpp"
-#include "core/ssao_plan.hpp"
 #include "core/sphere_lut.hpp"
+#include "core/ssao_plan.hpp"
 
 namespace core {
 
@@ -35,9 +35,9 @@ struct PlanSettings {
 
 // One ambient volume, ready for the modern volume pass.
 struct PlannedVolume {
-  int shape = 0;                    // 0 sphere, 1 box (core::Volume::Shape)
-  glm::mat4 proxy_model_view{1.0f}; // the proxy mesh (unit ball / cube, scale_bias applied)
-  glm::mat4 view_to_volume{1.0f};   // view space -> the volume's unit ball / cube
+  int shape = 0;                     // 0 sphere, 1 box (core::Volume::Shape)
+  glm::mat4 proxy_model_view{1.0f};  // the proxy mesh (unit ball / cube, scale_bias applied)
+  glm::mat4 view_to_volume{1.0f};    // view space -> the volume's unit ball / cube
   float falloff_start = 0.0f;
 };
 

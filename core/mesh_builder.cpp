@@ -44,20 +44,25 @@ void compute_bounds(Mesh& mesh) {
   }
 }
 
-Mesh make_box(const glm::vec3& size) { return make_box_tessellated(size, 1e30f); }
+Mesh make_box(const glm::vec3& size) {
+  return make_box_tessellated(size, 1e30f);
+}
 
 Mesh make_box_tessellated(const glm::vec3& size, float max_edge) {
   const glm::vec3 h = 0.5f * size;
   Mesh m;
   m.name = "box";
   // +X, -X, +Y, -Y, +Z, -Z; each quad counter-clockwise seen from outside.
-  add_quad(m, {h.x, -h.y, h.z}, {h.x, -h.y, -h.z}, {h.x, h.y, -h.z}, {h.x, h.y, h.z}, {1, 0, 0}, max_edge);
+  add_quad(m, {h.x, -h.y, h.z}, {h.x, -h.y, -h.z}, {h.x, h.y, -h.z}, {h.x, h.y, h.z}, {1, 0, 0},
+           max_edge);
   add_quad(m, {-h.x, -h.y, -h.z}, {-h.x, -h.y, h.z}, {-h.x, h.y, h.z}, {-h.x, h.y, -h.z},
            {-1, 0, 0}, max_edge);
-  add_quad(m, {-h.x, h.y, h.z}, {h.x, h.y, h.z}, {h.x, h.y, -h.z}, {-h.x, h.y, -h.z}, {0, 1, 0}, max_edge);
+  add_quad(m, {-h.x, h.y, h.z}, {h.x, h.y, h.z}, {h.x, h.y, -h.z}, {-h.x, h.y, -h.z}, {0, 1, 0},
+           max_edge);
   add_quad(m, {-h.x, -h.y, -h.z}, {h.x, -h.y, -h.z}, {h.x, -h.y, h.z}, {-h.x, -h.y, h.z},
            {0, -1, 0}, max_edge);
-  add_quad(m, {-h.x, -h.y, h.z}, {h.x, -h.y, h.z}, {h.x, h.y, h.z}, {-h.x, h.y, h.z}, {0, 0, 1}, max_edge);
+  add_quad(m, {-h.x, -h.y, h.z}, {h.x, -h.y, h.z}, {h.x, h.y, h.z}, {-h.x, h.y, h.z}, {0, 0, 1},
+           max_edge);
   add_quad(m, {h.x, -h.y, -h.z}, {-h.x, -h.y, -h.z}, {-h.x, h.y, -h.z}, {h.x, h.y, -h.z},
            {0, 0, -1}, max_edge);
   compute_bounds(m);
@@ -125,7 +130,8 @@ Mesh make_cylinder(float radius, float height, int segments) {
   return m;
 }
 
-Mesh make_grid_slab(const std::vector<float>& xs, const std::vector<float>& zs, float y0, float y1) {
+Mesh make_grid_slab(const std::vector<float>& xs, const std::vector<float>& zs, float y0,
+                    float y1) {
   Mesh m;
   m.name = "slab";
   const float x0 = xs.front(), x1 = xs.back(), z0 = zs.front(), z1 = zs.back();

@@ -18,14 +18,16 @@ const std::vector<RigPreset>& rig_presets() {
     std::vector<RigPreset> p;
     p.push_back({"day", make_builtin_scene("default").value().light_rig});
     // Dusk: a warm low sky from +x, cool from the rest, the artists' negative light below.
-    p.push_back({"dusk", axes({0.45f, 0.25f, 0.12f}, {0.08f, 0.08f, 0.14f}, {0.22f, 0.18f, 0.22f},
-                              {-0.06f, -0.05f, -0.04f}, {0.12f, 0.09f, 0.08f}, {0.07f, 0.07f, 0.10f})});
+    p.push_back(
+        {"dusk", axes({0.45f, 0.25f, 0.12f}, {0.08f, 0.08f, 0.14f}, {0.22f, 0.18f, 0.22f},
+                      {-0.06f, -0.05f, -0.04f}, {0.12f, 0.09f, 0.08f}, {0.07f, 0.07f, 0.10f})});
     // Night: dim and blue, with a stronger negative light that sinks the undersides.
-    p.push_back({"night", axes({0.04f, 0.05f, 0.09f}, {0.04f, 0.05f, 0.09f}, {0.08f, 0.10f, 0.20f},
-                               {-0.05f, -0.05f, -0.06f}, {0.04f, 0.05f, 0.09f}, {0.04f, 0.05f, 0.09f})});
+    p.push_back(
+        {"night", axes({0.04f, 0.05f, 0.09f}, {0.04f, 0.05f, 0.09f}, {0.08f, 0.10f, 0.20f},
+                       {-0.05f, -0.05f, -0.06f}, {0.04f, 0.05f, 0.09f}, {0.04f, 0.05f, 0.09f})});
     // Overcast: nearly uniform grey light.
-    p.push_back({"overcast", axes(glm::vec3(0.28f), glm::vec3(0.28f), glm::vec3(0.40f), glm::vec3(0.18f),
-                                  glm::vec3(0.28f), glm::vec3(0.28f))});
+    p.push_back({"overcast", axes(glm::vec3(0.28f), glm::vec3(0.28f), glm::vec3(0.40f),
+                                  glm::vec3(0.18f), glm::vec3(0.28f), glm::vec3(0.28f))});
     return p;
   }();
   return presets;

@@ -10,11 +10,11 @@
 // the centre to that point, it crosses the line d = z (1 - z / z_s) behind the centre (similar
 // triangles). Plain z_s - z makes the pairs on a tilted plane asymmetric under perspective
 // (measured at 60 degrees: mean 0.4933, 99th-percentile error 0.038, against the 0.03 the issue
-// allows; see tests/modern/ssao_test.cpp). A sample off the screen is invalid too. The line's occupied share
-// is clamp((h - d) / (2h), 0, 1). A sample entirely in front of the sphere
-// (d < -h: a foreground occluder) is invalid and takes 1 minus its mirrored partner's value; both
-// invalid give 0.5 each. The centre adds 0.5. Weights are the samples' volumes, summing to 1, so a
-// flat plane reads 0.5.
+// allows; see tests/modern/ssao_test.cpp). A sample off the screen is invalid too. The line's
+// occupied share is clamp((h - d) / (2h), 0, 1). A sample entirely in front of the sphere (d < -h:
+// a foreground occluder) is invalid and takes 1 minus its mirrored partner's value; both invalid
+// give 0.5 each. The centre adds 0.5. Weights are the samples' volumes, summing to 1, so a flat
+// plane reads 0.5.
 //
 // Visibility in the final colour: ambient * clamp(2 (1 - ao), 0, 1), so 0.5 (a plane: nothing in
 // the way) is fully visible and 1 is black; the `ambient` AOV stays unoccluded (the legacy path
@@ -33,9 +33,9 @@ enum class SsaoMethod { kOff, kVolumetric, kPoints };
 
 struct SsaoPlan {
   SsaoMethod method = SsaoMethod::kOff;
-  bool reference = false;      // also compute ao_reference (dense lines; slow, for tests and reports)
-  float radius = 0.5f;         // world metres
-  float pixels_per_unit = 1;   // radius_px = radius * pixels_per_unit / z, from the projection
+  bool reference = false;  // also compute ao_reference (dense lines; slow, for tests and reports)
+  float radius = 0.5f;     // world metres
+  float pixels_per_unit = 1;  // radius_px = radius * pixels_per_unit / z, from the projection
   float max_radius_px = 64.0f;
   std::vector<glm::vec2> points;  // sample 0 the centre, then mirrored pairs
   std::vector<float> weights;     // the samples' volumes, summing to 1

@@ -45,7 +45,8 @@ float volume_falloff(float radius, float falloff_start) {
 }
 
 float volume_blend(const Volume& v, const glm::vec3& p_world) {
-  return volume_falloff(volume_radius(v, glm::inverse(volume_to_world(v)), p_world), v.falloff_start);
+  return volume_falloff(volume_radius(v, glm::inverse(volume_to_world(v)), p_world),
+                        v.falloff_start);
 }
 
 float volumes_blend(const std::vector<Volume>& volumes, const glm::vec3& p_world) {

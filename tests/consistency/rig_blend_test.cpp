@@ -37,7 +37,8 @@ TEST_P(RigBlend, ambient_at_t_is_the_lerp_of_the_two_rigs) {
       const float lerp = (1 - t) * a.aovs.at("ambient").data[i] + t * b.aovs.at("ambient").data[i];
       worst = std::max(worst, double(std::abs(m.aovs.at("ambient").data[i] - lerp)));
     }
-    std::printf("%s: blend day -> night at t = %.2f: max |ambient - lerp| %.5f\n", GetParam(), t, worst);
+    std::printf("%s: blend day -> night at t = %.2f: max |ambient - lerp| %.5f\n", GetParam(), t,
+                worst);
     // Legacy: each frame re-encodes its table over its own range, so three 8-bit roundings apart.
     EXPECT_LT(worst, legacy ? 0.012 : 1e-5);
   }

@@ -18,7 +18,8 @@ using namespace testing_gl;
 constexpr int kW = 256, kH = 192;
 const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth", "volume"};
 
-// A floor and two crates, every face cut into cells of `cell` metres, lit by builtin:default's rigs.
+// A floor and two crates, every face cut into cells of `cell` metres, lit by builtin:default's
+// rigs.
 core::Scene volume_scene(float cell, std::vector<core::Volume> volumes) {
   core::Scene s = default_scene();
   s.meshes.clear();
@@ -58,7 +59,8 @@ core::Volume box(glm::vec3 c, glm::vec3 size, glm::vec3 rot, float falloff) {
 }
 
 // World position at each pixel centre from a linear-depth AOV; blend = 0 where nothing was hit.
-std::vector<float> closed_form(const core::Scene& s, const core::FramePlan& plan, const core::Aov& depth) {
+std::vector<float> closed_form(const core::Scene& s, const core::FramePlan& plan,
+                               const core::Aov& depth) {
   std::vector<float> out(depth.data.size(), -1.0f);
   const glm::mat4 inv_view = glm::inverse(plan.view);
   for (int y = 0; y < kH; ++y) {
@@ -106,7 +108,8 @@ std::vector<Case> cases() {
       {"sphere_falloff_0_5", {sphere({0, 0.5f, 0}, 2.5f, 0.5f)}},
       {"sphere_falloff_0_85", {sphere({0, 0.5f, 0}, 2.5f, 0.85f)}},
       {"rotated_non_uniform_box", {box({0.3f, 0.5f, 0}, {5, 2, 2.5f}, {10, 35, -5}, 0.5f)}},
-      {"overlapping_volumes", {sphere({-1.2f, 0.3f, 0}, 2, 0.3f), box({1.2f, 0.6f, 0}, {3, 3, 3}, {0, 20, 0}, 0.2f)}},
+      {"overlapping_volumes",
+       {sphere({-1.2f, 0.3f, 0}, 2, 0.3f), box({1.2f, 0.6f, 0}, {3, 3, 3}, {0, 20, 0}, 0.2f)}},
       {"camera_inside", {sphere({0.5f, 3.2f, 6.5f}, 8.0f, 0.0f)}, true},
   };
 }
@@ -133,8 +136,10 @@ TEST(Volumes, volume_aov_matches_the_closed_form_on_both_backends) {
     const std::vector<float> truth = closed_form(s, r.plan, r.modern.aovs.at("depth"));
     const Errors em = error_of(r.modern.aovs.at("volume"), truth);
     const Errors el = error_of(r.legacy.aovs.at("volume"), truth);
-    std::printf("[volume %-24s] modern mean %.5f max %.4f | legacy (0.2 m cells) mean %.5f max %.4f | %zu px\n",
-                c.name, em.mean, em.max, el.mean, el.max, em.n);
+    std::printf(
+        "[volume %-24s] modern mean %.5f max %.4f | legacy (0.2 m cells) mean %.5f max %.4f | %zu "
+        "px\n",
+        c.name, em.mean, em.max, el.mean, el.max, em.n);
     EXPECT_GT(em.n, 2000u) << c.name;
     EXPECT_LE(em.mean, 0.01) << c.name;
     EXPECT_LE(el.mean, 0.03) << c.name;
@@ -147,8 +152,9 @@ TEST(Volumes, default_scene_indoor_volume_matches_the_closed_form) {
   const std::vector<float> truth = closed_form(s, r.plan, r.modern.aovs.at("depth"));
   const Errors em = error_of(r.modern.aovs.at("volume"), truth);
   const Errors el = error_of(r.legacy.aovs.at("volume"), truth);
-  std::printf("[volume builtin:default] modern mean %.5f max %.4f | legacy mean %.5f max %.4f | %zu px\n", em.mean,
-              em.max, el.mean, el.max, em.n);
+  std::printf(
+      "[volume builtin:default] modern mean %.5f max %.4f | legacy mean %.5f max %.4f | %zu px\n",
+      em.mean, em.max, el.mean, el.max, em.n);
   EXPECT_GT(em.n, 1000u);
   EXPECT_LE(em.mean, 0.01);
   EXPECT_LE(el.mean, 0.03);
@@ -178,14 +184,19 @@ TEST(Volumes, dark_rig_is_evaluated_from_exactly_its_first_four_coefficients) {
       if (r.modern.aovs.at("depth").data[y * kW + x] <= 0) continue;
       const glm::vec3 nrm = rgb_at(r.modern.aovs.at("normal"), kW, x, y);
       const glm::vec3 expect = core::sh_eval(dark4, nrm);
-      worst_m = std::max(worst_m, double(glm::length(rgb_at(r.modern.aovs.at("ambient"), kW, x, y) - expect)));
-      worst_l = std::max(worst_l, double(glm::length(rgb_at(r.legacy.aovs.at("ambient"), kW, x, y) - expect)));
-      band2_effect = std::max(band2_effect, double(glm::length(core::sh_eval(dark9, nrm) - expect)));
+      worst_m = std::max(
+          worst_m, double(glm::length(rgb_at(r.modern.aovs.at("ambient"), kW, x, y) - expect)));
+      worst_l = std::max(
+          worst_l, double(glm::length(rgb_at(r.legacy.aovs.at("ambient"), kW, x, y) - expect)));
+      band2_effect =
+          std::max(band2_effect, double(glm::length(core::sh_eval(dark9, nrm) - expect)));
       ++n;
     }
   }
-  std::printf("dark rig: |ambient - 4-coefficient eval| modern %.2e, legacy %.4f; band 2 would add up to %.3f (%zu px)\n",
-              worst_m, worst_l, band2_effect, n);
+  std::printf(
+      "dark rig: |ambient - 4-coefficient eval| modern %.2e, legacy %.4f; band 2 would add up to "
+      "%.3f (%zu px)\n",
+      worst_m, worst_l, band2_effect, n);
   EXPECT_GT(band2_effect, 0.5);  // the test can tell: band 2 is far from negligible
   EXPECT_LT(worst_m, 1e-4);
   EXPECT_LT(worst_l, 0.02);
@@ -201,9 +212,11 @@ TEST(Volumes, legacy_error_falls_with_tessellation) {
     const Errors el = error_of(r.legacy.aovs.at("volume"), truth);
     const Errors em = error_of(r.modern.aovs.at("volume"), truth);
     const core::ConsistencyReport c = core::compare_backends(r.modern, r.legacy);
-    std::printf("[tessellation %.1f m, %zu triangles] legacy volume error mean %.4f max %.3f (modern %.5f); "
-                "ambient PSNR legacy vs modern %.1f dB (front)\n",
-                cell, s.triangle_count(), el.mean, el.max, em.mean, c.ambient_front.psnr_db);
+    std::printf(
+        "[tessellation %.1f m, %zu triangles] legacy volume error mean %.4f max %.3f (modern "
+        "%.5f); "
+        "ambient PSNR legacy vs modern %.1f dB (front)\n",
+        cell, s.triangle_count(), el.mean, el.max, em.mean, c.ambient_front.psnr_db);
     if (cell == 0.2f) at_02 = el.mean;
     if (cell == 1.6f) at_16 = el.mean;
   }

@@ -25,7 +25,8 @@ TEST(Volume, sphere_blend_is_the_linear_falloff_of_the_distance_in_radii) {
     for (float d : {0.0f, 0.4f, 1.0f, 1.7f, 1.9f, 2.0f, 2.5f}) {
       const float x = d / 2.0f;
       const float expect = std::clamp((1 - x) / (1 - f), 0.0f, 1.0f);
-      EXPECT_NEAR(volume_blend(v, glm::vec3(1, 2, 3) + glm::vec3(0, 0, d)), expect, 1e-6f) << f << " " << d;
+      EXPECT_NEAR(volume_blend(v, glm::vec3(1, 2, 3) + glm::vec3(0, 0, d)), expect, 1e-6f)
+          << f << " " << d;
     }
   }
 }
@@ -36,8 +37,8 @@ TEST(Volume, box_is_one_at_its_centre_zero_on_its_faces_and_outside) {
   b.center = {0, 1, 0};
   b.size = {4, 2, 6};
   EXPECT_NEAR(volume_blend(b, {0, 1, 0}), 1.0f, 1e-6f);
-  for (glm::vec3 face : {glm::vec3(2, 1, 0), glm::vec3(0, 2, 0), glm::vec3(0, 1, -3), glm::vec3(2, 2, 3),
-                         glm::vec3(1.3f, 0, 2.1f), glm::vec3(-2, 1.5f, 1)}) {
+  for (glm::vec3 face : {glm::vec3(2, 1, 0), glm::vec3(0, 2, 0), glm::vec3(0, 1, -3),
+                         glm::vec3(2, 2, 3), glm::vec3(1.3f, 0, 2.1f), glm::vec3(-2, 1.5f, 1)}) {
     EXPECT_NEAR(volume_blend(b, face), 0.0f, 1e-5f) << face.x << " " << face.y << " " << face.z;
   }
   EXPECT_EQ(volume_blend(b, {2.01f, 1, 0}), 0.0f);
@@ -51,7 +52,8 @@ TEST(Volume, cube_to_ball_maps_the_cube_onto_the_ball) {
   for (float a = -1.0f; a <= 1.0f; a += 0.125f) {
     for (float b = -1.0f; b <= 1.0f; b += 0.125f) {
       worst_face = std::max(worst_face, std::abs(glm::length(cube_to_ball({1.0f, a, b})) - 1.0f));
-      worst_inside = std::max(worst_inside, glm::length(cube_to_ball({0.5f * a, 0.5f * b, 0.3f})) - 1.0f);
+      worst_inside =
+          std::max(worst_inside, glm::length(cube_to_ball({0.5f * a, 0.5f * b, 0.3f})) - 1.0f);
     }
   }
   std::printf("face points off the unit sphere by at most %.2e\n", worst_face);
@@ -68,7 +70,8 @@ TEST(Volume, rotated_non_uniform_box_blends_in_its_own_frame) {
   // 2.5 m along local X from the centre is world (3, 0, -1) + 2.5 * (0, 0, -1).
   const float along = volume_blend(b, {3, 0, -3.5f});
   EXPECT_NEAR(along, 1.0f - 2.5f / 3.0f, 1e-5f);
-  EXPECT_EQ(volume_blend(b, {5.5f, 0, -1}), 0.0f);  // 2.5 m along world X is outside (half-depth 0.5)
+  EXPECT_EQ(volume_blend(b, {5.5f, 0, -1}),
+            0.0f);  // 2.5 m along world X is outside (half-depth 0.5)
   b.rotation_deg = {30, 0, 45};
   const glm::mat4 m = volume_to_world(b);
   const glm::vec3 p = glm::vec3(m * glm::vec4(0.4f, 0.0f, 0.0f, 1.0f));  // local (0.4, 0, 0)

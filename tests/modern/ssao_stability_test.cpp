@@ -37,11 +37,13 @@ double mean_change(core::SsaoMethod method) {
         for (int x = 0; x < kW; ++x) {
           const float z = f.aovs.at("depth").data[y * kW + x];
           if (z <= 0) continue;
-          const glm::vec4 v = plan.inverse_projection * glm::vec4((x + 0.5f) / kW * 2 - 1, 1 - (y + 0.5f) / kH * 2, 1, 1);
+          const glm::vec4 v = plan.inverse_projection *
+                              glm::vec4((x + 0.5f) / kW * 2 - 1, 1 - (y + 0.5f) / kH * 2, 1, 1);
           const glm::vec3 dir = glm::vec3(v) / v.w;
           const glm::vec4 world = inv_view * glm::vec4(dir * (z / -dir.z), 1);
           const glm::vec4 clip = prev_plan.view_projection * world;  // into the previous frame
-          const float px = (clip.x / clip.w * 0.5f + 0.5f) * kW, py = (0.5f - clip.y / clip.w * 0.5f) * kH;
+          const float px = (clip.x / clip.w * 0.5f + 0.5f) * kW,
+                      py = (0.5f - clip.y / clip.w * 0.5f) * kH;
           const int ix = int(px), iy = int(py);
           if (ix < 0 || iy < 0 || ix >= kW || iy >= kH) continue;
           const float z_prev = prev.aovs.at("depth").data[iy * kW + ix];
@@ -61,8 +63,10 @@ double mean_change(core::SsaoMethod method) {
 TEST(SsaoStability, line_integrals_change_less_from_frame_to_frame_than_points) {
   const double vo = mean_change(core::SsaoMethod::kVolumetric);
   const double points = mean_change(core::SsaoMethod::kPoints);
-  std::printf("30-frame turn, 0.5 deg a frame: mean |ao change| reprojected: vo %.5f, points %.5f (%.2fx; target <= 0.5x)\n",
-              vo, points, vo / points);
+  std::printf(
+      "30-frame turn, 0.5 deg a frame: mean |ao change| reprojected: vo %.5f, points %.5f (%.2fx; "
+      "target <= 0.5x)\n",
+      vo, points, vo / points);
   EXPECT_LT(vo, points);
 }
 

@@ -53,7 +53,8 @@ core::Frame render_ao(const core::Scene& s, bool reference = false) {
 
 // View-space position of a pixel centre from the linear depth AOV.
 glm::vec3 view_position(const core::FramePlan& plan, const core::Aov& depth, int x, int y) {
-  const glm::vec4 v = plan.inverse_projection * glm::vec4((x + 0.5f) / kW * 2 - 1, 1 - (y + 0.5f) / kH * 2, 1, 1);
+  const glm::vec4 v =
+      plan.inverse_projection * glm::vec4((x + 0.5f) / kW * 2 - 1, 1 - (y + 0.5f) / kH * 2, 1, 1);
   const glm::vec3 dir = glm::vec3(v) / v.w;
   return dir * (depth.data[y * kW + x] / -dir.z);
 }
@@ -63,7 +64,8 @@ TEST(Ssao, a_plane_reads_one_half_at_tilts_up_to_60_degrees) {
     core::Scene s = empty_scene();
     // A 40 m plane through (0, 0, -6), its normal turned `tilt` degrees away from the camera.
     add_box(s, {40, 40, 0.1f},
-            glm::rotate(glm::translate(glm::mat4(1), {0, 0, -6.05f}), glm::radians(tilt), glm::vec3(1, 0, 0)));
+            glm::rotate(glm::translate(glm::mat4(1), {0, 0, -6.05f}), glm::radians(tilt),
+                        glm::vec3(1, 0, 0)));
     const core::Frame f = render_ao(s);
     std::vector<float> dev;
     double sum = 0;
@@ -78,8 +80,9 @@ TEST(Ssao, a_plane_reads_one_half_at_tilts_up_to_60_degrees) {
     ASSERT_GT(dev.size(), 10000u);
     std::sort(dev.begin(), dev.end());
     const double mean = sum / dev.size(), p99 = dev[dev.size() * 99 / 100];
-    std::printf("plane tilted %2.0f deg: ao_raw mean %.4f, 99th-percentile |ao - 0.5| %.4f (%zu px)\n", tilt, mean,
-                p99, dev.size());
+    std::printf(
+        "plane tilted %2.0f deg: ao_raw mean %.4f, 99th-percentile |ao - 0.5| %.4f (%zu px)\n",
+        tilt, mean, p99, dev.size());
     if (tilt <= 60.0f) {
       EXPECT_NEAR(mean, 0.5, 0.01) << tilt;
       EXPECT_LE(p99, 0.03) << tilt;
@@ -90,8 +93,9 @@ TEST(Ssao, a_plane_reads_one_half_at_tilts_up_to_60_degrees) {
 TEST(Ssao, a_floating_ball_leaves_no_halo_on_the_wall_behind_it) {
   core::Scene s = empty_scene();
   add_box(s, {40, 40, 0.1f}, glm::translate(glm::mat4(1), {0, 0, -6.05f}));  // the wall at 6 m
-  s.meshes.push_back(core::make_uv_sphere(0.6f, 32, 20));                     // 2.4 m in front of it
-  s.objects.push_back({"ball", int(s.meshes.size() - 1), 0, glm::translate(glm::mat4(1), {0, 0, -3.0f})});
+  s.meshes.push_back(core::make_uv_sphere(0.6f, 32, 20));                    // 2.4 m in front of it
+  s.objects.push_back(
+      {"ball", int(s.meshes.size() - 1), 0, glm::translate(glm::mat4(1), {0, 0, -3.0f})});
   ++s.geometry_revision;
   const core::Frame f = render_ao(s);
   double worst = 0;
@@ -135,11 +139,14 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
   for (int y = 0; y < kH; ++y) {
     for (int x = 8; x < kW - 8; ++x) {
       if (f.aovs.at("depth").data[y * kW + x] <= 0) continue;
-      const glm::vec3 p = glm::vec3(to_world * glm::vec4(view_position(plan, f.aovs.at("depth"), x, y), 1));
-      const float t = std::max(std::abs(p.y + 1.2f), std::abs(p.z + 5.0f));  // distance from the edge
+      const glm::vec3 p =
+          glm::vec3(to_world * glm::vec4(view_position(plan, f.aovs.at("depth"), x, y), 1));
+      const float t =
+          std::max(std::abs(p.y + 1.2f), std::abs(p.z + 5.0f));  // distance from the edge
       const int b = int(t / (1.2f * kR) * kBins);
       if (b >= kBins) continue;
-      const float a = f.aovs.at("ao").data[y * kW + x], r = f.aovs.at("ao_reference").data[y * kW + x];
+      const float a = f.aovs.at("ao").data[y * kW + x],
+                  r = f.aovs.at("ao_reference").data[y * kW + x];
       ao[b] += a;
       ref[b] += r;
       tru[b] += truth.data[y * kW + x];
@@ -155,25 +162,30 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
   for (int b = 0; b < kBins; ++b) {
     if (count[b] < 20) continue;
     const double t = (b + 0.5) * 1.2 * kR / kBins;
-    const double exact = t < kR ? 0.5 + 0.5 * std::pow(kR - t, 2) * (2 * kR + t) / (4 * std::pow(kR, 3)) : 0.5;
-    std::printf("  %.2f  %.4f  %.4f        %.4f    %.4f          %d\n", t / kR, ao[b] / count[b], ref[b] / count[b],
-                tru[b] / count[b], exact, count[b]);
+    const double exact =
+        t < kR ? 0.5 + 0.5 * std::pow(kR - t, 2) * (2 * kR + t) / (4 * std::pow(kR, 3)) : 0.5;
+    std::printf("  %.2f  %.4f  %.4f        %.4f    %.4f          %d\n", t / kR, ao[b] / count[b],
+                ref[b] / count[b], tru[b] / count[b], exact, count[b]);
     EXPECT_NEAR(ao[b] / count[b], ref[b] / count[b], 0.03) << "bin " << b;
     // The ray-cast truth is the closed form (up to the bin's width and 256 samples a pixel).
     EXPECT_NEAR(tru[b] / count[b], exact, 0.02) << "bin " << b;
   }
   // The 6 rotated samples' noise around the dense limit, before and after the 5x5 filter.
-  const double rms_raw = std::sqrt(noise_raw / noise_n), rms_filtered = std::sqrt(noise_filtered / noise_n);
-  std::printf("near the edge: RMS(ao_raw - ao_reference) %.4f, RMS(ao - ao_reference) %.4f: variance cut %.1fx\n",
-              rms_raw, rms_filtered, std::pow(rms_raw / rms_filtered, 2));
+  const double rms_raw = std::sqrt(noise_raw / noise_n),
+               rms_filtered = std::sqrt(noise_filtered / noise_n);
+  std::printf(
+      "near the edge: RMS(ao_raw - ao_reference) %.4f, RMS(ao - ao_reference) %.4f: variance cut "
+      "%.1fx\n",
+      rms_raw, rms_filtered, std::pow(rms_raw / rms_filtered, 2));
   EXPECT_GE(std::pow(rms_raw / rms_filtered, 2), 4.0);
 }
 
 TEST(Ssao, the_filter_keeps_a_depth_step_sharp) {
   // A depth step: a near plane on the left half of the view, a far one behind it everywhere.
   core::Scene s = empty_scene();
-  add_box(s, {40, 40, 0.1f}, glm::rotate(glm::translate(glm::mat4(1), {0, 0, -8.05f}), glm::radians(70.0f),
-                                         glm::vec3(1, 0, 0)));
+  add_box(s, {40, 40, 0.1f},
+          glm::rotate(glm::translate(glm::mat4(1), {0, 0, -8.05f}), glm::radians(70.0f),
+                      glm::vec3(1, 0, 0)));
   add_box(s, {20, 40, 0.1f}, glm::translate(glm::mat4(1), {-10.0f, 0, -3.05f}));
   const core::Frame f = render_ao(s);
   // Beside the step, on the far side, the filter must not pull the near side's AO across.
@@ -182,10 +194,12 @@ TEST(Ssao, the_filter_keeps_a_depth_step_sharp) {
     for (int x = kW / 2 + 1; x < kW / 2 + 4; ++x) {
       if (f.aovs.at("depth").data[y * kW + x] < 6.0f) continue;  // only far-side pixels
       const float raw_far = f.aovs.at("ao_raw").data[y * kW + x + 3];
-      worst_step = std::max(worst_step, double(std::abs(f.aovs.at("ao").data[y * kW + x] - raw_far)));
+      worst_step =
+          std::max(worst_step, double(std::abs(f.aovs.at("ao").data[y * kW + x] - raw_far)));
     }
   }
-  std::printf("depth step: max move of ao beside it from the far side's ao_raw: %.4f\n", worst_step);
+  std::printf("depth step: max move of ao beside it from the far side's ao_raw: %.4f\n",
+              worst_step);
   EXPECT_LT(worst_step, 0.01 + 1e-9);
 }
 
@@ -201,14 +215,17 @@ TEST(Ssao, the_points_rival_reads_one_half_on_a_facing_plane_in_the_same_harness
   ps.height = kH;
   ps.ssao = core::SsaoMethod::kPoints;
   platform::Session session = open_or_fail("modern", "egl", kW, kH);
-  const core::Frame f = render_or_fail(session, core::plan_frame(s, s.camera, ps), {"ao_raw", "ao"});
+  const core::Frame f =
+      render_or_fail(session, core::plan_frame(s, s.camera, ps), {"ao_raw", "ao"});
   double sum = 0, spread = 0;
   for (float a : f.aovs.at("ao_raw").data) sum += a;
   const double mean = sum / f.aovs.at("ao_raw").data.size();
   for (float a : f.aovs.at("ao_raw").data) spread = std::max(spread, std::abs(a - mean));
-  std::printf("points rival on a facing plane: ao_raw mean %.4f, max deviation %.4f (16 binary samples)\n", mean,
-              spread);
-  EXPECT_NEAR(mean, 0.5, 0.01);  // 8 points and their mirrors: 8 behind any plane through the centre
+  std::printf(
+      "points rival on a facing plane: ao_raw mean %.4f, max deviation %.4f (16 binary samples)\n",
+      mean, spread);
+  EXPECT_NEAR(mean, 0.5,
+              0.01);  // 8 points and their mirrors: 8 behind any plane through the centre
 }
 
 }  // namespace
