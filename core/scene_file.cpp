@@ -38,7 +38,7 @@ constexpr std::string_view kDropShadowKeys[] = {"node", "width", "height"};
 constexpr std::string_view kSettingsKeys[] = {"exposure", "ssao", "shadows"};
 constexpr std::string_view kSsaoKeys[] = {"radius"};
 constexpr std::string_view kShadowsKeys[] = {"cascades", "resolution"};
-constexpr std::string_view kSettingsNotYet[] = {"ssao", "shadows"};
+constexpr std::string_view kSettingsNotYet[] = {"shadows"};
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 // A problem at a key path, thrown inside this file only; parse_scene_json makes it an Error.
@@ -449,10 +449,10 @@ void check_shadow_cookie(const Json& j, const std::string& path, const Scene& sc
   }
 }
 
-void check_ssao(const Json& j, const std::string& path) {
+void read_ssao(const Json& j, const std::string& path, RenderSettings& settings) {
   expect_object(j, path);
   check_keys(j, path, kSsaoKeys);
-  if (const Json* v = find(j, "radius")) read_positive(*v, child(path, "radius"));
+  if (const Json* v = find(j, "radius")) settings.ssao_radius = read_positive(*v, child(path, "radius"));
 }
 
 void check_shadows(const Json& j, const std::string& path) {
@@ -467,7 +467,7 @@ void read_settings(const Json& j, const std::string& path, RenderSettings& setti
   check_keys(j, path, kSettingsKeys);
   if (const Json* v = find(j, "exposure"))
     settings.exposure = read_positive(*v, child(path, "exposure"));
-  if (const Json* v = find(j, "ssao")) check_ssao(*v, child(path, "ssao"));
+  if (const Json* v = find(j, "ssao")) read_ssao(*v, child(path, "ssao"), settings);
   if (const Json* v = find(j, "shadows")) check_shadows(*v, child(path, "shadows"));
 }
 

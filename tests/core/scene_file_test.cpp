@@ -281,13 +281,18 @@ TEST(SceneFile, unsupported_keys_are_rejected_as_not_supported_yet) {
   const Case cases[] = {
       {R"("drop_shadow": {"node": "Hero", "width": 0.8, "height": 2.0}})", "drop_shadow"},
       {R"("shadow_cookie": ["Wall_North", "Room"]})", "shadow_cookie"},
-      {R"("settings": {"ssao": {"radius": 0.5}}})", "settings.ssao"},
       {R"("settings": {"shadows": {"cascades": 3, "resolution": 512}}})", "settings.shadows"},
   };
   for (const Case& c : cases) {
     std::string m = error_of(std::string(kDefault) + c.body);
     EXPECT_EQ(m, kFile + ": key '" + c.key + "' is not supported yet");
   }
+}
+
+TEST(SceneFile, ssao_radius_is_read_into_the_settings) {
+  core::Result<core::Scene> r = parse(R"({"gltf": "builtin:default", "settings": {"ssao": {"radius": 0.35}}})");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_FLOAT_EQ(r->settings.ssao_radius, 0.35f);
 }
 
 TEST(SceneFile, volumes_are_read_with_their_values_and_defaults) {
