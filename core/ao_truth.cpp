@@ -1,5 +1,7 @@
 #include "core/ao_truth.hpp"
 
+#include "core/low_discrepancy.hpp"
+
 #include <embree3/rtcore.h>
 
 #include <cmath>
@@ -69,29 +71,6 @@ bool SceneRaycaster::inside(const glm::vec3& p) const {
   return false;
 }
 
-namespace {
-
-float halton(uint32_t i, uint32_t base) {
-  float f = 1.0f, r = 0.0f;
-  for (; i > 0; i /= base) {
-    f /= float(base);
-    r += f * float(i % base);
-  }
-  return r;
-}
-
-// The i-th of N points of the unit ball: Halton (2, 3, 5) turned by a per-pixel offset, mapped
-// to the ball by radius cbrt(u) and a uniform direction.
-glm::vec3 ball_point(uint32_t i, const glm::vec3& shift) {
-  const glm::vec3 u =
-      glm::fract(glm::vec3(halton(i + 1, 2), halton(i + 1, 3), halton(i + 1, 5)) + shift);
-  const float r = std::cbrt(u.x), z = 2.0f * u.y - 1.0f, phi = 6.2831853f * u.z;
-  const float s = std::sqrt(std::max(0.0f, 1.0f - z * z));
-  return r * glm::vec3(s * std::cos(phi), s * std::sin(phi), z);
-}
-
-}  // namespace
-
 Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius,
              int samples) {
   const SceneRaycaster caster(scene);
@@ -112,7 +91,11 @@ Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float 
                               halton(uint32_t(y * w + x) + 7, 13));
         int in = 0;
         for (int i = 0; i < samples; ++i)
-          in += caster.inside(p + radius * ball_point(uint32_t(i), shift));
+          in += caster.inside(
+              p + radius * unit_ball_point(glm::fract(glm::vec3(halton(uint32_t(i) + 1, 2),
+                                                                halton(uint32_t(i) + 1, 3),
+                                                                halton(uint32_t(i) + 1, 5)) +
+                                                      shift)));
         out.data[size_t(y) * w + x] = float(in) / float(samples);
       }
     }

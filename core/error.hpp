@@ -35,6 +35,10 @@ class Result {
   std::variant<T, Error> v_;
 };
 
+// A message as one line: newlines become spaces, trailing spaces go, and a JSON library's
+// "[json.exception.parse_error.101] " id is dropped (tinygltf and nlohmann both emit them).
+std::string one_line(std::string s);
+
 inline Error bad_input(std::string message) {
   return Error{std::move(message), ErrorKind::kBadInput};
 }

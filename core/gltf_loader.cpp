@@ -1,3 +1,4 @@
+#include "core/error.hpp"
 #include "core/gltf_loader.hpp"
 
 #include <cmath>
@@ -25,18 +26,6 @@ std::string str(size_t n) {
   return std::to_string(n);
 }
 
-// tinygltf's messages end in newlines and may hold several, and its JSON library's start with
-// "[json.exception.parse_error.101] "; an Error is one line of what is wrong.
-std::string one_line(std::string s) {
-  if (s.rfind("[json.exception.", 0) == 0 && s.find("] ") != std::string::npos) {
-    s = s.substr(s.find("] ") + 2);
-  }
-  for (char& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
 
 // `i` when it names one of the `n` things called `what`, else an error.
 size_t checked_index(int i, size_t n, const std::string& what) {

@@ -1,3 +1,4 @@
+#include "core/error.hpp"
 #include "core/gltf_parse.hpp"
 
 #include <sys/stat.h>
@@ -56,17 +57,6 @@ std::string str(uint64_t n) {
   return std::to_string(n);
 }
 
-// tinygltf's and nlohmann's messages may hold newlines and start with an exception id.
-std::string one_line(std::string s) {
-  if (s.rfind("[json.exception.", 0) == 0 && s.find("] ") != std::string::npos) {
-    s = s.substr(s.find("] ") + 2);
-  }
-  for (char& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
 
 void check_depth(std::string_view text) {
   int depth = 0;

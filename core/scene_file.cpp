@@ -1,3 +1,4 @@
+#include "core/error.hpp"
 #include "core/scene_file.hpp"
 #include "core/scene_loader.hpp"
 
@@ -63,13 +64,6 @@ std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
-}
-
-std::string one_line(std::string s) {
-  for (char& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return s;
 }
 
 // "[json.exception.parse_error.101] parse error at ..." -> "parse error at ...".

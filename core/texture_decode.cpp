@@ -1,3 +1,4 @@
+#include "core/error.hpp"
 #include "core/texture_decode.hpp"
 
 #include <string_view>
@@ -32,14 +33,6 @@ std::string png_structure_problem(std::span<const uint8_t> b) {
     at += 12 + static_cast<size_t>(length);
     if (iend) return "";
   }
-}
-
-std::string one_line(std::string s) {
-  for (char& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
 }
 
 }  // namespace
