@@ -83,19 +83,10 @@ void color_pass_volumes(Gl14Device& d, const core::FramePlan& plan, const Displa
 }  // namespace
 
 void unit_mix_toward_texture_by_primary_alpha(Gl14Device& d, int unit, GLuint texture) {
-  auto& gl = d.gl;
   bind_unit(d, unit, texture, true);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);  // a0 * a2 + a1 * (1 - a2)
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PREVIOUS);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_PRIMARY_COLOR);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
-  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
+  combine(d, GL_INTERPOLATE, GL_TEXTURE, GL_PREVIOUS, 1.0f);  // a0 * a2 + a1 * (1 - a2)
+  d.gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_PRIMARY_COLOR);  // a2: the vertex's volume blend
+  d.gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
 }
 
 void color_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
