@@ -8,6 +8,7 @@ packages=(
   libegl-dev libegl1 libgl1-mesa-dri libosmesa6 libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
   libglfw3-dev xvfb clang-14 libclang-rt-14-dev
+  libimgui-dev chromium fonts-dejavu-core
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -2,6 +2,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "backend_legacy/base_color_textures.hpp"
+
 namespace legacy {
 
 void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
@@ -29,8 +31,18 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
     gl.VertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
     gl.NormalPointer(GL_FLOAT, 0, mesh.normals.data());
     gl.ColorPointer(4, GL_FLOAT, 0, colors.data());
+    const bool uv = mesh.uvs.size() == mesh.positions.size();
+    if (uv) {
+      gl.ClientActiveTexture(GL_TEXTURE0 + kBaseColorUnit);
+      gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+      gl.TexCoordPointer(2, GL_FLOAT, 0, mesh.uvs.data());
+    }
     gl.DrawElements(GL_TRIANGLES, GLsizei(mesh.indices.size()), GL_UNSIGNED_INT,
                     mesh.indices.data());
+    if (uv) {
+      gl.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+      gl.ClientActiveTexture(GL_TEXTURE0);
+    }
     gl.DisableClientState(GL_COLOR_ARRAY);
     gl.DisableClientState(GL_NORMAL_ARRAY);
     gl.DisableClientState(GL_VERTEX_ARRAY);

@@ -5,16 +5,19 @@
 #include <algorithm>
 
 #include "backend_legacy/aov_passes.hpp"
+#include "backend_legacy/base_color_textures.hpp"
 #include "backend_legacy/color_pass.hpp"
 #include "backend_legacy/display_lists.hpp"
 #include "backend_legacy/gl14_device.hpp"
 #include "backend_legacy/lookup_textures.hpp"
+#include "backend_legacy/shadow_map_pass.hpp"
+#include "backend_legacy/shadow_passes.hpp"
 #include "core/tone_map.hpp"
 
 namespace legacy {
 namespace {
 
-const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth", "volume"};
+const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth", "volume", "shadow"};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -22,7 +25,7 @@ GLADapiproc load_proc(void* user, const char* name) {
 
 class LegacyBackend final : public core::Backend {
  public:
-  LegacyBackend() : lists_(d_), textures_(d_) {}
+  LegacyBackend() : lists_(d_), textures_(d_), base_colors_(d_), shadows_(d_) {}
 
   core::Result<bool> init(const core::GetProcAddress& gpa) {
     const int version =
@@ -38,6 +41,15 @@ class LegacyBackend final : public core::Backend {
     if (version_string && std::string(version_string).find("Core Profile") != std::string::npos) {
       return core::Error{std::string("legacy backend: a core-profile context (") + version_string +
                              ") has no fixed-function pipeline; it needs a compatibility context",
+                         core::ErrorKind::kNoGl};
+    }
+    // Four lighting units and the base-colour unit: within the Wii's eight texture coordinates.
+    GLint units = 0;
+    d_.gl.GetIntegerv(GL_MAX_TEXTURE_UNITS, &units);
+    if (units < kBaseColorUnit + 1) {
+      return core::Error{"legacy backend: the context has " + std::to_string(units) +
+                             " texture units; the colour pass needs " +
+                             std::to_string(kBaseColorUnit + 1),
                          core::ErrorKind::kNoGl};
     }
     GLint viewport[4] = {};
@@ -70,12 +82,22 @@ class LegacyBackend final : public core::Backend {
     frame.width = plan.width;
     frame.height = plan.height;
     lists_.sync(*plan.meshes, plan.geometry_revision);
+    base_colors_.sync(plan.textures, plan.geometry_revision);
+    if (auto e = render_shadow_maps(plan, frame, req.time_passes); !e.empty())
+      return core::Error{e, core::ErrorKind::kNoGl};
     {
       PassTimer t(d_, &frame, "main", req.time_passes);
       textures_.upload(Table::kLightColor, plan.ambient_lut_color);
       if (!plan.volumes.empty()) textures_.upload(Table::kDarkColor, plan.dark_lut_color);
-      color_pass(d_, plan, lists_, textures_);
+      color_pass(d_, plan, lists_, textures_, base_colors_);
+      if (plan.legacy_shadow.enabled) sun_shadowed_pass(d_, plan, lists_, shadows_, base_colors_);
     }
+    if (plan.drop_shadow.enabled) {
+      PassTimer t(d_, &frame, "drop_shadow", req.time_passes);
+      drop_shadow_pass(d_, plan, lists_, shadows_, plan.drop_shadow.strength);
+    }
+    if (auto e = d_.take_errors("legacy colour and shadow passes"); !e.empty())
+      return core::Error{e, core::ErrorKind::kNoGl};
     if (req.read_color) {
       PassTimer t(d_, &frame, "readback", req.time_passes);
       frame.color = read_rgba8(d_, plan.width, plan.height);
@@ -92,6 +114,19 @@ class LegacyBackend final : public core::Backend {
   }
 
  private:
+  // The sun's one map and the drop shadow's, before the colour pass (they use the framebuffer).
+  std::string render_shadow_maps(const core::FramePlan& plan, core::Frame& frame, bool time) {
+    if (plan.legacy_shadow.enabled) {
+      PassTimer t(d_, &frame, "shadow_cascade_1", time);
+      shadows_.render_sun(plan, lists_, fb_width_, fb_height_);
+    }
+    if (plan.drop_shadow.enabled) {
+      PassTimer t(d_, &frame, "drop_shadow", time);
+      shadows_.render_drop(plan, lists_, fb_width_, fb_height_);
+    }
+    return d_.take_errors("legacy shadow maps");
+  }
+
   void render_aovs(const core::FramePlan& plan, const core::FrameRequest& req, core::Frame& frame) {
     PassTimer t(d_, &frame, "aovs", req.time_passes);
     const int w = plan.width, h = plan.height;
@@ -118,11 +153,18 @@ class LegacyBackend final : public core::Backend {
       normal_pass(d_, plan, lists_, textures_);
       frame.aovs["normal"] = decode_normal(read_rgba8(d_, w, h), depth);
     }
+    if (wants("shadow")) {
+      sun_shadow_aov_pass(d_, plan, lists_, shadows_);
+      drop_shadow_pass(d_, plan, lists_, shadows_, 1.0f);
+      frame.aovs["shadow"] = decode_shadow(read_rgba8(d_, w, h), depth);
+    }
   }
 
   Gl14Device d_;
   DisplayLists lists_;
   LookupTextures textures_;
+  BaseColorTextures base_colors_;
+  ShadowMaps shadows_;
   int fb_width_ = 0, fb_height_ = 0;
 };
 

@@ -20,6 +20,9 @@ enum : GLint {
   kSh = 8,
   kDark = 17,
   kUseAo = 21,
+  kUseTexture = 22,
+  kUseShadow = 23,
+  kDropStrength = 24,
 };
 
 }  // namespace
@@ -39,8 +42,9 @@ core::Result<bool> ForwardPass::init() {
   return true;
 }
 
-void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets,
-                       GLuint volume_keep, GLuint ao, bool with_aovs) {
+void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes,
+                       const TextureCache& textures, RenderTargets& targets, GLuint volume_keep,
+                       GLuint ao, bool with_aovs) {
   auto& gl = d_.gl;
   const GLuint prog = with_aovs ? with_aovs_ : color_only_;
   gl.BindFramebuffer(GL_FRAMEBUFFER, targets.fbo());
@@ -62,17 +66,25 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, Ren
   gl.BindTextureUnit(1, volume_keep);
   gl.ProgramUniform1i(prog, kUseAo, ao != 0);
   gl.BindTextureUnit(2, ao);
+  gl.ProgramUniform1i(prog, kUseShadow, shadow_ != 0);
+  gl.ProgramUniform1f(prog, kDropStrength,
+                      plan.drop_shadow.enabled ? plan.drop_shadow.strength : 0.0f);
+  gl.BindTextureUnit(4, shadow_);
   for (const core::DrawItem& d : plan.draws) {
     const GpuMesh& m = meshes.at(d.mesh);
     gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model_view));
     gl.ProgramUniformMatrix3fv(prog, kNormalView, 1, GL_FALSE, glm::value_ptr(d.normal_view));
     gl.ProgramUniform3fv(prog, kAlbedo, 1, glm::value_ptr(d.albedo));
+    gl.ProgramUniform1i(prog, kUseTexture, d.texture >= 0);
+    gl.BindTextureUnit(3, d.texture >= 0 ? textures.at(d.texture) : 0);
     gl.BindVertexArray(m.vao);
     gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
   }
   gl.BindVertexArray(0);
   gl.BindTextureUnit(1, 0);
   gl.BindTextureUnit(2, 0);
+  gl.BindTextureUnit(3, 0);
+  gl.BindTextureUnit(4, 0);
   gl.UseProgram(0);
 }
 

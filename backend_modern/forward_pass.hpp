@@ -5,6 +5,7 @@
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
 #include "backend_modern/render_targets.hpp"
+#include "backend_modern/texture_cache.hpp"
 #include "core/error.hpp"
 #include "core/frame_plan.hpp"
 
@@ -16,11 +17,14 @@ class ForwardPass {
   ~ForwardPass();
   core::Result<bool> init();
   // volume_keep: the volume pass's buffer; ao: the filtered SSAO target (0 when not planned).
-  void draw(const core::FramePlan& plan, const MeshCache& meshes, RenderTargets& targets,
-            GLuint volume_keep, GLuint ao, bool with_aovs);
+  void draw(const core::FramePlan& plan, const MeshCache& meshes, const TextureCache& textures,
+            RenderTargets& targets, GLuint volume_keep, GLuint ao, bool with_aovs);
+  // The filtered AO/shadow target whose g channel shadows the sun in the next draws (0: lit).
+  void set_shadow(GLuint filtered) { shadow_ = filtered; }
 
  private:
   GlDevice& d_;
+  GLuint shadow_ = 0;
   GLuint color_only_ = 0;  // variant writing colour alone (benchmarks, plain renders)
   GLuint with_aovs_ = 0;   // variant writing every AOV target too
 };

@@ -1,6 +1,9 @@
 #include "backend_modern/mesh_cache.hpp"
 
 namespace modern {
+namespace {
+constexpr GLuint kFloats = 8;  // position 3, normal 3, uv 2
+}  // namespace
 
 MeshCache::~MeshCache() {
   release();
@@ -21,10 +24,12 @@ void MeshCache::sync(const std::vector<core::Mesh>& meshes, uint64_t revision) {
   auto& gl = d_.gl;
   for (const core::Mesh& mesh : meshes) {
     std::vector<float> interleaved;
-    interleaved.reserve(mesh.positions.size() * 6);
+    interleaved.reserve(mesh.positions.size() * kFloats);
+    const bool has_uv = mesh.uvs.size() == mesh.positions.size();
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
       const glm::vec3 &p = mesh.positions[i], &n = mesh.normals[i];
-      interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+      const glm::vec2 uv = has_uv ? mesh.uvs[i] : glm::vec2(0.0f);
+      interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y});
     }
     GpuMesh g;
     gl.CreateBuffers(1, &g.vbo);
@@ -34,11 +39,12 @@ void MeshCache::sync(const std::vector<core::Mesh>& meshes, uint64_t revision) {
     gl.NamedBufferStorage(g.ibo, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
                           mesh.indices.data(), 0);
     gl.CreateVertexArrays(1, &g.vao);
-    gl.VertexArrayVertexBuffer(g.vao, 0, g.vbo, 0, 6 * sizeof(float));
+    gl.VertexArrayVertexBuffer(g.vao, 0, g.vbo, 0, kFloats * sizeof(float));
     gl.VertexArrayElementBuffer(g.vao, g.ibo);
-    for (GLuint a = 0; a < 2; ++a) {
+    for (GLuint a = 0; a < 3; ++a) {
       gl.EnableVertexArrayAttrib(g.vao, a);
-      gl.VertexArrayAttribFormat(g.vao, a, 3, GL_FLOAT, GL_FALSE, a * 3 * sizeof(float));
+      gl.VertexArrayAttribFormat(g.vao, a, a == 2 ? 2 : 3, GL_FLOAT, GL_FALSE,
+                                 a * 3 * sizeof(float));
       gl.VertexArrayAttribBinding(g.vao, a, 0);
     }
     g.index_count = GLsizei(mesh.indices.size());

@@ -1,5 +1,6 @@
-// mesh_cache.hpp: the scene's meshes in GL buffers (interleaved position + normal, 32-bit
-// indices), uploaded once per geometry revision of the plan.
+// mesh_cache.hpp: the scene's meshes in GL buffers (interleaved position, normal and TEXCOORD_0 —
+// zero where a mesh has none —, 32-bit indices), uploaded once per geometry revision of the plan.
+// Attribute locations: 0 position, 1 normal, 2 uv.
 #pragma once
 
 #include <vector>

@@ -3,12 +3,17 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 
 #include "backend_modern/depth_prepass.hpp"
+#include "backend_modern/drop_shadow_pass.hpp"
 #include "backend_modern/forward_pass.hpp"
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
+#include "backend_modern/texture_cache.hpp"
 #include "backend_modern/render_targets.hpp"
+#include "backend_modern/shadow_cascade_pass.hpp"
+#include "backend_modern/shadow_mask_pass.hpp"
 #include "backend_modern/ssao_pass.hpp"
 #include "backend_modern/volume_pass.hpp"
 
@@ -16,7 +21,8 @@ namespace modern {
 namespace {
 
 const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth",
-                                        "volume",  "ao_raw", "ao",     "ao_reference"};
+                                        "volume",  "ao_raw", "ao",     "ao_reference",
+                                        "shadow"};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -39,7 +45,8 @@ void read_rows(GlDevice& d, GLuint fbo, int attachment, int w, int h, GLenum for
 class ModernBackend final : public core::Backend {
  public:
   ModernBackend()
-      : meshes_(d_), targets_(d_), prepass_(d_), volumes_(d_), ssao_(d_), forward_(d_) {}
+      : meshes_(d_), textures_(d_), targets_(d_), prepass_(d_), volumes_(d_), ssao_(d_), forward_(d_),
+        cascades_(d_), mask_(d_), drop_(d_) {}
 
   core::Result<bool> init(const core::GetProcAddress& gpa) {
     const int version =
@@ -52,7 +59,8 @@ class ModernBackend final : public core::Backend {
     d_.software = d_.renderer.find("llvmpipe") != std::string::npos ||
                   d_.renderer.find("softpipe") != std::string::npos;
     d_.install_debug_callback();
-    for (auto ok : {forward_.init(), prepass_.init(), volumes_.init(), ssao_.init()}) {
+    for (auto ok : {forward_.init(), prepass_.init(), volumes_.init(), ssao_.init(), cascades_.init(),
+                    mask_.init(), drop_.init()}) {
       if (!ok) return ok.error();
     }
     if (auto e = d_.take_errors("modern init"); !e.empty())
@@ -78,10 +86,13 @@ class ModernBackend final : public core::Backend {
     frame.height = plan.height;
     const bool aovs = !req.aovs.empty();
     meshes_.sync(*plan.meshes, plan.geometry_revision);
+    textures_.sync(plan.textures, plan.geometry_revision);
     targets_.ensure(plan.width, plan.height);
     if (auto e = check_ao_request(plan, req); !e.message.empty()) return e;
     const bool ssao = plan.ssao.method != core::SsaoMethod::kOff;
-    if (!plan.volumes.empty() || ssao) {
+    const bool shadows = plan.shadows.enabled && !plan.shadows.cascades.empty();
+    if (auto e = check_shadow_request(shadows, req); !e.message.empty()) return e;
+    if (!plan.volumes.empty() || ssao || shadows) {
       PassTimer t(d_, &frame, "depth", req.time_passes);
       prepass_.draw(plan, meshes_);
     }
@@ -91,13 +102,26 @@ class ModernBackend final : public core::Backend {
       volumes_.draw(plan, prepass_.depth_texture());
       keep = volumes_.keep_texture();
     }
-    if (ssao) {
-      ssao_.draw(plan, prepass_.depth_texture(), &frame, req.time_passes);
-      ao = ssao_.filtered();
+    if (shadows) cascades_.draw(plan, meshes_, &frame, req.time_passes);
+    const bool drop = shadows && plan.drop_shadow.enabled;  // b of the target the mask fills
+    if (drop) drop_.draw_map(plan, meshes_, &frame, req.time_passes);
+    if (ssao || shadows) {
+      // The shadow mask goes into the shared target's g channel before the bilateral filter.
+      std::function<void()> write_shadows;
+      if (shadows) {
+        write_shadows = [&] {
+          mask_.draw(plan, prepass_.depth_texture(), cascades_.depth_array(), &frame,
+                     req.time_passes);
+          if (drop) drop_.draw_mask(plan, prepass_.depth_texture(), &frame, req.time_passes);
+        };
+      }
+      ssao_.draw(plan, prepass_.depth_texture(), &frame, req.time_passes, write_shadows);
+      if (ssao) ao = ssao_.filtered();
     }
+    forward_.set_shadow(shadows ? ssao_.filtered() : 0);
     {
       PassTimer t(d_, &frame, "main", req.time_passes);
-      forward_.draw(plan, meshes_, targets_, keep, ao, aovs);
+      forward_.draw(plan, meshes_, textures_, targets_, keep, ao, aovs);
     }
     {
       PassTimer t(d_, &frame, "readback", req.time_passes);
@@ -128,19 +152,34 @@ class ModernBackend final : public core::Backend {
     return {};
   }
 
-  void read_texture_red(GLuint tex, int w, int h, std::vector<float>& out) {
+  static core::Error check_shadow_request(bool shadows, const core::FrameRequest& req) {
+    if (shadows || std::find(req.aovs.begin(), req.aovs.end(), "shadow") == req.aovs.end())
+      return {};
+    return core::bad_input("modern backend: AOV 'shadow' needs shadows on (PlanSettings::shadows)");
+  }
+
+  void read_texture_red(GLuint tex, int w, int h, std::vector<float>& out, int channel = 0) {
     std::vector<float> rgba(static_cast<size_t>(w) * h * 4);
     d_.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     d_.gl.GetTextureImage(tex, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(float)),
                           rgba.data());
     out.assign(static_cast<size_t>(w) * h, 0.0f);
     for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) out[(h - 1 - y) * size_t(w) + x] = rgba[4 * (y * size_t(w) + x)];
+      for (int x = 0; x < w; ++x)
+        out[(h - 1 - y) * size_t(w) + x] = rgba[4 * (y * size_t(w) + x) + channel];
     }
   }
 
   void read_aov(const core::FramePlan& plan, const std::string& name, core::Frame& frame) {
     core::Aov aov;
+    if (name == "shadow") {  // the filtered mask: g (world) x b (drop) of the AO/shadow target
+      read_texture_red(ssao_.filtered(), plan.width, plan.height, aov.data, 1);
+      std::vector<float> drop;
+      read_texture_red(ssao_.filtered(), plan.width, plan.height, drop, 2);
+      for (size_t i = 0; i < aov.data.size(); ++i) aov.data[i] *= drop[i];
+      frame.aovs[name] = std::move(aov);
+      return;
+    }
     if (name.rfind("ao", 0) == 0) {
       const GLuint tex = name == "ao_raw" ? ssao_.raw()
                          : name == "ao"   ? ssao_.filtered()
@@ -165,11 +204,15 @@ class ModernBackend final : public core::Backend {
 
   GlDevice d_;
   MeshCache meshes_;
+  TextureCache textures_;
   RenderTargets targets_;
   DepthPrepass prepass_;
   VolumePass volumes_;
   SsaoPass ssao_;
   ForwardPass forward_;
+  ShadowCascadePass cascades_;
+  ShadowMaskPass mask_;
+  DropShadowPass drop_;
 };
 
 }  // namespace

@@ -23,6 +23,11 @@ enum : GLint {
   kWeights = 25,
   kTile = 42,
   kBall = 106,
+  kSliceAngles = 122,  // ssao_horizon.frag
+  kStepRadii = 126,
+  kSlices = 134,
+  kSteps = 135,
+  kConnect = 136,  // ssao.frag
 };
 enum : GLint { kBilateralProjection = 0, kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };
 
@@ -30,7 +35,7 @@ enum : GLint { kBilateralProjection = 0, kDirection = 1, kThreshold = 2, kBilate
 
 SsaoPass::~SsaoPass() {
   auto& gl = d_.gl;
-  for (GLuint p : {vo_, points_, reference_, bilateral_}) gl.DeleteProgram(p);
+  for (GLuint p : {vo_, points_, horizon_, reference_, bilateral_}) gl.DeleteProgram(p);
   gl.DeleteVertexArrays(1, &vao_);
   gl.DeleteFramebuffers(kTargets, fbo_);
   gl.DeleteTextures(kTargets, tex_);
@@ -44,6 +49,9 @@ core::Result<bool> SsaoPass::init() {
                            "#define TL_REFERENCE 0\n#define TL_POINTS 1\n");
   if (!pts) return pts.error();
   points_ = *pts;
+  auto hor = build_program(d_, "fullscreen.vert", "ssao_horizon.frag", "");
+  if (!hor) return hor.error();
+  horizon_ = *hor;
   auto ref = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 1\n");
   if (!ref) return ref.error();
   reference_ = *ref;
@@ -83,18 +91,31 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
   gl.ProgramUniform1f(prog, kRadius, s.radius);
   gl.ProgramUniform1f(prog, kPixelsPerUnit, s.pixels_per_unit);
   gl.ProgramUniform1f(prog, kMaxRadiusPx, s.max_radius_px);
-  gl.ProgramUniform1i(prog, kPairs, int(s.points.size() / 2));
   gl.ProgramUniform1i(prog, kTileSize, s.tile_size);
-  gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
-  gl.ProgramUniform2fv(prog, kPoints, GLsizei(std::min<size_t>(s.points.size(), 17)),
-                       glm::value_ptr(s.points[0]));
-  gl.ProgramUniform1fv(prog, kWeights, GLsizei(std::min<size_t>(s.weights.size(), 17)),
-                       s.weights.data());
+  if (prog != horizon_) {  // ssao.frag's variants; ssao_horizon.frag declares none of these
+    gl.ProgramUniform1i(prog, kPairs, int(s.points.size() / 2));
+    gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
+    gl.ProgramUniform1f(prog, kConnect, s.connect);
+  }
+  if (!s.points.empty()) {
+    gl.ProgramUniform2fv(prog, kPoints, GLsizei(std::min<size_t>(s.points.size(), 17)),
+                         glm::value_ptr(s.points[0]));
+    gl.ProgramUniform1fv(prog, kWeights, GLsizei(std::min<size_t>(s.weights.size(), 17)),
+                         s.weights.data());
+  }
   gl.ProgramUniform1fv(prog, kTile, GLsizei(std::min<size_t>(s.tile_angles.size(), 64)),
                        s.tile_angles.data());
   if (!s.ball_points.empty()) {
     gl.ProgramUniform3fv(prog, kBall, GLsizei(std::min<size_t>(s.ball_points.size(), 16)),
                          glm::value_ptr(s.ball_points[0]));
+  }
+  if (!s.slice_angles.empty()) {
+    const auto slices = GLsizei(std::min<size_t>(s.slice_angles.size(), 4));
+    const auto steps = GLsizei(std::min<size_t>(s.step_radii.size(), 8));
+    gl.ProgramUniform1fv(prog, kSliceAngles, slices, s.slice_angles.data());
+    gl.ProgramUniform1fv(prog, kStepRadii, steps, s.step_radii.data());
+    gl.ProgramUniform1i(prog, kSlices, slices);
+    gl.ProgramUniform1i(prog, kSteps, steps);
   }
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
@@ -115,7 +136,7 @@ void SsaoPass::filter(const core::FramePlan& plan, GLuint depth, int from, int t
 }
 
 void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* frame,
-                    bool time_passes) {
+                    bool time_passes, const std::function<void()>& write_shadows) {
   ensure(plan.width, plan.height);
   auto& gl = d_.gl;
   gl.Viewport(0, 0, plan.width, plan.height);
@@ -123,9 +144,26 @@ void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* fram
   gl.Disable(GL_CULL_FACE);
   gl.Disable(GL_BLEND);
   gl.BindVertexArray(vao_);
-  {
+  if (plan.ssao.method == core::SsaoMethod::kOff) {
+    const float none[4] = {0.5f, 1.0f, 1.0f, 1.0f};  // a plane's AO; both shadows lit
+    gl.ClearNamedFramebufferfv(fbo_[kRaw], GL_COLOR, 0, none);
+  } else {
     PassTimer t(d_, frame, "ssao", time_passes);
-    estimate(plan.ssao.method == core::SsaoMethod::kPoints ? points_ : vo_, plan, depth, kRaw);
+    const core::SsaoMethod m = plan.ssao.method;
+    estimate(m == core::SsaoMethod::kPoints    ? points_
+             : m == core::SsaoMethod::kHorizon ? horizon_
+                                               : vo_,
+             plan, depth, kRaw);
+  }
+  if (write_shadows) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_[kRaw]);
+    write_shadows();
+    gl.Viewport(0, 0, plan.width, plan.height);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_CULL_FACE);
+    gl.Disable(GL_BLEND);
+    gl.BindVertexArray(vao_);
   }
   {
     PassTimer t(d_, frame, "bilateral", time_passes);

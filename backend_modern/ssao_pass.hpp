@@ -4,6 +4,8 @@
 // ao_reference, the same estimator over a dense grid of lines.
 #pragma once
 
+#include <functional>
+
 #include "backend_modern/gl_device.hpp"
 #include "core/error.hpp"
 #include "core/frame.hpp"
@@ -16,9 +18,12 @@ class SsaoPass {
   explicit SsaoPass(GlDevice& d) : d_(d) {}
   ~SsaoPass();
   core::Result<bool> init();
-  // Fills ao_raw (and ao_reference when planned), then filters into filtered().
+  // Fills ao_raw (and ao_reference when planned), then filters into filtered(). Between the two,
+  // `write_shadows` draws into the raw target's shadow channels (g: world shadow, b: drop
+  // shadow) with that target's framebuffer bound, so the filter runs over AO and shadows at once.
+  // With SSAO off the raw target is cleared to (0.5, 1, 1, 1) and only the shadows are drawn.
   void draw(const core::FramePlan& plan, GLuint depth_texture, core::Frame* frame,
-            bool time_passes);
+            bool time_passes, const std::function<void()>& write_shadows = {});
   GLuint raw() const { return tex_[kRaw]; }
   GLuint filtered() const { return tex_[kFiltered]; }
   GLuint reference() const { return tex_[kReference]; }
@@ -29,7 +34,7 @@ class SsaoPass {
   void estimate(GLuint program, const core::FramePlan& plan, GLuint depth, int target);
   void filter(const core::FramePlan& plan, GLuint depth, int from, int to, glm::vec2 direction);
   GlDevice& d_;
-  GLuint vo_ = 0, points_ = 0, reference_ = 0, bilateral_ = 0, vao_ = 0;
+  GLuint vo_ = 0, points_ = 0, horizon_ = 0, reference_ = 0, bilateral_ = 0, vao_ = 0;
   GLuint tex_[kTargets] = {}, fbo_[kTargets] = {};
   int width_ = 0, height_ = 0;
 };

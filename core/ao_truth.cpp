@@ -71,6 +71,40 @@ bool SceneRaycaster::inside(const glm::vec3& p) const {
   return false;
 }
 
+SceneRaycaster::Hit SceneRaycaster::cast(const glm::vec3& org, const glm::vec3& dir, float tnear,
+                                          float tfar) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh{};
+  rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
+  rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
+  rh.ray.tnear = tnear;
+  rh.ray.tfar = tfar;
+  rh.ray.mask = ~0u;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx, &rh);
+  Hit h;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
+  h.t = rh.ray.tfar;
+  h.object = static_cast<int>(rh.hit.geomID);
+  h.normal = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+  return h;
+}
+
+bool SceneRaycaster::occluded(const glm::vec3& org, const glm::vec3& dir, float tnear,
+                              float tfar) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay r{};
+  r.org_x = org.x, r.org_y = org.y, r.org_z = org.z;
+  r.dir_x = dir.x, r.dir_y = dir.y, r.dir_z = dir.z;
+  r.tnear = tnear;
+  r.tfar = tfar;
+  r.mask = ~0u;
+  rtcOccluded1(impl_->scene, &ctx, &r);
+  return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+}
+
 Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius,
              int samples) {
   const SceneRaycaster caster(scene);

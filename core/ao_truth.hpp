@@ -23,6 +23,16 @@ class SceneRaycaster {
   SceneRaycaster(const SceneRaycaster&) = delete;
   SceneRaycaster& operator=(const SceneRaycaster&) = delete;
   bool inside(const glm::vec3& p) const;
+  // The nearest hit along org + t dir, t in (tnear, tfar): t, the object index (objects are
+  // Embree geometries in Scene::objects order) and the unit geometric normal (world), or
+  // object = -1 when nothing is hit. Shared by shadow_reference and the drop shadow's ground.
+  struct Hit {
+    float t = 0.0f;
+    int object = -1;
+    glm::vec3 normal{0.0f};
+  };
+  Hit cast(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) const;
+  bool occluded(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) const;
 
  private:
   struct Impl;

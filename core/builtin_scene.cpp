@@ -140,6 +140,7 @@ Scene default_scene() {
 
   s.sun = {glm::normalize(glm::vec3(0.45f, 0.8f, 0.35f)), {1.0f, 0.94f, 0.84f}, 1.2f};
   s.settings.exposure = 0.7f;
+  s.drop_shadow = DropShadowDesc{"Hero", 0.8f, 2.0f};  // the talk's platforming cue
 
   // The light rig: a blue sky above, warm bounce from the sides, and a NEGATIVE light from
   // below (-y), as the talk's artists used to darken the undersides.

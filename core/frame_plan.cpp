@@ -21,7 +21,11 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const glm::mat4& view) {
     d.model = o.world;
     d.model_view = view * o.world;
     d.normal_view = glm::transpose(glm::inverse(glm::mat3(d.model_view)));
-    d.albedo = scene.materials.at(o.material).base_color;
+    const Material& material = scene.materials.at(o.material);
+    d.albedo = material.base_color;
+    d.texture = material.base_color_texture;
+    // A texture without coordinates cannot be sampled: the factor alone is the albedo.
+    if (scene.meshes.at(o.mesh).uvs.empty()) d.texture = -1;
     draws.push_back(d);
   }
   return draws;
@@ -91,6 +95,11 @@ std::vector<PlannedVolume> plan_volumes(const Scene& scene, const glm::mat4& vie
 }  // namespace
 
 FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings) {
+  return plan_frame(scene, camera, settings, nullptr);
+}
+
+FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings,
+                     ShadowCasterCache* shadow_cache) {
   FramePlan p;
   p.width = settings.width;
   p.height = settings.height;
@@ -129,6 +138,11 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   p.draws = plan_draws(scene, p.view);
   p.ssao = plan_ssao(settings.ssao, settings.ssao_reference, scene.settings.ssao_radius,
                      p.projection, settings.height);
+  p.shadows = plan_shadows(scene, camera, float(settings.width) / float(settings.height), p.view,
+                           settings.shadows, p.draws, shadow_cache);
+  p.legacy_shadow = fit_legacy_shadow(scene, camera, float(settings.width) / float(settings.height),
+                                      p.view, settings.legacy_shadow);
+  if (settings.drop_shadow) p.drop_shadow = plan_drop_shadow(scene, p.view);
   if (settings.volumes) {
     p.volumes = plan_volumes(scene, p.view);
     p.vertex_blend = plan_vertex_blend(scene, p.draws);
@@ -136,6 +150,7 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
     p.vertex_blend.resize(p.draws.size());
   }
   p.meshes = &scene.meshes;
+  p.textures = &scene.textures;
   p.geometry_revision = scene.geometry_revision;
   return p;
 }

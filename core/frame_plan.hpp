@@ -8,8 +8,11 @@
 
 #include <glm/glm.hpp>
 
+#include "core/drop_shadow.hpp"
+#include "core/legacy_shadow_fit.hpp"
 #include "core/scene.hpp"
 #include "core/sh.hpp"
+#include "core/shadow_plan.hpp"
 #include "core/sphere_lut.hpp"
 #include "core/ssao_plan.hpp"
 
@@ -31,6 +34,9 @@ struct PlanSettings {
   bool volumes = true;  // false: plan as if the scene had no ambient volume
   SsaoMethod ssao = SsaoMethod::kOff;
   bool ssao_reference = false;  // also compute ao_reference (dense; for tests and the report)
+  LegacyShadowSettings legacy_shadow;  // the legacy path's one sun map (core/legacy_shadow_fit)
+  bool drop_shadow = true;             // false: plan as if the scene had no drop shadow
+  ShadowSettings shadows;       // the sun's cascades (core/cascades.hpp); shadows.enabled switches
 };
 
 // One ambient volume, ready for the modern volume pass.
@@ -48,6 +54,7 @@ struct DrawItem {
   glm::mat4 model_view{1.0f};
   glm::mat3 normal_view{1.0f};  // inverse transpose of model_view's 3x3
   glm::vec3 albedo{0.8f};
+  int texture = -1;  // base colour, index into *FramePlan::textures (multiplies albedo), or -1
 };
 
 struct FramePlan {
@@ -79,6 +86,14 @@ struct FramePlan {
   // Screen-space obscurance (modern path only; core/ssao_plan.hpp).
   SsaoPlan ssao;
 
+  // The sun's cascaded shadow maps and their caster lists (core/shadow_plan.hpp).
+  ShadowPlan shadows;
+
+  // The legacy path's one sun shadow map (core/legacy_shadow_fit.hpp), and the drop shadow's
+  // box under the main character (core/drop_shadow.hpp; both backends).
+  LegacyShadowPlan legacy_shadow;
+  DropShadowPlan drop_shadow;
+
   // The legacy path's per-frame lookup textures (core/sphere_lut.hpp) and fixed-point scales.
   // Light and dark tables of one kind share their encoding, so the combiner may interpolate them.
   SphereLut ambient_lut_aov;    // full-range encoding, for the ambient AOV
@@ -90,9 +105,13 @@ struct FramePlan {
 
   std::vector<DrawItem> draws;
   const std::vector<Mesh>* meshes = nullptr;
+  const std::vector<Texture>* textures = nullptr;  // sRGB RGBA8; changes with geometry_revision
   uint64_t geometry_revision = 0;
 };
 
 FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings);
+// The same, carrying the shadow casters' alternation across frames (core/shadow_caster_cache.hpp).
+FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings,
+                     ShadowCasterCache* shadow_cache);
 
 }  // namespace core

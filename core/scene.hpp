@@ -82,14 +82,26 @@ struct Volume {
   float scale_bias = 1.05f;    // >= 1
 };
 
+// The main character's drop shadow (scene file `drop_shadow`, core/drop_shadow.hpp): a box
+// `width` x `width` wide and `height` tall standing on the ground under object `node`.
+struct DropShadowDesc {
+  std::string node = "Hero";
+  float width = 0.8f;
+  float height = 2.0f;
+};
+
 struct RenderSettings {
   float exposure = 1.0f;  // linear multiplier before the tone map (core/tone_map.hpp)
   float ssao_radius =
       0.5f;  // world radius of the obscurance sphere (scene file settings.ssao.radius)
+  // scene file settings.shadows: 0 = unset (core/cascades.hpp resolves 3 cascades of 512)
+  int shadow_cascades = 0;
+  int shadow_resolution = 0;
 };
 
 // A decoded base-colour image: RGBA8, rows top first, sRGB-encoded bytes as the file stored them
-// (alpha linear). Backends do not sample textures yet.
+// (alpha linear). The modern path samples them as sRGB; the legacy path takes them through
+// core::legacy_texture (linear 8-bit, <= 1024 a side).
 struct Texture {
   std::string name;
   int width = 0;
@@ -107,6 +119,7 @@ struct Scene {
   RigDesc light_rig;
   RigDesc dark_rig;
   std::vector<Volume> volumes;
+  std::optional<DropShadowDesc> drop_shadow;  // none: no drop shadow
   RenderSettings settings;
   uint64_t geometry_revision = 1;  // bumped when meshes change, so backends re-upload
 

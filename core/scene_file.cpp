@@ -1,5 +1,5 @@
-#include "core/error.hpp"
 #include "core/scene_file.hpp"
+#include "core/error.hpp"
 #include "core/scene_loader.hpp"
 
 #include <cerrno>
@@ -18,6 +18,7 @@
 
 #include "core/builtin_scene.hpp"
 #include "core/gltf_loader.hpp"
+#include "core/scene_staging.hpp"
 
 namespace core {
 namespace {
@@ -25,9 +26,12 @@ namespace {
 using Json = nlohmann::json;
 
 // The format in one place (DESIGN.md, "The scene file"): the keys each object may hold.
-constexpr std::string_view kTopKeys[] = {"gltf",    "camera",      "sun",           "rigs",
-                                         "volumes", "drop_shadow", "shadow_cookie", "settings"};
-constexpr std::string_view kTopNotYet[] = {"drop_shadow", "shadow_cookie"};
+constexpr std::string_view kTopKeys[] = {"gltf",          "transform", "floor",   "camera",
+                                         "sun",           "rigs",      "volumes", "drop_shadow",
+                                         "shadow_cookie", "settings"};
+constexpr std::string_view kTransformKeys[] = {"scale", "rotation_deg", "translate"};
+constexpr std::string_view kFloorKeys[] = {"y", "center", "size", "thickness", "color"};
+constexpr std::string_view kTopNotYet[] = {"shadow_cookie"};
 constexpr std::string_view kCameraKeys[] = {"position", "target", "up", "fov_y_deg", "near", "far"};
 constexpr std::string_view kLightKeys[] = {"from", "color", "intensity"};
 constexpr std::string_view kRigsKeys[] = {"light", "dark"};
@@ -39,7 +43,6 @@ constexpr std::string_view kDropShadowKeys[] = {"node", "width", "height"};
 constexpr std::string_view kSettingsKeys[] = {"exposure", "ssao", "shadows"};
 constexpr std::string_view kSsaoKeys[] = {"radius"};
 constexpr std::string_view kShadowsKeys[] = {"cascades", "resolution"};
-constexpr std::string_view kSettingsNotYet[] = {"shadows"};
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 // A problem at a key path, thrown inside this file only; parse_scene_json makes it an Error.
@@ -422,17 +425,18 @@ void expect_node(const Scene& scene, const std::string& name, const std::string&
   }
 }
 
-// Checked in full (types, ranges, node names) although the drop shadow is not drawn yet, so that
-// a file written today stays valid when it is.
-void check_drop_shadow(const Json& j, const std::string& path, const Scene& scene) {
+// The drop shadow under `node` (core/drop_shadow.hpp); width and height default to 0.8 and 2 m.
+DropShadowDesc read_drop_shadow(const Json& j, const std::string& path, const Scene& scene) {
   expect_object(j, path);
   check_keys(j, path, kDropShadowKeys);
   const Json* node = find(j, "node");
   if (!node) fail(child(path, "node"), "required key is missing");
-  const std::string& name = read_string(*node, child(path, "node"));
-  if (const Json* v = find(j, "width")) read_positive(*v, child(path, "width"));
-  if (const Json* v = find(j, "height")) read_positive(*v, child(path, "height"));
-  expect_node(scene, name, child(path, "node"));
+  DropShadowDesc d;
+  d.node = read_string(*node, child(path, "node"));
+  if (const Json* v = find(j, "width")) d.width = read_positive(*v, child(path, "width"));
+  if (const Json* v = find(j, "height")) d.height = read_positive(*v, child(path, "height"));
+  expect_node(scene, d.node, child(path, "node"));
+  return d;
 }
 
 void check_shadow_cookie(const Json& j, const std::string& path, const Scene& scene) {
@@ -446,14 +450,17 @@ void check_shadow_cookie(const Json& j, const std::string& path, const Scene& sc
 void read_ssao(const Json& j, const std::string& path, RenderSettings& settings) {
   expect_object(j, path);
   check_keys(j, path, kSsaoKeys);
-  if (const Json* v = find(j, "radius")) settings.ssao_radius = read_positive(*v, child(path, "radius"));
+  if (const Json* v = find(j, "radius"))
+    settings.ssao_radius = read_positive(*v, child(path, "radius"));
 }
 
-void check_shadows(const Json& j, const std::string& path) {
+void read_shadows(const Json& j, const std::string& path, RenderSettings& settings) {
   expect_object(j, path);
   check_keys(j, path, kShadowsKeys);
-  if (const Json* v = find(j, "cascades")) read_int(*v, child(path, "cascades"), 1, 8);
-  if (const Json* v = find(j, "resolution")) read_int(*v, child(path, "resolution"), 16, 8192);
+  if (const Json* v = find(j, "cascades"))
+    settings.shadow_cascades = read_int(*v, child(path, "cascades"), 1, 8);
+  if (const Json* v = find(j, "resolution"))
+    settings.shadow_resolution = read_int(*v, child(path, "resolution"), 16, 8192);
 }
 
 void read_settings(const Json& j, const std::string& path, RenderSettings& settings) {
@@ -462,7 +469,7 @@ void read_settings(const Json& j, const std::string& path, RenderSettings& setti
   if (const Json* v = find(j, "exposure"))
     settings.exposure = read_positive(*v, child(path, "exposure"));
   if (const Json* v = find(j, "ssao")) read_ssao(*v, child(path, "ssao"), settings);
-  if (const Json* v = find(j, "shadows")) check_shadows(*v, child(path, "shadows"));
+  if (const Json* v = find(j, "shadows")) read_shadows(*v, child(path, "shadows"), settings);
 }
 
 // `gltf` is `builtin:NAME` or a glTF path relative to the scene file's folder.
@@ -482,6 +489,34 @@ Scene load_base_scene(const Json& root, const std::string& base_dir, const LoadO
   return std::move(*base);
 }
 
+ModelTransform read_transform(const Json& j, const std::string& path) {
+  expect_object(j, path);
+  check_keys(j, path, kTransformKeys);
+  ModelTransform t;
+  if (const Json* v = find(j, "scale")) t.scale = read_positive(*v, child(path, "scale"));
+  if (const Json* v = find(j, "rotation_deg"))
+    t.rotation_deg = read_vec3(*v, child(path, "rotation_deg"));
+  if (const Json* v = find(j, "translate")) t.translate = read_vec3(*v, child(path, "translate"));
+  return t;
+}
+
+FloorDesc read_floor(const Json& j, const std::string& path) {
+  expect_object(j, path);
+  check_keys(j, path, kFloorKeys);
+  FloorDesc f;
+  if (const Json* v = find(j, "y")) f.y = read_float(*v, child(path, "y"));
+  if (const Json* v = find(j, "center")) {
+    const std::string at = child(path, "center");
+    expect(*v, at, v->is_array() && v->size() == 2, "an array of 2 numbers [x, z]");
+    f.center = {read_float((*v)[0], element(at, 0)), read_float((*v)[1], element(at, 1))};
+  }
+  if (const Json* v = find(j, "size")) f.size = read_positive(*v, child(path, "size"));
+  if (const Json* v = find(j, "thickness"))
+    f.thickness = read_positive(*v, child(path, "thickness"));
+  if (const Json* v = find(j, "color")) f.color = read_color(*v, child(path, "color"));
+  return f;
+}
+
 // Everything is read and checked first; keys of techniques not built yet are refused last, so
 // that their errors (a type, a missing node) are reported before "not supported yet".
 Scene read_scene(const Json& root, const std::string& file, const std::string& base_dir,
@@ -489,15 +524,22 @@ Scene read_scene(const Json& root, const std::string& file, const std::string& b
   expect_object(root, "");
   check_keys(root, "", kTopKeys);
   Scene scene = load_base_scene(root, base_dir, options);
+  if (const Json* v = find(root, "transform")) {
+    transform_scene(scene, read_transform(*v, "transform"));
+    // The loader framed the model where it was; frame it where it now is.
+    if (!find(root, "camera"))
+      scene.camera = frame_bounds(scene_bounds(scene), scene.camera.fov_y_deg);
+  }
+  if (const Json* v = find(root, "floor")) add_floor(scene, read_floor(*v, "floor"));
   if (const Json* v = find(root, "camera")) read_camera(*v, "camera", scene.camera);
   if (const Json* v = find(root, "sun")) read_sun(*v, "sun", scene.sun);
   if (const Json* v = find(root, "rigs")) read_rigs(*v, "rigs", scene);
   if (const Json* v = find(root, "volumes")) scene.volumes = read_volumes(*v, "volumes");
-  if (const Json* v = find(root, "drop_shadow")) check_drop_shadow(*v, "drop_shadow", scene);
+  if (const Json* v = find(root, "drop_shadow"))
+    scene.drop_shadow = read_drop_shadow(*v, "drop_shadow", scene);
   if (const Json* v = find(root, "shadow_cookie")) check_shadow_cookie(*v, "shadow_cookie", scene);
   if (const Json* v = find(root, "settings")) read_settings(*v, "settings", scene.settings);
   reject_not_yet(root, "", kTopNotYet);
-  if (const Json* v = find(root, "settings")) reject_not_yet(*v, "settings", kSettingsNotYet);
   scene.source = file;
   return scene;
 }

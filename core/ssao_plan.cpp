@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace core {
 
@@ -25,6 +26,14 @@ SsaoPlan plan_ssao(SsaoMethod method, bool reference, float radius, const glm::m
       s.ball_points.push_back(halton_ball_point(i));
       s.ball_points.push_back(-halton_ball_point(i));
     }
+    return s;
+  }
+  if (method == SsaoMethod::kHorizon) {
+    constexpr int kSlices = 2, kSteps = 4;
+    for (int k = 0; k < kSlices; ++k)
+      s.slice_angles.push_back(float(k * std::numbers::pi / kSlices));
+    // Evenly spaced, centred in their intervals: (j + 0.5) / steps of the radius.
+    for (int j = 0; j < kSteps; ++j) s.step_radii.push_back((float(j) + 0.5f) / kSteps);
     return s;
   }
   const SsaoPattern& pattern = default_ssao_pattern();

@@ -28,8 +28,9 @@
 namespace core {
 
 // kVolumetric: the talk's line integrals (--ssao vo). kPoints: the classic rival it is compared
-// against, 16 points in the sphere each fully occluded or not (--ssao points).
-enum class SsaoMethod { kOff, kVolumetric, kPoints };
+// against, 16 points in the sphere each fully occluded or not (--ssao points). kHorizon: a rival in
+// the style of GTAO (Jimenez et al. 2016), --ssao horizon, below.
+enum class SsaoMethod { kOff, kVolumetric, kPoints, kHorizon };
 
 struct SsaoPlan {
   SsaoMethod method = SsaoMethod::kOff;
@@ -43,10 +44,35 @@ struct SsaoPlan {
   std::vector<float> tile_angles;  // row-major tile_size^2 rotations
   int reference_grid = 64;         // ao_reference: G x G lines over the disk, chord-weighted
   float depth_threshold = 0.05f;   // bilateral: a tap is kept when |z - z0| < threshold * z0
+  // The pair rule's concave price, narrowed (a continuity test): a sample in front of its line is
+  // a foreground occluder (pair rule) when the surface seen there is far from the pixel's point,
+  // but at a concave corner that surface is the adjoining wall, within the sphere's reach, and the
+  // line behind it lies in solid matter. With distance s from the pixel's point to the seen
+  // surface, the invalid sample's value moves from the pair rule's toward 1 (occupied) by
+  // clamp(connect - s / R, 0, 1): fully at s <= (connect - 1) R, not at all from connect R on. On
+  // a plane an in-front sample's surface is always farther than R (s^2 > (rR)^2 + h^2 = R^2), and
+  // an occluder floating more than connect R in front leaves no halo. 0 turns it off.
+  float connect = 0.0f;
   // kPoints: 16 points of the unit ball (8 Halton 2, 3, 5 and their mirrors, so that a plane reads
   // 0.5: the rival at its best), turned per pixel about the view axis by
   // the same tile; a point is occluded when the depth buffer's surface there is in front of it.
   std::vector<glm::vec3> ball_points;
+  // kHorizon: GTAO-style horizon search, cosine-weighted. Per pixel, slices through the view
+  // vector at screen angles slice_angles[k] + tile angle / slices (the tile's [0, pi) spread over
+  // one slice spacing); along each slice, both sides, steps at step_radii[j] * the sphere's pixel
+  // radius. A step's view-space point within the world radius R raises that side's horizon; the
+  // normal (from the depth buffer) clamps it; the cosine-weighted visible arc between the two
+  // horizons is integrated in closed form (the paper's equation 10), times the projected normal's
+  // length. The paper averages the slices, which is exact only over all slice angles: with 2 slices
+  // a plane tilted 60 degrees reads 0.95..1.04 by angle (ao's 99th-percentile error 0.037 after
+  // the filter). Here the slices' sum is divided by the sum of the same integrals with nothing
+  // above the tangent plane (proj_len (cos n + n sin n) a slice; their mean over all angles is 1):
+  // a ratio estimator, exactly 1 on any plane. Visibility v, 0 fully enclosed. It estimates
+  // cosine-weighted visibility within R, not volume; it is reported on the volumetric scale as
+  // ao = 1 - v / 2, so that a plane reads 0.5 and the final colour's visibility clamp(2 (1 - ao))
+  // is v itself (core/ao_cosine_truth.hpp computes its own reference on that scale).
+  std::vector<float> slice_angles;  // radians, 2 slices by default
+  std::vector<float> step_radii;    // fractions of the projected radius, 4 steps per side
 };
 
 // The 5-tap Gaussian of the cross-bilateral filter (sigma 1), normalised.

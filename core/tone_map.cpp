@@ -34,10 +34,10 @@ const std::array<uint8_t, 256>& linear8_to_srgb8_table() {
 namespace core {
 
 glm::vec3 shade_color(const glm::vec3& albedo, const glm::vec3& ambient, const glm::vec3& direct,
-                      float exposure) {
+                      float exposure, const glm::vec3& texel) {
   const glm::vec3 a = albedo * glm::clamp(ambient * exposure, 0.0f, 2.0f);
   const glm::vec3 d = glm::min(albedo * direct * exposure, glm::vec3(1.0f));
-  return glm::clamp(a + d, 0.0f, 1.0f);
+  return texel * glm::clamp(a + d, 0.0f, 1.0f);
 }
 
 }  // namespace core

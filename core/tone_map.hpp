@@ -28,8 +28,9 @@ namespace core {
 // The colour equation both backends implement (forward.frag; the legacy combiner chain): the
 // ambient term held within [0, 2] and the sun term within [0, 1] after exposure, which is what
 // the fixed-function path can represent (texture at RGB_SCALE 2, a clamped vertex colour); they
-// only bite where the final clip at 1 mostly would anyway. Returns linear [0, 1] before sRGB.
+// only bite where the final clip at 1 mostly would anyway. A base-colour texel (linear) multiplies
+// the clipped sum, as the legacy path's last combiner unit does. Returns linear [0, 1] before sRGB.
 glm::vec3 shade_color(const glm::vec3& albedo, const glm::vec3& ambient, const glm::vec3& direct,
-                      float exposure);
+                      float exposure, const glm::vec3& texel = glm::vec3(1.0f));
 
 }  // namespace core

@@ -5,6 +5,7 @@
 // holds no lighting constant of its own. The colour equation mirrors core::shade_color exactly.
 in vec3 v_normal_view;
 in vec3 v_position_view;
+in vec2 v_uv;
 
 layout(location = 3) uniform vec3 u_albedo;
 layout(location = 4) uniform vec3 u_sun_dir_view;
@@ -16,6 +17,11 @@ layout(location = 17) uniform vec3 u_dark[4];  // the dark rig: its first 4 coef
 layout(binding = 1) uniform sampler2D u_volume_keep;  // product of (1 - blend) over the volumes
 layout(location = 21) uniform int u_use_ao;
 layout(binding = 2) uniform sampler2D u_ao;  // filtered obscurance; 0.5 = nothing in the way
+layout(location = 22) uniform int u_use_texture;
+layout(binding = 3) uniform sampler2D u_base_color;  // GL_SRGB8_ALPHA8: sampled as linear
+layout(location = 23) uniform int u_use_shadow;
+layout(location = 24) uniform float u_drop_strength;  // core::DropShadowPlan::strength (0: none)
+layout(binding = 4) uniform sampler2D u_shadow;  // the filtered AO/shadow target: g = sun shadow
 
 layout(location = 0) out vec4 o_color;
 #if TL_AOVS
@@ -50,8 +56,20 @@ void main() {
   // core/ssao_plan.hpp: visibility = clamp(2 (1 - ao), 0, 1) scales the ambient in the colour only.
   float visibility = 1.0;
   if (u_use_ao != 0) visibility = clamp(2.0 * (1.0 - texelFetch(u_ao, ivec2(gl_FragCoord.xy), 0).r), 0.0, 1.0);
+  // The sun's shadow (1 lit, 0 shadowed; DESIGN.md: it multiplies `direct`), after the filter.
+  float shadow = 1.0;
+  // The drop shadow (b) darkens the whole light by its strength, so it shows inside world shadow.
+  float drop = 1.0;
+  if (u_use_shadow != 0) {
+    vec4 mask = texelFetch(u_shadow, ivec2(gl_FragCoord.xy), 0);
+    shadow = mask.g;
+    drop = 1.0 - u_drop_strength * (1.0 - mask.b);
+  }
+  // The base-colour texel multiplies the clipped sum, as the legacy path's last combiner unit does.
+  vec3 texel = u_use_texture != 0 ? texture(u_base_color, v_uv).rgb : vec3(1.0);
   vec3 lit = u_albedo * clamp(ambient * visibility * u_exposure, 0.0, 2.0) +
-             min(u_albedo * direct * u_exposure, vec3(1.0));
+             min(u_albedo * direct * shadow * u_exposure, vec3(1.0));
+  lit = texel * clamp(lit, 0.0, 1.0) * drop;
   o_color = vec4(srgb_oetf(lit), 1.0);
 #if TL_AOVS
   o_ambient = vec4(ambient, 1.0);

@@ -24,6 +24,7 @@ layout(location = 8) uniform vec2 u_points[17];
 layout(location = 25) uniform float u_weights[17];
 layout(location = 42) uniform float u_tile[64];
 layout(location = 106) uniform vec3 u_ball[16];
+layout(location = 136) uniform float u_connect;  // core::SsaoPlan::connect (0: the plain pair rule)
 
 layout(location = 0) out vec4 o_ao;  // r: AO; g, b: the shadow channels (1 until shadows land)
 
@@ -35,8 +36,19 @@ float view_depth(ivec2 p) {
   return u_projection[3][2] / (ndc + u_projection[2][2]);
 }
 
+// The view-space point at window position `px` and view depth z (perspective, core's projection).
+vec3 view_point(vec2 px, float z) {
+  vec2 ndc = px / vec2(textureSize(u_depth, 0)) * 2.0 - 1.0;
+  return vec3(z * (ndc.x + u_projection[2][0]) / u_projection[0][0],
+              z * (ndc.y + u_projection[2][1]) / u_projection[1][1], -z);
+}
+
 // The occupied share of the line at unit-disk offset `p`; `valid` false when it lies in front.
-float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid) {
+// For a sample in front, `solid` is how surely it hides solid matter rather than empty space
+// (core/ssao_plan.hpp, connect): 1 when the surface seen there lies within (connect - 1) R of
+// the centre's point, 0 from connect R on.
+float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, out float solid) {
+  solid = 0.0;
   float h = u_radius * sqrt(max(0.0, 1.0 - dot(p, p)));
   // The fetched point lies on the view ray through the sample's texel; the line is parallel to
   // the view axis. Where the surface, taken planar from the centre to that point, crosses the
@@ -50,18 +62,24 @@ float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid) {
   float zs = view_depth(texel);
   float d = z * (1.0 - z / zs);
   valid = d >= -h;
+  if (!valid && u_connect > 0.0) {
+    float dist = distance(view_point(vec2(texel) + 0.5, zs), view_point(center_px, z));
+    solid = clamp(u_connect - dist / u_radius, 0.0, 1.0);
+  }
   return clamp((h - d) / (2.0 * h), 0.0, 1.0);
 }
 
-// A mirrored pair of samples with weights w1, w2: the pair rule for invalid samples.
+// A mirrored pair of samples with weights w1, w2: the pair rule for invalid samples (1 minus the
+// partner's share, 0.5 when both are invalid), moved toward fully occupied by `solid`.
 float pair_value(vec2 c, float z, float r_px, vec2 p, float w1, float w2) {
   bool v1, v2;
-  float f1 = line_share(c, z, r_px, p, v1);
-  float f2 = line_share(c, z, r_px, -p, v2);
+  float g1, g2;
+  float f1 = line_share(c, z, r_px, p, v1, g1);
+  float f2 = line_share(c, z, r_px, -p, v2, g2);
   if (v1 && v2) return w1 * f1 + w2 * f2;
-  if (v1) return w1 * f1 + w2 * (1.0 - f1);
-  if (v2) return w1 * (1.0 - f2) + w2 * f2;
-  return 0.5 * (w1 + w2);
+  float a1 = v1 ? f1 : mix(v2 ? 1.0 - f2 : 0.5, 1.0, g1);
+  float a2 = v2 ? f2 : mix(v1 ? 1.0 - f1 : 0.5, 1.0, g2);
+  return w1 * a1 + w2 * a2;
 }
 
 void main() {

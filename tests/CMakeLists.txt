@@ -25,13 +25,22 @@ if(TWINLIGHT_GL)
        ${CMAKE_CURRENT_SOURCE_DIR}/platforms/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/modern/*_test.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/legacy/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*_test.cpp)
   add_executable(gl_tests ${gl_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/gl_test_support.cpp)
-  target_link_libraries(gl_tests PRIVATE twinlight_session twinlight_modern twinlight_legacy GTest::gtest_main PkgConfig::OIIO)
+  target_link_libraries(gl_tests PRIVATE twinlight_session twinlight_modern twinlight_legacy twinlight_demo twinlight_plot GTest::gtest_main PkgConfig::OIIO)
   target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(gl_tests PRIVATE
     TWINLIGHT_ASSETS="${TWINLIGHT_ASSETS}" TWINLIGHT_TEST_SCENES="${TWINLIGHT_TEST_SCENES}"
     TWINLIGHT_BINARY="$<TARGET_FILE:twinlight>" TWINLIGHT_OUT="${PROJECT_BINARY_DIR}/test_out")
   add_dependencies(gl_tests twinlight)
   gtest_discover_tests(gl_tests TEST_PREFIX "gl." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+
+  # Leaks: create/render/destroy cycles in a binary linked with LeakSanitizer's runtime (GCC's
+  # liblsan), so every allocation of the process, Mesa's included, is tracked; a leak at exit makes
+  # the test's process fail. tests/leak/lsan.supp names what is the driver's, not ours.
+  add_executable(leak_tests ${CMAKE_CURRENT_SOURCE_DIR}/leak/cycles_test.cpp)
+  target_link_libraries(leak_tests PRIVATE twinlight_session twinlight_modern twinlight_legacy GTest::gtest_main)
+  target_link_options(leak_tests PRIVATE -fsanitize=leak)
+  gtest_discover_tests(leak_tests TEST_PREFIX "leak." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS leak
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/leak/lsan.supp:print_suppressions=1")
 
   add_test(NAME legacy.loader_has_no_shader_entry_points
     COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_BINARY_DIR}/backend_legacy/twinlight_gl14/include/glad/gl.h

@@ -13,8 +13,11 @@
 #include "core/ao_truth.hpp"
 #include "core/frame_plan.hpp"
 #include "core/scene_loader.hpp"
+#include "core/shadow_caster_cache.hpp"
 #include "platforms/cli/commands.hpp"
 #include "platforms/cli/common.hpp"
+#include "platforms/cli/shadow_compare.hpp"
+#include "platforms/cli/ssao_compare.hpp"
 #include "platforms/context/session.hpp"
 
 namespace cli {
@@ -23,6 +26,11 @@ namespace {
 struct BenchOptions : SessionOptions {
   int frames = 120;
   std::string json;
+  bool ssao_compare = false;  // off, vo, points, horizon in one run (platforms/cli/ssao_compare.hpp)
+  std::string plot;           // with --ssao-compare: the error-against-ms PNG
+  float ssao_connect = 0.0f;  // with --ssao-compare: core::SsaoPlan::connect for vo
+  int shadow_resolution = 0;  // cascade texels a side; 0: the scene's (512 by default)
+  bool shadow_compare = false;  // 512 against 2048 cascades (platforms/cli/shadow_compare.hpp)
 };
 
 struct Stats {
@@ -56,6 +64,9 @@ int run_bench(const BenchOptions& o) {
   ps.width = size->first;
   ps.height = size->second;
   ps.ssao = *ssao;
+  ps.shadows.resolution = o.shadow_resolution;
+  core::ShadowCasterCache shadow_cache;  // the cascades' alternation, as a running game has it
+  std::vector<std::map<std::string, std::vector<double>>> cascade_counts;
   core::FrameRequest req;
   req.time_passes = true;
   std::vector<double> frame_ms, plan_ms;
@@ -63,8 +74,18 @@ int run_bench(const BenchOptions& o) {
   const int warmup = 3;
   for (int i = 0; i < warmup + o.frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
+    const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps, &shadow_cache);
     const double p = ms_since(t0);
+    if (i >= warmup) {
+      cascade_counts.resize(plan.shadows.cascades.size());
+      for (size_t c = 0; c < plan.shadows.cascades.size(); ++c) {
+        const core::ShadowCascadePlan& k = plan.shadows.cascades[c];
+        cascade_counts[c]["drawn"].push_back(k.drawn);
+        cascade_counts[c]["removed_frustum"].push_back(k.removed_frustum);
+        cascade_counts[c]["removed_contribution"].push_back(k.removed_contribution);
+        cascade_counts[c]["removed_alternation"].push_back(k.removed_alternation);
+      }
+    }
     auto frame = session->backend->render(plan, req);
     if (!frame) return report(frame.error());
     const double f = ms_since(t0);
@@ -111,6 +132,25 @@ int run_bench(const BenchOptions& o) {
                  {"truth", "ao_truth, Embree ray parity, " + std::to_string(kTruthSamples) + " Halton points a pixel"}};
   }
   for (const auto& [name, v] : pass_ms) j["passes"][name] = stats_of(v).median;
+  // Per cascade: generation time and casters, mean over the frames (alternation makes cascades
+  // 2 and 3 differ frame to frame); the mask pass's time.
+  if (!cascade_counts.empty()) {
+    nlohmann::json sj;
+    sj["resolution"] = core::plan_frame(*scene, scene->camera, ps).shadows.resolution;
+    for (size_t c = 0; c < cascade_counts.size(); ++c) {
+      nlohmann::json cj;
+      const std::string pass = "shadow_cascade_" + std::to_string(c + 1);
+      if (pass_ms.count(pass)) cj["ms"] = stats_of(pass_ms[pass]).median;
+      for (const auto& [name, v] : cascade_counts[c]) {
+        double sum = 0;
+        for (double x : v) sum += x;
+        cj[name] = v.empty() ? 0.0 : sum / double(v.size());
+      }
+      sj["cascades"].push_back(cj);
+    }
+    if (pass_ms.count("shadow_mask")) sj["mask_ms"] = stats_of(pass_ms["shadow_mask"]).median;
+    j["shadows"] = sj;
+  }
   const std::string text = j.dump(2);
   std::printf("%s\n", text.c_str());
   if (!o.json.empty()) {
@@ -129,7 +169,36 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--frames", o->frames, "timed frames (after 3 warm-up frames)")
       ->capture_default_str();
   cmd->add_option("--json", o->json, "write the figures to FILE");
-  cmd->callback([o, exit_code] { *exit_code = run_bench(*o); });
+  cmd->add_flag("--ssao-compare", o->ssao_compare,
+                "time off, vo, points and horizon in one run and print their RMSE table");
+  cmd->add_option("--plot", o->plot, "with --ssao-compare: write RMSE against ms to FILE.png");
+  cmd->add_option("--ssao-connect", o->ssao_connect,
+                  "with --ssao-compare: vo's continuity test, in radii (0: the plain pair rule)")
+      ->check(CLI::Range(0.0f, 10.0f));
+  cmd->add_option("--shadow-resolution", o->shadow_resolution,
+                  "cascade shadow map texels a side (16..8192; default: the scene's, 512)");
+  cmd->add_flag("--shadow-compare", o->shadow_compare,
+                "512x512 against 2048x2048 cascades in one run: cost and error against "
+                "shadow_reference");
+  cmd->callback([o, exit_code] {
+    if (!o->ssao_compare && !o->plot.empty()) {
+      *exit_code = report(core::bad_input("--plot needs --ssao-compare"));
+      return;
+    }
+    if (o->shadow_resolution != 0 &&
+        (o->shadow_resolution < 16 || o->shadow_resolution > 8192)) {
+      *exit_code = report(core::bad_input("--shadow-resolution must be 16..8192"));
+      return;
+    }
+    if (o->shadow_compare) {
+      *exit_code = run_shadow_compare(*o, ShadowCompareOptions{o->frames, o->json});
+      return;
+    }
+    *exit_code = o->ssao_compare
+                     ? run_ssao_compare(
+                           *o, SsaoCompareOptions{o->frames, 64, o->json, o->plot, o->ssao_connect})
+                     : run_bench(*o);
+  });
 }
 
 }  // namespace cli

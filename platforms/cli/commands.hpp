@@ -8,7 +8,10 @@ namespace cli {
 
 void add_render_command(CLI::App& app, int* exit_code);
 void add_sh_command(CLI::App& app, int* exit_code);
+void add_info_command(CLI::App& app, int* exit_code);
 void add_bench_command(CLI::App& app, int* exit_code);
 void add_pattern_command(CLI::App& app, int* exit_code);
+void add_demo_command(CLI::App& app, int* exit_code);
+void add_report_command(CLI::App& app, int* exit_code);
 
 }  // namespace cli

@@ -63,9 +63,7 @@ core::Result<core::SsaoMethod> parse_ssao(const std::string& mode) {
   if (mode == "off") return core::SsaoMethod::kOff;
   if (mode == "vo") return core::SsaoMethod::kVolumetric;
   if (mode == "points") return core::SsaoMethod::kPoints;
-  if (mode == "horizon") {
-    return core::bad_input("--ssao horizon: this rival method is not supported yet (vo, points or off)");
-  }
+  if (mode == "horizon") return core::SsaoMethod::kHorizon;
   return core::bad_input("--ssao '" + mode + "': expected vo, points, horizon or off");
 }
 

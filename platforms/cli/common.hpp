@@ -31,8 +31,8 @@ int report(const core::Error& e);
 core::Result<std::pair<int, int>> parse_size(const std::string& text);
 // A comma-separated list of DESIGN.md AOV names.
 core::Result<std::vector<std::string>> parse_aovs(const std::string& text);
-// --ssao: vo (the talk's line integrals) or off; the rivals (points, horizon) are refused as not
-// supported yet.
+// --ssao: vo (the talk's line integrals), its rivals points and horizon (core::SsaoMethod), or
+// off.
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode);
 
 }  // namespace cli

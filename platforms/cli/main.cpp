@@ -12,8 +12,11 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   cli::add_render_command(app, &exit_code);
   cli::add_sh_command(app, &exit_code);
+  cli::add_info_command(app, &exit_code);
   cli::add_bench_command(app, &exit_code);
   cli::add_pattern_command(app, &exit_code);
+  cli::add_demo_command(app, &exit_code);
+  cli::add_report_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

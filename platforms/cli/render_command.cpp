@@ -7,6 +7,7 @@
 #include "core/frame_plan.hpp"
 #include "core/image_io.hpp"
 #include "core/scene_loader.hpp"
+#include "core/shadow_truth.hpp"
 #include "platforms/cli/commands.hpp"
 #include "platforms/cli/common.hpp"
 #include "platforms/context/session.hpp"
@@ -67,14 +68,18 @@ int run_render(const RenderOptions& o) {
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
   // ao_truth is no backend's: it is ray-cast on the CPU (core/ao_truth.hpp) over the depth AOV.
   const bool truth = std::find(aovs->begin(), aovs->end(), "ao_truth") != aovs->end();
+  // shadow_reference is no backend's either: rays toward the sun on the CPU (core/shadow_truth).
+  const bool shadow_truth =
+      std::find(aovs->begin(), aovs->end(), "shadow_reference") != aovs->end();
   core::FrameRequest req;
   for (const std::string& a : *aovs) {
-    if (a != "ao_truth") req.aovs.push_back(a);
+    if (a != "ao_truth" && a != "shadow_reference") req.aovs.push_back(a);
   }
   if (truth && std::find(req.aovs.begin(), req.aovs.end(), "depth") == req.aovs.end()) req.aovs.push_back("depth");
   auto frame = session->backend->render(plan, req);
   if (!frame) return report(frame.error());
   if (truth) frame->aovs["ao_truth"] = core::ao_truth(*scene, plan, frame->aovs.at("depth"), scene->settings.ssao_radius);
+  if (shadow_truth) frame->aovs["shadow_reference"] = core::shadow_reference(*scene, plan).visibility;
 
   if (auto r = ensure_parent(o.out); !r) return report(r.error());
   if (auto r = core::write_png_rgba8(o.out, frame->width, frame->height, frame->color); !r)

@@ -39,6 +39,101 @@ void BM_plan_frame_default(benchmark::State& state) {
 }
 BENCHMARK(BM_plan_frame_default);
 
+
+// --- culling (core/culling.hpp) and shadow planning: issue 5's throughput figures -----------
+// items_per_second is sphere-frustum (box-frustum) tests per second on one core: objects times
+// the 6 planes of a frustum count as one test per object. Bounds: builtin:town for 10k objects,
+// synthetic (uniform in a 2 km square) for 1M.
+}  // namespace
+
+#include <random>
+
+#include "core/culling.hpp"
+#include "core/shadow_caster_cache.hpp"
+
+namespace {
+
+const core::Scene& town_10k() {
+  // builtin:town has 27+ objects a block: 371 blocks give just over 10k objects.
+  static const core::Scene s = core::make_builtin_scene("town?blocks=371").value();
+  return s;
+}
+
+core::BoundsSoA synthetic_bounds(size_t n) {
+  core::BoundsSoA b;
+  b.reserve(n);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1000.0f, 1000.0f), e(0.1f, 4.0f);
+  for (size_t i = 0; i < n; ++i) {
+    const glm::vec3 c(u(rng), 0.02f * u(rng), u(rng)), h(e(rng), e(rng), e(rng));
+    b.push({c - h, c + h});
+  }
+  return b;
+}
+
+const core::BoundsSoA& bounds_for(int64_t n) {
+  static const core::BoundsSoA town = core::object_bounds(town_10k());
+  static const core::BoundsSoA million = synthetic_bounds(1000000);
+  return n <= 20000 ? town : million;
+}
+
+core::Frustum bench_frustum(int64_t n) {
+  const core::Scene& s = town_10k();
+  const core::FramePlan p = core::plan_frame(s, s.camera, {});
+  if (n <= 20000) return core::frustum_from_matrix(p.view_projection);
+  // 1M: a camera over the synthetic field that sees a share of it.
+  core::Camera c;
+  c.position = {0, 200, 0};
+  c.target = {300, 0, 300};
+  c.far = 1500;
+  const core::FramePlan q = core::plan_frame(s, c, {});
+  return core::frustum_from_matrix(q.view_projection);
+}
+
+void BM_sphere_frustum(benchmark::State& state) {
+  const core::BoundsSoA& b = bounds_for(state.range(0));
+  const core::Frustum f = bench_frustum(state.range(0));
+  std::vector<uint8_t> keep(b.size());
+  size_t kept = 0;
+  for (auto _ : state) {
+    std::fill(keep.begin(), keep.end(), 1);
+    kept = core::cull_spheres(b, f, keep.data());
+    benchmark::DoNotOptimize(keep.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(b.size()));
+  state.counters["objects"] = double(b.size());
+  state.counters["kept"] = double(kept);
+}
+BENCHMARK(BM_sphere_frustum)->Arg(10000)->Arg(1000000);
+
+void BM_box_frustum(benchmark::State& state) {
+  const core::BoundsSoA& b = bounds_for(state.range(0));
+  const core::Frustum f = bench_frustum(state.range(0));
+  std::vector<uint8_t> keep(b.size());
+  size_t kept = 0;
+  for (auto _ : state) {
+    std::fill(keep.begin(), keep.end(), 1);
+    kept = core::cull_boxes(b, f, keep.data());
+    benchmark::DoNotOptimize(keep.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(b.size()));
+  state.counters["objects"] = double(b.size());
+  state.counters["kept"] = double(kept);
+}
+BENCHMARK(BM_box_frustum)->Arg(10000)->Arg(1000000);
+
+// plan_frame for the 10k-object town, with shadows (3 cascades, alternation through a cache, as
+// a running game plans it) and without.
+void BM_plan_frame_town_10k(benchmark::State& state) {
+  const core::Scene& s = town_10k();
+  core::PlanSettings ps;
+  ps.shadows.enabled = state.range(0) != 0;
+  core::ShadowCasterCache cache;
+  for (auto _ : state) benchmark::DoNotOptimize(core::plan_frame(s, s.camera, ps, &cache));
+  state.counters["objects"] = double(s.objects.size());
+}
+BENCHMARK(BM_plan_frame_town_10k)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -279,14 +279,22 @@ TEST(SceneFile, unsupported_keys_are_rejected_as_not_supported_yet) {
     const char* key;
   };
   const Case cases[] = {
-      {R"("drop_shadow": {"node": "Hero", "width": 0.8, "height": 2.0}})", "drop_shadow"},
       {R"("shadow_cookie": ["Wall_North", "Room"]})", "shadow_cookie"},
-      {R"("settings": {"shadows": {"cascades": 3, "resolution": 512}}})", "settings.shadows"},
   };
   for (const Case& c : cases) {
     std::string m = error_of(std::string(kDefault) + c.body);
     EXPECT_EQ(m, kFile + ": key '" + c.key + "' is not supported yet");
   }
+}
+
+TEST(SceneFile, shadow_settings_are_read_into_the_scene) {
+  core::Result<core::Scene> r = parse(
+      R"({"gltf": "builtin:default", "settings": {"shadows": {"cascades": 2, "resolution": 1024}}})");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  std::printf("settings.shadows: %d cascades of %d\n", r->settings.shadow_cascades,
+              r->settings.shadow_resolution);
+  EXPECT_EQ(r->settings.shadow_cascades, 2);
+  EXPECT_EQ(r->settings.shadow_resolution, 1024);
 }
 
 TEST(SceneFile, ssao_radius_is_read_into_the_settings) {

@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/ao_cosine_truth.hpp"
 #include "core/ao_truth.hpp"
 #include "core/mesh_builder.hpp"
 #include "gl_test_support.hpp"
@@ -15,7 +16,9 @@ namespace {
 
 using namespace testing_gl;
 constexpr int kW = 256, kH = 192;
-constexpr float kR = 0.5f;  // the obscurance sphere's radius
+constexpr float kR = 0.5f;                      // the obscurance sphere's radius
+constexpr float kConnect = 2.0f;                // core::SsaoPlan::connect under test
+constexpr double kHorizonEdgeTolerance = 0.05;  // horizon ao against ao_cosine_truth, per bin
 
 core::Scene empty_scene() {
   core::Scene s = default_scene();
@@ -39,16 +42,21 @@ void add_box(core::Scene& s, glm::vec3 size, glm::mat4 m) {
   s.objects.push_back({"box" + std::to_string(s.objects.size()), int(s.meshes.size() - 1), 0, m});
 }
 
-core::Frame render_ao(const core::Scene& s, bool reference = false) {
+// `connect` < 0: the plan's default for core::SsaoPlan::connect; else that value.
+core::Frame render_ao(const core::Scene& s, bool reference = false,
+                      core::SsaoMethod method = core::SsaoMethod::kVolumetric,
+                      float connect = -1.0f) {
   core::PlanSettings ps;
   ps.width = kW;
   ps.height = kH;
-  ps.ssao = core::SsaoMethod::kVolumetric;
+  ps.ssao = method;
   ps.ssao_reference = reference;
   std::vector<std::string> aovs = {"ao_raw", "ao", "depth"};
   if (reference) aovs.push_back("ao_reference");
   platform::Session session = open_or_fail("modern", "egl", kW, kH);
-  return render_or_fail(session, core::plan_frame(s, s.camera, ps), aovs);
+  core::FramePlan plan = core::plan_frame(s, s.camera, ps);
+  if (connect >= 0) plan.ssao.connect = connect;
+  return render_or_fail(session, plan, aovs);
 }
 
 // View-space position of a pixel centre from the linear depth AOV.
@@ -97,23 +105,27 @@ TEST(Ssao, a_floating_ball_leaves_no_halo_on_the_wall_behind_it) {
   s.objects.push_back(
       {"ball", int(s.meshes.size() - 1), 0, glm::translate(glm::mat4(1), {0, 0, -3.0f})});
   ++s.geometry_revision;
-  const core::Frame f = render_ao(s);
-  double worst = 0;
-  int n = 0;
-  for (int y = 0; y < kH; ++y) {
-    for (int x = 0; x < kW; ++x) {
-      const float z = f.aovs.at("depth").data[y * kW + x];
-      if (z < 5.9f) continue;  // the ball itself
-      // Wall pixels within 40 px of the ball's outline (it is ~40 px in radius at the centre).
-      const float r = std::hypot(x + 0.5f - kW / 2.0f, y + 0.5f - kH / 2.0f);
-      if (r > 95.0f) continue;
-      worst = std::max(worst, double(std::abs(f.aovs.at("ao_raw").data[y * kW + x] - 0.5f)));
-      ++n;
+  // The plain pair rule (connect 0) and the continuity test (core::SsaoPlan::connect): both.
+  for (float connect : {0.0f, kConnect}) {
+    const core::Frame f = render_ao(s, false, core::SsaoMethod::kVolumetric, connect);
+    double worst = 0;
+    int n = 0;
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
+        const float z = f.aovs.at("depth").data[y * kW + x];
+        if (z < 5.9f) continue;  // the ball itself
+        // Wall pixels within 40 px of the ball's outline (it is ~40 px in radius at the centre).
+        const float r = std::hypot(x + 0.5f - kW / 2.0f, y + 0.5f - kH / 2.0f);
+        if (r > 95.0f) continue;
+        worst = std::max(worst, double(std::abs(f.aovs.at("ao_raw").data[y * kW + x] - 0.5f)));
+        ++n;
+      }
     }
+    std::printf("wall around a floating ball (connect %.1f): max |ao_raw - 0.5| %.4f over %d px\n",
+                connect, worst, n);
+    ASSERT_GT(n, 5000);
+    EXPECT_LE(worst, 0.02) << connect;
   }
-  std::printf("wall around a floating ball: max |ao_raw - 0.5| %.4f over %d px\n", worst, n);
-  ASSERT_GT(n, 5000);
-  EXPECT_LE(worst, 0.02);
 }
 
 TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_noise_4x) {
@@ -124,60 +136,73 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
   add_box(s, {40, 40, 2}, glm::translate(glm::mat4(1), {0, 0, -6.0f}));
   s.camera.position = {0, 0.8f, 0};
   s.camera.target = {0, -0.6f, -5};
-  const core::Frame f = render_ao(s, true);
   core::PlanSettings ps;
   ps.width = kW;
   ps.height = kH;
   const core::FramePlan plan = core::plan_frame(s, s.camera, ps);
   const glm::mat4 to_world = glm::inverse(plan.view);
-  const core::Aov truth = core::ao_truth(s, plan, f.aovs.at("depth"), kR, 256);
-  constexpr int kBins = 10;
-  std::vector<double> ao(kBins), ref(kBins), tru(kBins);
-  std::vector<int> count(kBins);
-  double noise_raw = 0, noise_filtered = 0;  // squared deviation from the dense reference, t < R
-  int noise_n = 0;
-  for (int y = 0; y < kH; ++y) {
-    for (int x = 8; x < kW - 8; ++x) {
-      if (f.aovs.at("depth").data[y * kW + x] <= 0) continue;
-      const glm::vec3 p =
-          glm::vec3(to_world * glm::vec4(view_position(plan, f.aovs.at("depth"), x, y), 1));
-      const float t =
-          std::max(std::abs(p.y + 1.2f), std::abs(p.z + 5.0f));  // distance from the edge
-      const int b = int(t / (1.2f * kR) * kBins);
-      if (b >= kBins) continue;
-      const float a = f.aovs.at("ao").data[y * kW + x],
-                  r = f.aovs.at("ao_reference").data[y * kW + x];
-      ao[b] += a;
-      ref[b] += r;
-      tru[b] += truth.data[y * kW + x];
-      ++count[b];
-      if (t < kR) {
-        noise_raw += std::pow(f.aovs.at("ao_raw").data[y * kW + x] - r, 2);
-        noise_filtered += std::pow(a - r, 2);
-        ++noise_n;
+  std::vector<double> gap(2);  // |ao - exact| in the bin nearest the edge, before and after
+  for (int pass = 0; pass < 2; ++pass) {
+    const float connect = pass == 0 ? 0.0f : kConnect;
+    const core::Frame f = render_ao(s, true, core::SsaoMethod::kVolumetric, connect);
+    const core::Aov truth = core::ao_truth(s, plan, f.aovs.at("depth"), kR, 256);
+    constexpr int kBins = 10;
+    std::vector<double> ao(kBins), ref(kBins), tru(kBins);
+    std::vector<int> count(kBins);
+    double noise_raw = 0, noise_filtered = 0;  // squared deviation from the dense reference, t < R
+    int noise_n = 0;
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 8; x < kW - 8; ++x) {
+        if (f.aovs.at("depth").data[y * kW + x] <= 0) continue;
+        const glm::vec3 p =
+            glm::vec3(to_world * glm::vec4(view_position(plan, f.aovs.at("depth"), x, y), 1));
+        const float t =
+            std::max(std::abs(p.y + 1.2f), std::abs(p.z + 5.0f));  // distance from the edge
+        const int b = int(t / (1.2f * kR) * kBins);
+        if (b >= kBins) continue;
+        const float a = f.aovs.at("ao").data[y * kW + x],
+                    r = f.aovs.at("ao_reference").data[y * kW + x];
+        ao[b] += a;
+        ref[b] += r;
+        tru[b] += truth.data[y * kW + x];
+        ++count[b];
+        if (t < kR) {
+          noise_raw += std::pow(f.aovs.at("ao_raw").data[y * kW + x] - r, 2);
+          noise_filtered += std::pow(a - r, 2);
+          ++noise_n;
+        }
       }
     }
+    std::printf(
+        "connect %.1f:\n  t/R    ao     ao_reference  ao_truth  exact volumetric   pixels\n",
+        connect);
+    for (int b = 0; b < kBins; ++b) {
+      if (count[b] < 20) continue;
+      const double t = (b + 0.5) * 1.2 * kR / kBins;
+      const double exact =
+          t < kR ? 0.5 + 0.5 * std::pow(kR - t, 2) * (2 * kR + t) / (4 * std::pow(kR, 3)) : 0.5;
+      std::printf("  %.2f  %.4f  %.4f        %.4f    %.4f          %d\n", t / kR, ao[b] / count[b],
+                  ref[b] / count[b], tru[b] / count[b], exact, count[b]);
+      EXPECT_NEAR(ao[b] / count[b], ref[b] / count[b], 0.03) << "bin " << b;
+      // The ray-cast truth is the closed form (up to the bin's width and 256 samples a pixel).
+      EXPECT_NEAR(tru[b] / count[b], exact, 0.02) << "bin " << b;
+      if (b == 0) gap[pass] = std::abs(ao[b] / count[b] - exact);
+    }
+    // The 6 rotated samples' noise around the dense limit, before and after the 5x5 filter.
+    const double rms_raw = std::sqrt(noise_raw / noise_n),
+                 rms_filtered = std::sqrt(noise_filtered / noise_n);
+    std::printf(
+        "near the edge: RMS(ao_raw - ao_reference) %.4f, RMS(ao - ao_reference) %.4f: variance cut "
+        "%.1fx\n",
+        rms_raw, rms_filtered, std::pow(rms_raw / rms_filtered, 2));
+    // The figure is the plain rule's. With connect the 6 samples also carry a bias against
+    // the dense grid (the connect weight is not linear in the sample's radius), which no filter
+    // removes, so its printed cut is lower.
+    if (pass == 0) EXPECT_GE(std::pow(rms_raw / rms_filtered, 2), 4.0);
   }
-  std::printf("  t/R    ao     ao_reference  ao_truth  exact volumetric   pixels\n");
-  for (int b = 0; b < kBins; ++b) {
-    if (count[b] < 20) continue;
-    const double t = (b + 0.5) * 1.2 * kR / kBins;
-    const double exact =
-        t < kR ? 0.5 + 0.5 * std::pow(kR - t, 2) * (2 * kR + t) / (4 * std::pow(kR, 3)) : 0.5;
-    std::printf("  %.2f  %.4f  %.4f        %.4f    %.4f          %d\n", t / kR, ao[b] / count[b],
-                ref[b] / count[b], tru[b] / count[b], exact, count[b]);
-    EXPECT_NEAR(ao[b] / count[b], ref[b] / count[b], 0.03) << "bin " << b;
-    // The ray-cast truth is the closed form (up to the bin's width and 256 samples a pixel).
-    EXPECT_NEAR(tru[b] / count[b], exact, 0.02) << "bin " << b;
-  }
-  // The 6 rotated samples' noise around the dense limit, before and after the 5x5 filter.
-  const double rms_raw = std::sqrt(noise_raw / noise_n),
-               rms_filtered = std::sqrt(noise_filtered / noise_n);
-  std::printf(
-      "near the edge: RMS(ao_raw - ao_reference) %.4f, RMS(ao - ao_reference) %.4f: variance cut "
-      "%.1fx\n",
-      rms_raw, rms_filtered, std::pow(rms_raw / rms_filtered, 2));
-  EXPECT_GE(std::pow(rms_raw / rms_filtered, 2), 4.0);
+  std::printf("concave price at t/R = 0.06: |ao - exact| %.4f plain, %.4f with connect %.1f\n",
+              gap[0], gap[1], kConnect);
+  EXPECT_LT(gap[1], gap[0] - 0.05);  // the continuity test narrows it, by a clear margin
 }
 
 TEST(Ssao, the_filter_keeps_a_depth_step_sharp) {
@@ -226,6 +251,118 @@ TEST(Ssao, the_points_rival_reads_one_half_on_a_facing_plane_in_the_same_harness
       mean, spread);
   EXPECT_NEAR(mean, 0.5,
               0.01);  // 8 points and their mirrors: 8 behind any plane through the centre
+}
+
+}  // namespace
+
+namespace {
+
+// The horizon rival (GTAO-style, core/ssao_plan.hpp): on the volumetric scale, ao = 1 - v / 2.
+
+TEST(SsaoHorizon, a_plane_reads_one_half_at_tilts_up_to_60_degrees) {
+  for (float tilt : {0.0f, 30.0f, 45.0f, 60.0f, 75.0f}) {
+    core::Scene s = empty_scene();
+    add_box(s, {40, 40, 0.1f},
+            glm::rotate(glm::translate(glm::mat4(1), {0, 0, -6.05f}), glm::radians(tilt),
+                        glm::vec3(1, 0, 0)));
+    const core::Frame f = render_ao(s, false, core::SsaoMethod::kHorizon);
+    std::vector<float> dev_raw, dev;
+    double sum_raw = 0, sum = 0;
+    for (int y = 8; y < kH - 8; ++y) {
+      for (int x = 8; x < kW - 8; ++x) {
+        if (f.aovs.at("depth").data[y * kW + x] <= 0) continue;
+        const float r = f.aovs.at("ao_raw").data[y * kW + x], a = f.aovs.at("ao").data[y * kW + x];
+        sum_raw += r;
+        sum += a;
+        dev_raw.push_back(std::abs(r - 0.5f));
+        dev.push_back(std::abs(a - 0.5f));
+      }
+    }
+    ASSERT_GT(dev.size(), 10000u);
+    std::sort(dev_raw.begin(), dev_raw.end());
+    std::sort(dev.begin(), dev.end());
+    const double mean_raw = sum_raw / dev.size(), mean = sum / dev.size(),
+                 p99_raw = dev_raw[dev.size() * 99 / 100], p99 = dev[dev.size() * 99 / 100];
+    std::printf(
+        "horizon, plane tilted %2.0f deg: ao_raw mean %.4f (99th pct |ao_raw - 0.5| %.4f), ao mean "
+        "%.4f (99th pct %.4f)\n",
+        tilt, mean_raw, p99_raw, mean, p99);
+    if (tilt <= 60.0f) {
+      // Two slices a pixel read a tilted plane's cosine integral a little high or low by slice
+      // angle (their mean over the tile is exact); the filter averages the tile's angles.
+      EXPECT_NEAR(mean_raw, 0.5, 0.01) << tilt;
+      EXPECT_NEAR(mean, 0.5, 0.01) << tilt;
+      EXPECT_LE(p99, 0.03) << tilt;
+    }
+  }
+}
+
+TEST(SsaoHorizon, a_floating_ball_leaves_no_halo_on_the_wall_behind_it) {
+  core::Scene s = empty_scene();
+  add_box(s, {40, 40, 0.1f}, glm::translate(glm::mat4(1), {0, 0, -6.05f}));
+  s.meshes.push_back(core::make_uv_sphere(0.6f, 32, 20));
+  s.objects.push_back(
+      {"ball", int(s.meshes.size() - 1), 0, glm::translate(glm::mat4(1), {0, 0, -3.0f})});
+  ++s.geometry_revision;
+  const core::Frame f = render_ao(s, false, core::SsaoMethod::kHorizon);
+  double worst = 0;
+  int n = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      if (f.aovs.at("depth").data[y * kW + x] < 5.9f) continue;
+      if (std::hypot(x + 0.5f - kW / 2.0f, y + 0.5f - kH / 2.0f) > 95.0f) continue;
+      worst = std::max(worst, double(std::abs(f.aovs.at("ao_raw").data[y * kW + x] - 0.5f)));
+      ++n;
+    }
+  }
+  std::printf("horizon, wall around a floating ball: max |ao_raw - 0.5| %.4f over %d px\n", worst,
+              n);
+  ASSERT_GT(n, 5000);
+  EXPECT_LE(worst, 0.02);  // the horizon only counts what lies within R of the pixel
+}
+
+TEST(SsaoHorizon, a_concave_edge_reads_darker_than_the_plane_near_its_cosine_reference) {
+  core::Scene s = empty_scene();
+  add_box(s, {40, 2, 40}, glm::translate(glm::mat4(1), {0, -2.2f, -5.0f}));
+  add_box(s, {40, 40, 2}, glm::translate(glm::mat4(1), {0, 0, -6.0f}));
+  s.camera.position = {0, 0.8f, 0};
+  s.camera.target = {0, -0.6f, -5};
+  const core::Frame f = render_ao(s, false, core::SsaoMethod::kHorizon);
+  core::PlanSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  const core::FramePlan plan = core::plan_frame(s, s.camera, ps);
+  const glm::mat4 to_world = glm::inverse(plan.view);
+  const core::Aov cosine = core::ao_cosine_truth(s, plan, f.aovs.at("depth"), kR, 256);
+  constexpr int kBins = 10;
+  std::vector<double> ao(kBins), raw(kBins), ref(kBins);
+  std::vector<int> count(kBins);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 8; x < kW - 8; ++x) {
+      if (f.aovs.at("depth").data[y * kW + x] <= 0) continue;
+      const glm::vec3 p =
+          glm::vec3(to_world * glm::vec4(view_position(plan, f.aovs.at("depth"), x, y), 1));
+      const float t = std::max(std::abs(p.y + 1.2f), std::abs(p.z + 5.0f));
+      const int b = int(t / (1.2f * kR) * kBins);
+      if (b >= kBins) continue;
+      ao[b] += f.aovs.at("ao").data[y * kW + x];
+      raw[b] += f.aovs.at("ao_raw").data[y * kW + x];
+      ref[b] += cosine.data[y * kW + x];
+      ++count[b];
+    }
+  }
+  std::printf("  t/R    horizon ao_raw  ao      ao_cosine_truth   pixels\n");
+  for (int b = 0; b < kBins; ++b) {
+    if (count[b] < 20) continue;
+    const double t = (b + 0.5) * 1.2 * kR / kBins;
+    std::printf("  %.2f   %.4f          %.4f  %.4f            %d\n", t / kR, raw[b] / count[b],
+                ao[b] / count[b], ref[b] / count[b], count[b]);
+    EXPECT_NEAR(ao[b] / count[b], ref[b] / count[b], kHorizonEdgeTolerance) << "bin " << b;
+  }
+  // Darker than the plane (0.5) near the edge, by a margin no noise gives.
+  ASSERT_GE(count[0], 20);
+  EXPECT_GT(ao[0] / count[0], 0.6);
+  EXPECT_GT(ao[0] / count[0], ao[kBins / 2] / count[kBins / 2] + 0.05);
 }
 
 }  // namespace

@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"render --aov sparkle", 2, "sparkle"},
         BadInput{"render --backend vulkan", 2, "vulkan"},
         BadInput{"render --platform wayland", 2, "wayland"},
-        BadInput{"render --ssao horizon", 2, "not supported yet"},
+        BadInput{"render --ssao sideways", 2, "expected vo, points, horizon or off"},
         BadInput{"render --frobnicate", 2, "frobnicate"},
         BadInput{"sh --normal 0,0,0", 2, "--normal"},
         BadInput{"sh --normal 1,nan,0", 2, "--normal"},

@@ -1,0 +1,150 @@
+#include "backend_legacy/shadow_map_pass.hpp"
+
+#include <algorithm>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace legacy {
+namespace {
+
+// The largest power of two that fits both the framebuffer and the map.
+int tile_size(int map, int fb_w, int fb_h) {
+  int t = 1;
+  while (t * 2 <= std::min({map, fb_w, fb_h})) t *= 2;
+  return t;
+}
+
+}  // namespace
+
+ShadowMaps::~ShadowMaps() {
+  if (sun_) d_.gl.DeleteTextures(1, &sun_);
+  if (drop_) d_.gl.DeleteTextures(1, &drop_);
+}
+
+GLuint ShadowMaps::ensure(GLuint& tex, int& size, int want) {
+  auto& gl = d_.gl;
+  if (!tex) gl.GenTextures(1, &tex);
+  gl.BindTexture(GL_TEXTURE_2D, tex);
+  if (size != want) {
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, want, want, 0, GL_DEPTH_COMPONENT,
+                  GL_UNSIGNED_INT, nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[4] = {1, 1, 1, 1};
+    gl.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
+    size = want;
+  }
+  return tex;
+}
+
+// `each(draw)` calls draw(mesh, model) for every caster.
+void ShadowMaps::render(
+    const glm::mat4& world_to_clip, int size, const DisplayLists& lists,
+    const std::function<void(const std::function<void(int, const glm::mat4&)>&)>& each, int fb_w,
+    int fb_h, GLenum cull, float factor, float units) {
+  auto& gl = d_.gl;
+  const int t = tile_size(size, fb_w, fb_h), n = size / t;
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_BLEND);
+  gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl.DepthMask(GL_TRUE);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.Enable(GL_CULL_FACE);
+  gl.CullFace(cull);
+  gl.Enable(GL_POLYGON_OFFSET_FILL);
+  gl.PolygonOffset(factor, units);
+  gl.Viewport(0, 0, t, t);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      // Tile (i, j) of the n x n map covers its share of clip space, blown up to the viewport.
+      const glm::mat4 tile =
+          glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(n - 1 - 2 * i, n - 1 - 2 * j, 0)),
+                     glm::vec3(float(n), float(n), 1.0f));
+      gl.Clear(GL_DEPTH_BUFFER_BIT);
+      gl.MatrixMode(GL_PROJECTION);
+      gl.LoadMatrixf(glm::value_ptr(tile * world_to_clip));
+      gl.MatrixMode(GL_MODELVIEW);
+      each([&](int mesh, const glm::mat4& model) {
+        gl.LoadMatrixf(glm::value_ptr(model));
+        lists.call(mesh);
+      });
+      gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, i * t, j * t, 0, 0, t, t);
+    }
+  }
+  gl.LoadIdentity();
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
+  gl.CullFace(GL_BACK);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
+void ShadowMaps::render_sun(const core::FramePlan& plan, const DisplayLists& lists, int fb_w,
+                            int fb_h) {
+  const core::LegacyShadowPlan& s = plan.legacy_shadow;
+  d_.gl.ActiveTexture(GL_TEXTURE0);
+  ensure(sun_, sun_size_, s.resolution);
+  render(
+      s.world_to_light, s.resolution, lists,
+      [&](const std::function<void(int, const glm::mat4&)>& draw) {
+        for (const core::DrawItem& item : plan.draws) draw(item.mesh, item.model);
+      },
+      fb_w, fb_h, GL_FRONT, s.polygon_offset_factor, s.polygon_offset_units);
+}
+
+void ShadowMaps::render_drop(const core::FramePlan& plan, const DisplayLists& lists, int fb_w,
+                             int fb_h) {
+  const core::DropShadowPlan& p = plan.drop_shadow;
+  d_.gl.ActiveTexture(GL_TEXTURE0);
+  ensure(drop_, drop_size_, p.resolution);
+  render(
+      p.box.world_to_box, p.resolution, lists,
+      [&](const std::function<void(int, const glm::mat4&)>& draw) {
+        draw(p.caster_mesh, p.caster_model);
+      },
+      fb_w, fb_h, GL_BACK, 0.0f, 0.0f);
+}
+
+void bind_shadow_lookup(Gl14Device& d, int unit, GLuint tex, const std::array<glm::vec4, 4>& planes,
+                        float r_bias) {
+  auto& gl = d.gl;
+  gl.ActiveTexture(GL_TEXTURE0 + unit);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.BindTexture(GL_TEXTURE_2D, tex);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.PushMatrix();
+  gl.LoadIdentity();  // GL_EYE_PLANE is taken through the inverse modelview: eye-space planes
+  const GLenum coords[4] = {GL_S, GL_T, GL_R, GL_Q};
+  const GLenum enables[4] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R,
+                             GL_TEXTURE_GEN_Q};
+  for (int c = 0; c < 4; ++c) {
+    glm::vec4 p = planes[c];
+    if (c == 2) p -= r_bias * planes[3];
+    gl.TexGeni(coords[c], GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    gl.TexGenfv(coords[c], GL_EYE_PLANE, glm::value_ptr(p));
+    gl.Enable(enables[c]);
+  }
+  gl.PopMatrix();
+  gl.MatrixMode(GL_TEXTURE);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+}
+
+void unbind_shadow_lookup(Gl14Device& d, int unit) {
+  auto& gl = d.gl;
+  gl.ActiveTexture(GL_TEXTURE0 + unit);
+  for (GLenum e : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q})
+    gl.Disable(e);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.ActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace legacy

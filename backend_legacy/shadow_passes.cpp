@@ -1,0 +1,143 @@
+#include "backend_legacy/shadow_passes.hpp"
+
+#include <algorithm>
+
+#include "backend_legacy/scene_draw.hpp"
+
+namespace legacy {
+namespace {
+
+// Sun-map bias along R, in texels of its world size turned into depth units (on top of the
+// polygon offset the map was rendered with).
+constexpr float kSunBiasTexels = 1.0f;
+
+float sun_r_bias(const core::LegacyShadowPlan& s) {
+  return kSunBiasTexels * s.texel_world / std::max(s.depth_range, 1e-6f);
+}
+
+// Redraws of already-drawn geometry: same depth, no depth writes.
+void begin_overlay(Gl14Device& d, GLenum src, GLenum dst) {
+  auto& gl = d.gl;
+  gl.DepthFunc(GL_LEQUAL);
+  gl.DepthMask(GL_FALSE);
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(src, dst);
+}
+
+void end_overlay(Gl14Device& d) {
+  d.gl.Disable(GL_BLEND);
+  d.gl.DepthMask(GL_TRUE);
+  d.gl.DepthFunc(GL_LESS);
+}
+
+}  // namespace
+
+void sun_shadowed_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                       const ShadowMaps& maps, const BaseColorTextures& base) {
+  auto& gl = d.gl;
+  begin_overlay(d, GL_ONE, GL_ONE);
+  enable_sun(d, plan, plan.exposure);
+  bind_shadow_lookup(d, 0, maps.sun(), plan.legacy_shadow.texgen_planes,
+                     sun_r_bias(plan.legacy_shadow));
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);  // primary (the sun) x compare
+  bool texel_unit = false;
+  draw_all(d, plan, lists, [&](const core::DrawItem& item) {
+    const float albedo[4] = {item.albedo.r, item.albedo.g, item.albedo.b, 1.0f};
+    gl.Materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, albedo);
+    const bool textured = item.texture >= 0 && size_t(item.texture) < base.size();
+    if (textured == texel_unit && !textured) return;
+    gl.ActiveTexture(GL_TEXTURE0 + kBaseColorUnit);
+    if (textured) {
+      gl.Enable(GL_TEXTURE_2D);
+      gl.BindTexture(GL_TEXTURE_2D, base.at(item.texture));
+      gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    } else {
+      gl.BindTexture(GL_TEXTURE_2D, 0);
+      gl.Disable(GL_TEXTURE_2D);
+    }
+    texel_unit = textured;
+    gl.ActiveTexture(GL_TEXTURE0);
+  });
+  if (texel_unit) {
+    gl.ActiveTexture(GL_TEXTURE0 + kBaseColorUnit);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    gl.Disable(GL_TEXTURE_2D);
+  }
+  unbind_shadow_lookup(d, 0);
+  disable_lighting(d);
+  end_overlay(d);
+}
+
+void drop_shadow_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                      const ShadowMaps& maps, float strength) {
+  const core::DropShadowPlan& p = plan.drop_shadow;
+  if (!p.enabled || p.receivers.empty()) return;
+  auto& gl = d.gl;
+  begin_overlay(d, GL_ZERO, GL_SRC_COLOR);
+  disable_lighting(d);
+  const float r_bias = p.depth_bias / std::max(p.box.top_y - p.box.bottom_y, 1e-6f);
+  bind_shadow_lookup(d, 0, maps.drop(), p.texgen_planes, r_bias);
+  // a0 x a2 + a1 x (1 - a2): the compare where a2 = strength, white elsewhere.
+  const float white_strength[4] = {1.0f, 1.0f, 1.0f, strength};
+  gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, white_strength);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_CONSTANT);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_CONSTANT);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
+  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+  // The box's thickness as two eye-space clip planes (identity modelview when given).
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  const double bottom[4] = {p.clip_bottom_view.x, p.clip_bottom_view.y, p.clip_bottom_view.z,
+                            p.clip_bottom_view.w};
+  const double top[4] = {p.clip_top_view.x, p.clip_top_view.y, p.clip_top_view.z,
+                         p.clip_top_view.w};
+  gl.ClipPlane(GL_CLIP_PLANE0, bottom);
+  gl.ClipPlane(GL_CLIP_PLANE1, top);
+  gl.Enable(GL_CLIP_PLANE0);
+  gl.Enable(GL_CLIP_PLANE1);
+  gl.Color4f(1, 1, 1, 1);
+  for (const core::DrawItem& item : plan.draws) {
+    if (!std::binary_search(p.receivers.begin(), p.receivers.end(), item.object)) continue;
+    gl.LoadMatrixf(&item.model_view[0][0]);
+    lists.call(item.mesh);
+  }
+  gl.LoadIdentity();
+  gl.Disable(GL_CLIP_PLANE0);
+  gl.Disable(GL_CLIP_PLANE1);
+  unbind_shadow_lookup(d, 0);
+  end_overlay(d);
+}
+
+void sun_shadow_aov_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                         const ShadowMaps& maps) {
+  auto& gl = d.gl;
+  begin_pass(d, plan);
+  // A diffuse of ~1e4 saturates the lit colour to 1 wherever n.l > 1e-4: a step of n.l.
+  const glm::vec3 c = plan.sun_radiance;
+  enable_sun(d, plan, 1e4f / std::max(std::min({c.r, c.g, c.b}), 1e-4f));
+  const float white[4] = {1, 1, 1, 1};
+  gl.Materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
+  if (plan.legacy_shadow.enabled) {
+    bind_shadow_lookup(d, 0, maps.sun(), plan.legacy_shadow.texgen_planes,
+                       sun_r_bias(plan.legacy_shadow));
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  }
+  draw_all(d, plan, lists, [](const core::DrawItem&) {});
+  if (plan.legacy_shadow.enabled) unbind_shadow_lookup(d, 0);
+  disable_lighting(d);
+}
+
+core::Aov decode_shadow(const std::vector<uint8_t>& rgba, const std::vector<float>& depth) {
+  core::Aov aov{1, std::vector<float>(depth.size(), 0.0f)};
+  for (size_t p = 0; p < depth.size(); ++p) {
+    if (depth[p] < 1.0f) aov.data[p] = rgba[4 * p] / 255.0f;
+  }
+  return aov;
+}
+
+}  // namespace legacy

@@ -1,0 +1,80 @@
+#include "backend_modern/shadow_mask_pass.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "backend_modern/program.hpp"
+
+namespace modern {
+namespace {
+
+// Uniform locations fixed by layout(location) in shadow_mask.frag.
+enum : GLint {
+  kInverseProjection = 0,
+  kCascades = 1,
+  kTexel = 2,
+  kPcfWeights = 3,
+  kFarSplit = 4,
+  kBias = 12,
+  kViewToShadow = 20,
+};
+
+}  // namespace
+
+ShadowMaskPass::~ShadowMaskPass() {
+  d_.gl.DeleteProgram(program_);
+  d_.gl.DeleteVertexArrays(1, &vao_);
+}
+
+core::Result<bool> ShadowMaskPass::init() {
+  auto p = build_program(d_, "fullscreen.vert", "shadow_mask.frag", "");
+  if (!p) return p.error();
+  program_ = *p;
+  d_.gl.CreateVertexArrays(1, &vao_);
+  return true;
+}
+
+void ShadowMaskPass::draw(const core::FramePlan& plan, GLuint depth, GLuint shadow_array,
+                          core::Frame* frame, bool time_passes) {
+  PassTimer t(d_, frame, "shadow_mask", time_passes);
+  const core::ShadowPlan& s = plan.shadows;
+  auto& gl = d_.gl;
+  const int n = std::min<int>(int(s.cascades.size()), core::kMaxCascades);
+  std::vector<float> far_split(n);
+  std::vector<glm::vec3> bias(n);
+  std::vector<glm::mat4> to_shadow(n);
+  for (int c = 0; c < n; ++c) {
+    far_split[c] = s.cascades[c].far_split;
+    bias[c] = {s.cascades[c].bias_min, s.cascades[c].bias_max, s.cascades[c].static_bias};
+    to_shadow[c] = s.cascades[c].view_to_shadow;
+  }
+  gl.Viewport(0, 0, plan.width, plan.height);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_BLEND);
+  gl.Disable(GL_CULL_FACE);
+  gl.ColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE);  // g: the world shadow
+  gl.UseProgram(program_);
+  gl.BindTextureUnit(0, depth);
+  gl.BindTextureUnit(1, shadow_array);
+  gl.ProgramUniformMatrix4fv(program_, kInverseProjection, 1, GL_FALSE,
+                             glm::value_ptr(plan.inverse_projection));
+  gl.ProgramUniform1i(program_, kCascades, n);
+  gl.ProgramUniform1f(program_, kTexel, 1.0f / float(s.resolution));
+  gl.ProgramUniform4fv(program_, kPcfWeights, 1, s.pcf_weights.data());
+  if (n > 0) {
+    gl.ProgramUniform1fv(program_, kFarSplit, n, far_split.data());
+    gl.ProgramUniform3fv(program_, kBias, n, glm::value_ptr(bias[0]));
+    gl.ProgramUniformMatrix4fv(program_, kViewToShadow, n, GL_FALSE, glm::value_ptr(to_shadow[0]));
+  }
+  gl.BindVertexArray(vao_);
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl.BindVertexArray(0);
+  gl.BindTextureUnit(0, 0);
+  gl.BindTextureUnit(1, 0);
+  gl.UseProgram(0);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+}  // namespace modern

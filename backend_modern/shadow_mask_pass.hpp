@@ -1,0 +1,29 @@
+// shadow_mask_pass.hpp: the deferred sun shadow mask (shaders/shadow_mask.frag): from the depth
+// pre-pass, each pixel's view position, its cascade, and a 4x4 Gaussian-weighted PCF of
+// hardware compares with a receiver-plane depth bias (Isidoro), written into the g channel of
+// the shared AO/shadow target so that the 5x5 cross-bilateral filter smooths it with the AO
+// (backend_modern/ssao_pass.hpp). Timed as shadow_mask.
+#pragma once
+
+#include "backend_modern/gl_device.hpp"
+#include "core/error.hpp"
+#include "core/frame.hpp"
+#include "core/frame_plan.hpp"
+
+namespace modern {
+
+class ShadowMaskPass {
+ public:
+  explicit ShadowMaskPass(GlDevice& d) : d_(d) {}
+  ~ShadowMaskPass();
+  core::Result<bool> init();
+  // Draws into the bound framebuffer's g channel only (colour mask), full screen.
+  void draw(const core::FramePlan& plan, GLuint depth_texture, GLuint shadow_array,
+            core::Frame* frame, bool time_passes);
+
+ private:
+  GlDevice& d_;
+  GLuint program_ = 0, vao_ = 0;
+};
+
+}  // namespace modern

@@ -1,0 +1,78 @@
+// cascades.hpp: the sun's cascaded shadow maps, fitted in core (DESIGN.md, "The one rule").
+// Splits: the practical scheme, a lerp by `split_lambda` between the logarithmic split (even
+// texel density over depth, lambda 1) and the uniform split (lambda 0); 0.75 leans logarithmic
+// as most engines do, so the first cascade stays a few metres deep.
+// Stability: each cascade covers the bounding sphere of its slice of the view frustum. The
+// sphere's radius depends only on the camera's fov, aspect and the split depths, never on where
+// the camera looks, so the ortho projection keeps its size as the camera turns; its centre is
+// snapped to whole texels in a light space that depends on the sun alone, so a moving camera
+// shifts the map by whole texels and shadows do not swim.
+// Pancaking: the light's near plane is pulled in to the sphere (depth range = its diameter,
+// best precision); casters between the sun and that plane are flattened onto it by depth clamp
+// (GL_DEPTH_CLAMP in the modern pass), so they still cast.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/scene.hpp"
+
+namespace core {
+
+inline constexpr int kMaxCascades = 8;
+
+// Zero in `cascades` or `resolution` means "the scene's" (settings.shadows in the scene file;
+// 3 and 512 when it says nothing): resolve_shadow_settings fills them in.
+struct ShadowSettings {
+  bool enabled = true;
+  int cascades = 0;
+  int resolution = 0;
+  float split_lambda = 0.75f;  // practical split: 1 logarithmic, 0 uniform
+  float max_distance = 80.0f;  // metres of view depth covered (less when the camera's far is)
+  // Contribution culling: a caster whose bounding sphere covers fewer texels of a cascade (its
+  // diameter) is skipped; cascade 4.. use the last value. The main camera's is in pixels.
+  std::array<float, 3> contribution_px = {5.0f, 15.0f, 25.0f};
+  float main_contribution_px = 1.0f;
+  // Depth bias, in texels of the cascade's world size turned into its depth units: the dynamic
+  // (receiver-plane) bias is clamped to [bias_min, bias_max]; where a pixel quad straddles two
+  // cascades the derivatives mean nothing, and `static_bias` is used instead.
+  float bias_min_texels = 0.35f;
+  float bias_max_texels = 6.0f;
+  float static_bias_texels = 6.0f;
+  // The talk's alternation: cascade 1 culled every frame, cascades 2 and 3 on alternate frames
+  // (core/shadow_caster_cache.hpp). A list culled one frame is reused the next, so it is culled
+  // with the region grown by `alternation_margin` metres.
+  bool alternate = true;
+  float alternation_margin = 0.5f;
+  float camera_cut_distance = 4.0f;  // metres: a camera jump beyond this refreshes every cascade
+};
+
+// Fills in the zeros from the scene's settings (then 3 cascades, 512 texels) and clamps.
+ShadowSettings resolve_shadow_settings(const ShadowSettings& s, const RenderSettings& scene);
+
+// View-space split depths (metres along -Z): N + 1 values from near to far.
+std::vector<float> practical_splits(float near, float far, int cascades, float lambda);
+
+// A light space that depends on the sun alone: rows are the basis, -Z points along the light.
+glm::mat3 light_rotation(const glm::vec3& sun_from);
+
+struct CascadeFit {
+  glm::mat4 view_projection{1.0f};  // world -> the cascade's clip space (ortho, GL z in [-1, 1])
+  glm::vec3 center_light{0.0f};     // snapped sphere centre in light space
+  float radius = 0.0f;              // world metres
+  float texel_world = 0.0f;         // one texel's side in metres (2 radius / resolution)
+  float depth_range = 0.0f;         // metres from the pancaked near plane to the far plane
+  float near_split = 0.0f, far_split = 0.0f;  // view depths of the slice
+};
+
+// The bounding sphere of the view-frustum slice [near_split, far_split] (view space: centre on
+// the -Z axis): returns (centre depth along -Z, radius).
+glm::vec2 slice_sphere(float fov_y_rad, float aspect, float near_split, float far_split);
+
+// One cascade, fitted stably (snapped) and pancaked.
+CascadeFit fit_cascade(const Camera& camera, float aspect, const glm::vec3& sun_from,
+                       float near_split, float far_split, int resolution);
+
+}  // namespace core

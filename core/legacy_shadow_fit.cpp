@@ -1,0 +1,85 @@
+#include "core/legacy_shadow_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/drop_shadow.hpp"
+
+namespace core {
+namespace {
+
+struct Box3 {
+  glm::vec3 min{1e30f}, max{-1e30f};
+  void add(const glm::vec3& p) { min = glm::min(min, p), max = glm::max(max, p); }
+};
+
+// Rotation only: -Z along the light's travel, a fixed up so the basis depends on the sun alone.
+glm::mat4 light_basis(const glm::vec3& sun_from) {
+  const glm::vec3 f = -glm::normalize(sun_from);
+  const glm::vec3 up = std::abs(f.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  return glm::lookAt(glm::vec3(0.0f), f, up);
+}
+
+Box3 scene_box(const Scene& scene, const glm::mat4& light) {
+  Box3 b;
+  for (const Object& o : scene.objects) {
+    const Bounds& lb = scene.meshes[o.mesh].bounds;
+    const glm::mat4 m = light * o.world;
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 c((i & 1) ? lb.max.x : lb.min.x, (i & 2) ? lb.max.y : lb.min.y,
+                        (i & 4) ? lb.max.z : lb.min.z);
+      b.add(glm::vec3(m * glm::vec4(c, 1.0f)));
+    }
+  }
+  return b;
+}
+
+Box3 frustum_box(const Camera& camera, float aspect, const glm::mat4& view_to_light, float far) {
+  Box3 b;
+  const float ty = std::tan(glm::radians(camera.fov_y_deg) * 0.5f), tx = ty * aspect;
+  for (float d : {camera.near, far}) {
+    for (int i = 0; i < 4; ++i) {
+      const glm::vec3 v((i & 1 ? 1 : -1) * tx * d, (i & 2 ? 1 : -1) * ty * d, -d);
+      b.add(glm::vec3(view_to_light * glm::vec4(v, 1.0f)));
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, float aspect,
+                                   const glm::mat4& view, const LegacyShadowSettings& settings) {
+  LegacyShadowPlan p;
+  p.enabled = settings.enabled && !scene.objects.empty();
+  p.resolution = settings.resolution;
+  p.polygon_offset_factor = settings.polygon_offset_factor;
+  p.polygon_offset_units = settings.polygon_offset_units;
+  if (!p.enabled) return p;
+  const glm::mat4 light = light_basis(scene.sun.from);
+  const Box3 all = scene_box(scene, light);
+  const Box3 seen = frustum_box(camera, aspect, light * glm::inverse(view),
+                                std::min(camera.far, settings.max_distance));
+  glm::vec2 lo = glm::max(glm::vec2(all.min), glm::vec2(seen.min));
+  glm::vec2 hi = glm::min(glm::vec2(all.max), glm::vec2(seen.max));
+  if (lo.x >= hi.x || lo.y >= hi.y) lo = glm::vec2(all.min), hi = glm::vec2(all.max);
+  // A square map, its side grown to a step of 1/8 of the next power of two (stable size).
+  const float span = std::max(hi.x - lo.x, hi.y - lo.y) * 1.02f;
+  const float step = std::exp2(std::ceil(std::log2(span))) / 8.0f;
+  const float side = std::ceil(span / step) * step;
+  p.texel_world = side / float(p.resolution);
+  const glm::vec2 centre = glm::floor(0.5f * (lo + hi) / p.texel_world) * p.texel_world;
+  const float pad = 0.5f;
+  const float near = -all.max.z - pad, far = -all.min.z + pad;
+  p.depth_range = far - near;
+  const float h = 0.5f * side;
+  p.world_to_light =
+      glm::ortho(centre.x - h, centre.x + h, centre.y - h, centre.y + h, near, far) * light;
+  p.view_to_texture = texture_bias() * p.world_to_light * glm::inverse(view);
+  p.texgen_planes = matrix_rows(p.view_to_texture);
+  return p;
+}
+
+}  // namespace core

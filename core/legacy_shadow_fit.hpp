@@ -1,0 +1,41 @@
+// legacy_shadow_fit.hpp: the one sun shadow map of the Wii-class path (no cascades), fitted by
+// core to what the camera sees. Light space is a rotation that depends on the sun alone; the map
+// covers the light-space box of the view frustum (out to max_distance) clipped to the scene's
+// bounds, grown to a step of 1/8 of a power of two metres so its size holds still as the camera
+// moves, and its origin snapped to whole texels so shadows do not swim. GL 1.4 has no depth
+// clamp, so instead of pancaking the depth range spans every caster of the scene along the sun.
+// The backend gets the matrix it renders the map with and the four eye-linear texgen planes
+// that look it up (GL_EYE_PLANE, given with an identity modelview: eye-space planes).
+#pragma once
+
+#include <array>
+
+#include <glm/glm.hpp>
+
+#include "core/scene.hpp"
+
+namespace core {
+
+struct LegacyShadowSettings {
+  bool enabled = true;
+  int resolution = 1024;       // texels a side, a power of two (GL 1.4 textures)
+  float max_distance = 60.0f;  // metres of view depth covered (less when the camera's far is)
+  float polygon_offset_factor = 1.5f;  // glPolygonOffset while rendering the map (slope bias)
+  float polygon_offset_units = 4.0f;
+};
+
+struct LegacyShadowPlan {
+  bool enabled = false;
+  int resolution = 1024;
+  glm::mat4 world_to_light{1.0f};   // world -> the map's clip space (ortho, GL z in [-1, 1])
+  glm::mat4 view_to_texture{1.0f};  // eye space -> [0, 1]^3 map coordinates
+  std::array<glm::vec4, 4> texgen_planes{};  // rows of view_to_texture: S, T, R, Q
+  float texel_world = 0.0f;                  // metres per texel
+  float depth_range = 0.0f;                  // metres the map's depth spans
+  float polygon_offset_factor = 1.5f, polygon_offset_units = 4.0f;
+};
+
+LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, float aspect,
+                                   const glm::mat4& view, const LegacyShadowSettings& settings);
+
+}  // namespace core

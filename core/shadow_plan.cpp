@@ -1,0 +1,138 @@
+#include "core/shadow_plan.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+
+#include "core/culling.hpp"
+#include "core/frame_plan.hpp"
+#include "core/shadow_caster_cache.hpp"
+
+namespace core {
+namespace {
+
+std::array<float, 4> gaussian_pcf_weights() {
+  std::array<float, 4> w{};
+  float sum = 0.0f;
+  for (int i = 0; i < 4; ++i) {
+    const float x = float(i) - 1.5f;
+    w[i] = std::exp(-0.5f * x * x);
+    sum += w[i];
+  }
+  for (float& v : w) v /= sum;
+  return w;
+}
+
+// Texture coordinates from clip space: [-1, 1] -> [0, 1] on every axis.
+glm::mat4 clip_to_texture() {
+  glm::mat4 m(0.5f);
+  m[3] = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+  return m;
+}
+
+uint64_t level_id(const Scene& scene) {
+  uint64_t h = std::hash<std::string>{}(scene.source);
+  h ^= scene.geometry_revision * 0x9E3779B97F4A7C15ull;
+  h ^= uint64_t(scene.objects.size()) * 0xC2B2AE3D27D4EB4Full;
+  h ^= uint64_t(reinterpret_cast<uintptr_t>(&scene));
+  return h;
+}
+
+// Frustum and contribution culling of one cascade: the casters that stay, as scene objects.
+std::vector<int> cull_cascade(const BoundsSoA& bounds, const CascadeFit& fit, float margin,
+                              float min_texels, ShadowCascadePlan& out) {
+  // The near plane is dropped: casters between the sun and the cascade are pancaked, not culled.
+  Frustum f = frustum_from_matrix(fit.view_projection, true);
+  for (int p = 0; p < f.count; ++p) f.planes[p].w += margin;
+  const size_t n = bounds.size();
+  std::vector<uint8_t> keep(n, 1);
+  cull_spheres(bounds, f, keep.data());
+  const size_t in_frustum = cull_boxes(bounds, f, keep.data());
+  const size_t big = cull_small_ortho(bounds, fit.texel_world, min_texels, keep.data());
+  out.removed_frustum = int(n - in_frustum);
+  out.removed_contribution = int(in_frustum - big);
+  std::vector<int> objects;
+  objects.reserve(big);
+  for (size_t i = 0; i < n; ++i) {
+    if (keep[i]) objects.push_back(int(i));
+  }
+  return objects;
+}
+
+}  // namespace
+
+ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
+                        const glm::mat4& view, const ShadowSettings& requested,
+                        const std::vector<DrawItem>& draws, ShadowCasterCache* cache) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ShadowPlan plan;
+  const ShadowSettings s = resolve_shadow_settings(requested, scene.settings);
+  plan.enabled = s.enabled;
+  plan.resolution = s.resolution;
+  plan.pcf_weights = gaussian_pcf_weights();
+  if (!s.enabled) return plan;
+
+  const float far = std::min(camera.far, s.max_distance);
+  const std::vector<float> splits = practical_splits(camera.near, far, s.cascades, s.split_lambda);
+  const glm::mat4 inv_view = glm::inverse(view);
+  std::vector<int> draw_of(scene.objects.size(), -1);
+  for (size_t d = 0; d < draws.size(); ++d) draw_of[draws[d].object] = int(d);
+  const BoundsSoA bounds = object_bounds(scene);
+
+  if (cache) {
+    cache->begin_frame(level_id(scene), camera.position, s.cascades, s.alternate,
+                       s.camera_cut_distance);
+    if (cache->handles().size() != scene.objects.size()) {
+      std::vector<ObjectHandle> h;
+      h.reserve(scene.objects.size());
+      for (size_t i = 0; i < scene.objects.size(); ++i) h.push_back(cache->table().create(int(i)));
+      cache->set_handles(std::move(h));
+    }
+  }
+
+  for (int c = 0; c < s.cascades; ++c) {
+    const CascadeFit fit =
+        fit_cascade(camera, aspect, scene.sun.from, splits[c], splits[c + 1], s.resolution);
+    ShadowCascadePlan cp;
+    cp.view_projection = fit.view_projection;
+    cp.view_to_shadow = clip_to_texture() * fit.view_projection * inv_view;
+    cp.near_split = fit.near_split;
+    cp.far_split = fit.far_split;
+    cp.texel_world = fit.texel_world;
+    cp.radius = fit.radius;
+    const float texel_depth = fit.texel_world / fit.depth_range;  // one texel, in depth units
+    cp.bias_min = s.bias_min_texels * texel_depth;
+    cp.bias_max = s.bias_max_texels * texel_depth;
+    cp.static_bias = s.static_bias_texels * texel_depth;
+    const float min_texels = s.contribution_px[std::min<size_t>(c, s.contribution_px.size() - 1)];
+    std::vector<int> objects;
+    const bool due = !cache || cache->cull_due(c);
+    if (due) {
+      // A list that will be reused next frame is culled with a margin for the camera's motion.
+      const bool reused = cache && s.alternate && c > 0;
+      objects = cull_cascade(bounds, fit, reused ? s.alternation_margin : 0.0f, min_texels, cp);
+      if (cache) {
+        std::vector<ObjectHandle> handles;
+        handles.reserve(objects.size());
+        for (int o : objects) handles.push_back(cache->handles()[o]);
+        cache->store(c, std::move(handles));
+      }
+    } else {
+      objects = cache->cached(c, &cp.stale_handles);
+      cp.culled_this_frame = false;
+    }
+    for (int o : objects) {
+      if (o < int(draw_of.size()) && draw_of[o] >= 0) cp.casters.push_back(draw_of[o]);
+    }
+    cp.drawn = int(cp.casters.size());
+    if (!due) cp.removed_alternation = int(scene.objects.size()) - cp.drawn;
+    plan.cascades.push_back(std::move(cp));
+  }
+  if (cache) cache->end_frame();
+  plan.cull_ms =
+      std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return plan;
+}
+
+}  // namespace core

@@ -1,0 +1,58 @@
+// shadow_plan.hpp: what the modern shadow passes need for a frame, planned in core: per cascade
+// the light's view-projection (core/cascades.hpp: stable fit, pancaked), the matrix from view
+// space to shadow-map coordinates, the split depths, the texel size and the bias limits in the
+// map's depth units, and the caster list (indices into FramePlan::draws) after frustum,
+// contribution and alternation culling (core/culling.hpp, core/shadow_caster_cache.hpp), with
+// the counts of each.
+//
+// Accounting: every scene object lands in exactly one bucket per cascade each frame: drawn, or
+// removed by the frustum, by contribution, or by alternation. A cascade culled this frame has
+// nothing removed by alternation; a cascade reusing last frame's list tested nothing this frame,
+// so every object not drawn from the cached list (including cached handles that went stale) is
+// counted as removed by alternation.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/cascades.hpp"
+#include "core/scene.hpp"
+
+namespace core {
+
+class ShadowCasterCache;
+struct DrawItem;
+
+struct ShadowCascadePlan {
+  glm::mat4 view_projection{1.0f};  // world -> cascade clip space (GL ortho)
+  glm::mat4 view_to_shadow{1.0f};   // view space -> map coordinates: u, v, depth in [0, 1]
+  float near_split = 0.0f, far_split = 0.0f;  // view depths (metres along -Z)
+  float texel_world = 0.0f;                   // metres
+  float radius = 0.0f;
+  // In the map's depth units ([0, 1] over the cascade's depth range): the clamp of the dynamic
+  // receiver-plane bias, and the static bias used where a pixel quad straddles two cascades.
+  float bias_min = 0.0f, bias_max = 0.0f, static_bias = 0.0f;
+  std::vector<int> casters;  // indices into FramePlan::draws
+  bool culled_this_frame = true;
+  int drawn = 0, removed_frustum = 0, removed_contribution = 0, removed_alternation = 0;
+  int stale_handles = 0;  // cached handles that no longer validated (deleted objects)
+};
+
+struct ShadowPlan {
+  bool enabled = false;
+  int resolution = 512;
+  std::vector<ShadowCascadePlan> cascades;
+  // The 4x4 PCF: taps at -1.5, -0.5, 0.5, 1.5 texels on each axis, each a hardware 2x2 compare,
+  // weighted by a Gaussian (sigma 1 texel) separable in u and v, normalised.
+  std::array<float, 4> pcf_weights{};
+  float cull_ms = 0.0f;  // CPU time planning the shadows (fit + culling)
+};
+
+// Plans the shadows of a frame. `cache` may be null: then every cascade is culled every frame.
+ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
+                        const glm::mat4& view, const ShadowSettings& settings,
+                        const std::vector<DrawItem>& draws, ShadowCasterCache* cache);
+
+}  // namespace core

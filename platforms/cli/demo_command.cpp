@@ -1,0 +1,77 @@
+// twinlight demo: the low-spec demo. In a window (GLFW + Dear ImGui, platforms/demo/demo_window)
+// or, with --headless, a camera path to numbered PNGs and a contact sheet
+// (platforms/demo/headless).
+#include <cstdio>
+
+#include "platforms/cli/commands.hpp"
+#include "platforms/cli/common.hpp"
+#include "platforms/demo/demo_window.hpp"
+#include "platforms/demo/headless.hpp"
+
+namespace cli {
+namespace {
+
+struct DemoOptions : SessionOptions {
+  bool headless = false;
+  int frames = 24;
+  std::string out_dir = "demo_out";
+  std::string script;
+};
+
+int run_demo(const DemoOptions& o) {
+  auto size = parse_size(o.size);
+  if (!size) return report(size.error());
+  auto ssao = parse_ssao(o.ssao);
+  if (!ssao) return report(ssao.error());
+  if (*ssao != core::SsaoMethod::kOff && *ssao != core::SsaoMethod::kVolumetric)
+    return report(core::bad_input("--ssao: the demo's toggle is the talk's vo (or off)"));
+  if (o.headless) {
+    platform::demo::HeadlessDesc d;
+    d.scene = o.scene;
+    d.backend = o.backend;
+    d.platform = o.platform;
+    d.width = size->first;
+    d.height = size->second;
+    d.frames = o.frames;
+    d.out_dir = o.out_dir;
+    d.allow_outside_files = o.allow_outside_files;
+    d.ssao = *ssao == core::SsaoMethod::kVolumetric;
+    auto r = platform::demo::run_headless(d);
+    if (!r) return report(r.error());
+    std::printf("twinlight: backend %s\n", r->reason.c_str());
+    std::printf("twinlight: demo wrote %zu frames and %s; median frame %.1f ms (plan %.2f ms)\n",
+                r->frame_files.size(), r->contact_sheet.c_str(), r->median_frame_ms,
+                r->median_plan_ms);
+    return 0;
+  }
+  platform::demo::WindowDesc d;
+  d.scene = o.scene;
+  d.backend = o.backend;
+  d.platform = o.platform;
+  d.width = size->first;
+  d.height = size->second;
+  d.script = o.script;
+  d.allow_outside_files = o.allow_outside_files;
+  d.ssao = *ssao == core::SsaoMethod::kVolumetric;
+  auto r = platform::demo::run_window(d);
+  if (!r) return report(r.error());
+  return 0;
+}
+
+}  // namespace
+
+void add_demo_command(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<DemoOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "demo", "a window: fly, Tab switches backend, 1-4 rigs, a panel edits the rigs");
+  add_session_options(cmd, *o);
+  cmd->add_flag("--headless", o->headless, "no window: a camera path to PNGs and a contact sheet");
+  cmd->add_option("--frames", o->frames, "--headless: frames on the path")->capture_default_str();
+  cmd->add_option("--out-dir", o->out_dir, "--headless: folder for frame_NNNN.png")
+      ->capture_default_str();
+  cmd->add_option("--script", o->script,
+                  "scripted input, ';'-separated: wait N, backend B, rig K, axis ..., shot F");
+  cmd->callback([o, exit_code] { *exit_code = run_demo(*o); });
+}
+
+}  // namespace cli

@@ -1,0 +1,146 @@
+#include "platforms/cli/shadow_compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "core/frame_plan.hpp"
+#include "core/scene_loader.hpp"
+#include "core/shadow_caster_cache.hpp"
+#include "core/shadow_truth.hpp"
+#include "platforms/context/session.hpp"
+
+namespace cli {
+namespace {
+
+struct Run {
+  int resolution = 0;
+  core::ShadowCasterCache cache;
+  std::map<std::string, std::vector<double>> pass_ms;
+  double cost_ms = 0, mean_abs_pct = NAN, wrong_pct = NAN;
+  size_t pixels = 0;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+bool is_shadow_pass(const std::string& name) {
+  return name == "shadow_mask" || name.rfind("shadow_cascade_", 0) == 0;
+}
+
+}  // namespace
+
+int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) {
+  auto size = parse_size(so.size);
+  if (!size) return report(size.error());
+  if (o.frames < 1 || o.frames > 100000)
+    return report(core::bad_input("--frames must be 1..100000"));
+  auto ssao = parse_ssao(so.ssao);
+  if (!ssao) return report(ssao.error());
+  auto scene = core::load_scene(so.scene, core::LoadOptions{so.allow_outside_files});
+  if (!scene) return report(scene.error());
+  auto session = platform::open_session({so.backend, so.platform, size->first, size->second});
+  if (!session) return report(session.error());
+  if (session->backend->name() != std::string("modern"))
+    return report(core::bad_input("--shadow-compare: cascades are the modern backend's"));
+  std::printf("twinlight: backend %s\n", session->reason.c_str());
+
+  std::vector<Run> runs(2);
+  runs[0].resolution = 512;
+  runs[1].resolution = 2048;
+  core::PlanSettings ps;
+  ps.width = size->first;
+  ps.height = size->second;
+  ps.ssao = *ssao;
+  core::FrameRequest timed;
+  timed.time_passes = true;
+  timed.read_color = false;
+  const int warmup = 3;
+  for (int i = 0; i < warmup + o.frames; ++i) {
+    for (Run& r : runs) {  // round-robin: both see the same load
+      ps.shadows.resolution = r.resolution;
+      const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps, &r.cache);
+      auto frame = session->backend->render(plan, timed);
+      if (!frame) return report(frame.error());
+      if (i < warmup) continue;
+      for (const auto& [name, ms] : frame->pass_ms) r.pass_ms[name].push_back(ms);
+    }
+  }
+  const core::FramePlan ref_plan = core::plan_frame(*scene, scene->camera, ps);
+  const core::ShadowReference ref = core::shadow_reference(*scene, ref_plan);
+  nlohmann::json j;
+  j["backend"] = session->backend->name();
+  j["scene"] = so.scene;
+  j["size"] = {size->first, size->second};
+  j["frames"] = o.frames;
+  j["truth"] = "shadow_reference: Embree rays toward the sun, one a pixel";
+  for (Run& r : runs) {
+    for (const auto& [name, v] : r.pass_ms) {
+      if (is_shadow_pass(name)) r.cost_ms += median(v);
+    }
+    ps.shadows.resolution = r.resolution;
+    const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
+    core::FrameRequest aov_req;
+    aov_req.aovs = {"shadow", "depth"};
+    aov_req.read_color = false;
+    auto frame = session->backend->render(plan, aov_req);
+    if (!frame) return report(frame.error());
+    const core::Aov& s = frame->aovs.at("shadow");
+    const core::Aov& d = frame->aovs.at("depth");
+    double abs_sum = 0;
+    size_t wrong = 0;
+    for (size_t q = 0; q < d.data.size(); ++q) {
+      const float zr = ref.depth.data[q], zb = d.data[q];
+      if (zr <= 0.0f || zb <= 0.0f || std::abs(zr - zb) > 0.005f * zr) continue;
+      const float e = std::abs(s.data[q] - ref.visibility.data[q]);
+      abs_sum += e;
+      wrong += e > 0.5f;
+      ++r.pixels;
+    }
+    if (r.pixels) {
+      r.mean_abs_pct = 100.0 * abs_sum / double(r.pixels);
+      r.wrong_pct = 100.0 * double(wrong) / double(r.pixels);
+    }
+    nlohmann::json rj;
+    rj["cost_ms"] = r.cost_ms;
+    for (const auto& [name, v] : r.pass_ms) {
+      if (is_shadow_pass(name)) rj["passes"][name] = median(v);
+    }
+    rj["mean_abs_error_pct"] = r.mean_abs_pct;
+    rj["wrong_pct"] = r.wrong_pct;
+    rj["pixels"] = r.pixels;
+    j["resolutions"][std::to_string(r.resolution)] = rj;
+  }
+  const double ratio = runs[1].cost_ms > 0 ? runs[0].cost_ms / runs[1].cost_ms : NAN;
+  const double worse = runs[0].mean_abs_pct - runs[1].mean_abs_pct;
+  j["cost_ratio_512_over_2048"] = ratio;
+  j["error_512_minus_2048_points"] = worse;
+  j["wrong_512_minus_2048_points"] = runs[0].wrong_pct - runs[1].wrong_pct;
+  j["targets"] = {{"cost_ratio_max", 0.25}, {"error_points_max", 0.5}};
+  std::printf(
+      "resolution  shadow ms (cascades + mask)  mean |shadow - reference|  wrong side of 0.5\n");
+  for (const Run& r : runs) {
+    std::printf("%4d x %-4d %12.3f %24.3f %% %18.3f %%\n", r.resolution, r.resolution, r.cost_ms,
+                r.mean_abs_pct, r.wrong_pct);
+  }
+  std::printf(
+      "512 / 2048 cost: %.3fx (target <= 0.25x); error 512 - 2048: %+.3f points "
+      "(target <= +0.5)\n",
+      ratio, worse);
+  const std::string text = j.dump(2);
+  std::printf("%s\n", text.c_str());
+  if (!o.json.empty()) {
+    std::ofstream f(o.json);
+    if (!(f << text << "\n")) return report(core::bad_input(o.json + ": cannot write"));
+  }
+  return 0;
+}
+
+}  // namespace cli

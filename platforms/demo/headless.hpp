@@ -1,0 +1,36 @@
+// headless.hpp: `twinlight demo --headless`: the demo's state (demo_state.hpp) along a scripted
+// camera path, the builtin orbit (orbit_camera), rendered on one backend exactly as `twinlight
+// render` does, to numbered PNGs (frame_0000.png ...) and contact_sheet.png. A progress bar goes
+// to stderr only when stderr is a terminal. The same path gives the same bytes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace platform::demo {
+
+struct HeadlessDesc {
+  std::string scene = "builtin:default";
+  std::string backend = "auto";
+  std::string platform = "auto";
+  int width = 640;
+  int height = 480;
+  int frames = 24;
+  std::string out_dir = "demo_out";
+  bool allow_outside_files = false;
+  bool ssao = false;  // line-integral VO (modern only)
+};
+
+struct HeadlessResult {
+  std::string reason;  // backend and platform, and why
+  std::vector<std::string> frame_files;
+  std::string contact_sheet;
+  double median_frame_ms = 0.0;  // plan + render + readback, per frame
+  double median_plan_ms = 0.0;
+};
+
+core::Result<HeadlessResult> run_headless(const HeadlessDesc& desc);
+
+}  // namespace platform::demo

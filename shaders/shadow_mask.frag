@@ -1,0 +1,80 @@
+#version 450 core
+// The deferred sun shadow mask (backend_modern/shadow_mask_pass.hpp). Every number comes from
+// core::ShadowPlan (core/shadow_plan.hpp); this file only evaluates it.
+// 1. The view position from the depth pre-pass and the inverse projection.
+// 2. The cascade: the first whose far split lies beyond the pixel's view depth (none: lit).
+// 3. Receiver-plane depth bias (Isidoro, GDC 2006): from the screen derivatives of the shadow
+//    coordinate (u, v, z), the receiver's depth slope dz/d(u, v) in the map; each PCF tap
+//    compares against the plane's depth at the tap, minus a bias for the texel quantisation,
+//    (|dz/du| + |dz/dv|) * texel, clamped to [min, max]. Where a pixel quad straddles two
+//    cascades (the derivatives mix two maps) or the derivatives are degenerate, the cascade's
+//    static bias is used with no slope.
+// 4. 4x4 taps 1 texel apart, each a hardware 2x2 compare (linear sampler2DArrayShadow), weighted
+//    by the separable Gaussian of core::ShadowPlan::pcf_weights; the 4 corner taps are taken
+//    first, and where they agree fully the other 12 are skipped (measured: the mask pass is most
+//    of the shadow cost on llvmpipe; see twinlight bench --shadow-compare).
+layout(binding = 0) uniform sampler2D u_depth;               // window depth of the pre-pass
+layout(binding = 1) uniform sampler2DArrayShadow u_shadow;  // one layer per cascade
+
+layout(location = 0) uniform mat4 u_inverse_projection;
+layout(location = 1) uniform int u_cascades;
+layout(location = 2) uniform float u_texel;  // 1 / resolution
+layout(location = 3) uniform vec4 u_pcf_weights;
+layout(location = 4) uniform float u_far_split[8];
+layout(location = 12) uniform vec3 u_bias[8];  // min, max, static (the map's depth units)
+layout(location = 20) uniform mat4 u_view_to_shadow[8];
+
+layout(location = 0) out vec4 o_mask;  // written to g alone (colour mask): 1 lit, 0 shadowed
+
+void main() {
+  ivec2 pix = ivec2(gl_FragCoord.xy);
+  vec2 size = vec2(textureSize(u_depth, 0));
+  float d = texelFetch(u_depth, pix, 0).r;
+  vec4 v = u_inverse_projection * vec4(gl_FragCoord.xy / size * 2.0 - 1.0, 2.0 * d - 1.0, 1.0);
+  vec3 pos = v.xyz / v.w;
+  float z = -pos.z;
+  int c = u_cascades;
+  for (int i = u_cascades - 1; i >= 0; --i) {
+    if (z <= u_far_split[i]) c = i;
+  }
+  int ci = min(c, max(u_cascades - 1, 0));
+  vec3 s = (u_view_to_shadow[ci] * vec4(pos, 1.0)).xyz;
+  // Derivatives in uniform control flow: every pixel of the quad runs this.
+  vec3 dx = dFdx(s), dy = dFdy(s);
+  float fc = float(c);
+  bool border = abs(dFdx(fc)) + abs(dFdy(fc)) > 0.0;
+  float det = dx.x * dy.y - dx.y * dy.x;
+  vec3 b = u_bias[ci];
+  vec2 slope = vec2(0.0);
+  float bias = b.z;
+  if (!border && abs(det) > 1e-12) {
+    slope = vec2(dy.y * dx.z - dx.y * dy.z, dx.x * dy.z - dy.x * dx.z) / det;
+    float per_texel = (abs(slope.x) + abs(slope.y)) * u_texel;
+    // A slope too steep to trust (a depth edge inside the quad) is held to the maximum bias.
+    if (per_texel > b.y) slope *= b.y / per_texel;
+    bias = clamp(b.x + (abs(slope.x) + abs(slope.y)) * u_texel, b.x, b.y);
+  }
+  float lit = 1.0;  // the sky, and beyond the last cascade
+  if (d < 1.0 && c < u_cascades) {
+    // The 4 corner taps first: where all four agree fully (lit or shadowed, most pixels), the
+    // 12 others cannot change the answer except for a caster thinner than 2 texels between them.
+    float corners = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      vec2 o = vec2((k & 1) != 0 ? 1.5 : -1.5, (k & 2) != 0 ? 1.5 : -1.5) * u_texel;
+      corners += texture(u_shadow, vec4(s.xy + o, float(ci), s.z + dot(slope, o) - bias));
+    }
+    lit = corners * 0.25;
+    if (corners > 0.0 && corners < 4.0) {
+      lit = 0.0;
+      for (int j = 0; j < 4; ++j) {
+        for (int i = 0; i < 4; ++i) {
+          vec2 o = vec2(float(i) - 1.5, float(j) - 1.5) * u_texel;
+          float ref = s.z + dot(slope, o) - bias;
+          lit += u_pcf_weights[i] * u_pcf_weights[j] *
+                 texture(u_shadow, vec4(s.xy + o, float(ci), ref));
+        }
+      }
+    }
+  }
+  o_mask = vec4(lit);
+}

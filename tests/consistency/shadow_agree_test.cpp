@@ -1,0 +1,66 @@
+// The two backends' `shadow` AOVs (modern: cascades, 4x4 PCF, bilateral filter, drop shadow;
+// legacy: one fixed-function map, hardware compare, projected drop shadow) agree on builtin:default
+// away from shadow edges, both thresholded at 0.5 (the shadow issue's figure); each is also
+// measured against the ray-cast shadow_reference (which has no drop shadow: compared with the
+// drop shadow off).
+#include <cstdio>
+
+#include "core/shadow_truth.hpp"
+#include "gl_test_support.hpp"
+
+namespace {
+
+using namespace testing_gl;
+constexpr int kW = 640, kH = 480;
+
+core::FramePlan plan_with(bool drop) {
+  core::PlanSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  ps.drop_shadow = drop;
+  return core::plan_frame(default_scene(), default_scene().camera, ps);
+}
+
+struct Shadows {
+  core::Frame with_drop, world_only;
+};
+
+Shadows render(const std::string& backend, const std::string& platform) {
+  platform::Session s = open_or_fail(backend, platform, kW, kH);
+  Shadows r;
+  r.with_drop = render_or_fail(s, plan_with(true), {"shadow", "depth"});
+  r.world_only = render_or_fail(s, plan_with(false), {"shadow", "depth"});
+  return r;
+}
+
+core::ShadowAgreement agree(const core::Frame& a, const core::Frame& b) {
+  return core::shadow_agreement(a.aovs.at("shadow"), a.aovs.at("depth"), b.aovs.at("shadow"),
+                                b.aovs.at("depth"), kW, kH, 3);
+}
+
+TEST(ShadowAgree, legacy_and_modern_shadow_agree_on_95_percent_away_from_edges) {
+  const Shadows m = render("modern", "egl");
+  const Shadows l = render("legacy", "osmesa");
+  ASSERT_EQ(m.with_drop.aovs.count("shadow"), 1u);
+  ASSERT_EQ(l.with_drop.aovs.count("shadow"), 1u);
+  const core::ShadowAgreement both = agree(m.with_drop, l.with_drop);
+  const core::ShadowAgreement world = agree(m.world_only, l.world_only);
+  const core::ShadowReference ref = core::shadow_reference(default_scene(), plan_with(false));
+  const core::Frame truth{kW, kH, {}, {{"shadow", ref.visibility}, {"depth", ref.depth}}, {}};
+  const core::ShadowAgreement mr = agree(m.world_only, truth);
+  const core::ShadowAgreement lr = agree(l.world_only, truth);
+  std::printf(
+      "builtin:default %dx%d, shadow thresholded at 0.5, > 3 px from an edge:\n"
+      "  legacy vs modern: %.2f %% of %zu px agree (%zu px near an edge); world shadow "
+      "alone %.2f %%\n"
+      "  vs shadow_reference (world shadow): modern %.2f %%, legacy %.2f %% of %zu / %zu px\n",
+      kW, kH, 100.0 * both.share(), both.pixels, both.near_edge, 100.0 * world.share(),
+      100.0 * mr.share(), 100.0 * lr.share(), mr.pixels, lr.pixels);
+  std::printf("  compared px in shadow (legacy): %zu; reference: %zu\n", both.shadowed_b,
+              lr.shadowed_b);
+  EXPECT_GT(both.pixels, 150000u);
+  EXPECT_GT(both.shadowed_b, 10000u);
+  EXPECT_GE(both.share(), 0.95);
+}
+
+}  // namespace
