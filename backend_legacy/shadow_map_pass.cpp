@@ -8,11 +8,14 @@
 namespace legacy {
 namespace {
 
-// The largest power of two that fits both the framebuffer and the map.
-int tile_size(int map, int fb_w, int fb_h) {
-  int t = 1;
-  while (t * 2 <= std::min({map, fb_w, fb_h})) t *= 2;
-  return t;
+// Clip space of the whole map -> clip space of the tile whose pixels start at `origin` and span
+// `extent` (the viewport): x' = (x * size / 2 + size / 2 - origin) * 2 / extent - 1.
+glm::mat4 tile_matrix(int size, glm::ivec2 origin, glm::ivec2 extent) {
+  const glm::vec2 scale = glm::vec2(float(size)) / glm::vec2(extent);
+  const glm::vec2 shift =
+      (glm::vec2(float(size)) - 2.0f * glm::vec2(origin)) / glm::vec2(extent) - glm::vec2(1.0f);
+  return glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(shift, 0.0f)),
+                    glm::vec3(scale, 1.0f));
 }
 
 }  // namespace
@@ -49,7 +52,10 @@ void ShadowMaps::render(
     const std::function<void(const std::function<void(int, const glm::mat4&)>&)>& each, int fb_w,
     int fb_h, GLenum cull, float factor, float units) {
   auto& gl = d_.gl;
-  const int t = tile_size(size, fb_w, fb_h), n = size / t;
+  // The map is drawn in framebuffer-sized tiles, each copied into its place (GL 1.4 has no
+  // framebuffer object, and the Wii copied its EFB out the same way): one tile when it fits.
+  const glm::ivec2 extent(std::min(size, fb_w), std::min(size, fb_h));
+  const int nx = (size + extent.x - 1) / extent.x, ny = (size + extent.y - 1) / extent.y;
   gl.Disable(GL_LIGHTING);
   gl.Disable(GL_BLEND);
   gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -60,13 +66,12 @@ void ShadowMaps::render(
   gl.CullFace(cull);
   gl.Enable(GL_POLYGON_OFFSET_FILL);
   gl.PolygonOffset(factor, units);
-  gl.Viewport(0, 0, t, t);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      // Tile (i, j) of the n x n map covers its share of clip space, blown up to the viewport.
-      const glm::mat4 tile =
-          glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(n - 1 - 2 * i, n - 1 - 2 * j, 0)),
-                     glm::vec3(float(n), float(n), 1.0f));
+  gl.Viewport(0, 0, extent.x, extent.y);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const glm::ivec2 origin(i * extent.x, j * extent.y);
+      const glm::ivec2 copy = glm::min(extent, glm::ivec2(size) - origin);
+      const glm::mat4 tile = tile_matrix(size, origin, extent);
       gl.Clear(GL_DEPTH_BUFFER_BIT);
       gl.MatrixMode(GL_PROJECTION);
       gl.LoadMatrixf(glm::value_ptr(tile * world_to_clip));
@@ -75,7 +80,7 @@ void ShadowMaps::render(
         gl.LoadMatrixf(glm::value_ptr(model));
         lists.call(mesh);
       });
-      gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, i * t, j * t, 0, 0, t, t);
+      gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, origin.x, origin.y, 0, 0, copy.x, copy.y);
     }
   }
   gl.LoadIdentity();

@@ -51,11 +51,12 @@ TEST(ShadowAgree, legacy_and_modern_shadow_agree_on_95_percent_away_from_edges) 
   const core::ShadowAgreement lr = agree(l.world_only, truth);
   std::printf(
       "builtin:default %dx%d, shadow thresholded at 0.5, > 3 px from an edge:\n"
-      "  legacy vs modern: %.2f %% of %zu px agree (%zu px near an edge); world shadow "
-      "alone %.2f %%\n"
-      "  vs shadow_reference (world shadow): modern %.2f %%, legacy %.2f %% of %zu / %zu px\n",
-      kW, kH, 100.0 * both.share(), both.pixels, both.near_edge, 100.0 * world.share(),
-      100.0 * mr.share(), 100.0 * lr.share(), mr.pixels, lr.pixels);
+      "  legacy vs modern: %.3f %% of %zu px agree (%zu disagree; %zu px near an edge); world "
+      "shadow "
+      "alone %.3f %%\n"
+      "  vs shadow_reference (world shadow): modern %.3f %%, legacy %.3f %% of %zu / %zu px\n",
+      kW, kH, 100.0 * both.share(), both.pixels, both.pixels - both.agree, both.near_edge,
+      100.0 * world.share(), 100.0 * mr.share(), 100.0 * lr.share(), mr.pixels, lr.pixels);
   std::printf("  compared px in shadow (legacy): %zu; reference: %zu\n", both.shadowed_b,
               lr.shadowed_b);
   EXPECT_GT(both.pixels, 150000u);

@@ -13,7 +13,7 @@
 namespace {
 
 constexpr int kCycles = 200;
-constexpr int kW = 64, kH = 48;
+constexpr int kW = 64, kH = 64;
 
 void cycles(const std::string& backend, const std::string& platform) {
   auto scene = core::make_builtin_scene("default");
@@ -21,6 +21,7 @@ void cycles(const std::string& backend, const std::string& platform) {
   core::PlanSettings ps;
   ps.width = kW;
   ps.height = kH;
+  ps.legacy_shadow.resolution = 64;  // one framebuffer tile: the cycle, not the map, is tested
   ps.ssao = backend == "modern" ? core::SsaoMethod::kVolumetric : core::SsaoMethod::kOff;
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
   core::FrameRequest req;

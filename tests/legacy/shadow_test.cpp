@@ -104,8 +104,9 @@ TEST(LegacyShadow, default_scene_agrees_with_the_ray_cast_reference_away_from_ed
                                                          ref.visibility, ref.depth, 640, 480, 3);
   std::printf(
       "legacy shadow vs shadow_reference, builtin:default 640x480, > 3 px from an edge: "
-      "%.2f %% of %zu px agree (%zu px near an edge); with the drop shadow: %.2f %%\n",
-      100.0 * a.share(), a.pixels, a.near_edge, 100.0 * d.share());
+      "%.3f %% of %zu px agree (%zu disagree; %zu px near an edge); with the drop shadow: %.3f "
+      "%%\n",
+      100.0 * a.share(), a.pixels, a.pixels - a.agree, a.near_edge, 100.0 * d.share());
   std::printf("compared px in shadow in the reference: %zu\n", a.shadowed_b);
   EXPECT_GT(a.pixels, 150000u);
   EXPECT_GT(a.shadowed_b, 10000u);

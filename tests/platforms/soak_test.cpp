@@ -15,7 +15,9 @@ namespace {
 
 using namespace testing_gl;
 
-constexpr int kW = 160, kH = 120;
+// Small, with a legacy shadow map that fits one framebuffer tile: memory, not pixels, is the point;
+// every pass (shadows, drop shadow, volumes, readback) still runs each frame.
+constexpr int kW = 256, kH = 256;
 constexpr int kFrames = 2000, kSettle = 200;
 
 double resident_mib() {
@@ -35,6 +37,7 @@ void soak(const std::string& backend, const std::string& platform) {
   ps.width = kW;
   ps.height = kH;
   ps.light_blend.target = night;
+  ps.legacy_shadow.resolution = 256;
   double at_settle = 0.0;
   for (int f = 1; f <= kFrames; ++f) {
     core::Camera cam = scene.camera;
