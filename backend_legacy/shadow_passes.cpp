@@ -133,7 +133,8 @@ void sun_shadow_aov_pass(Gl14Device& d, const core::FramePlan& plan, const Displ
 }
 
 core::Aov decode_shadow(const std::vector<uint8_t>& rgba, const std::vector<float>& depth) {
-  core::Aov aov{1, std::vector<float>(depth.size(), 0.0f)};
+  // Background reads 1 (nothing there to shadow), as on modern and in shadow_reference.
+  core::Aov aov{1, std::vector<float>(depth.size(), 1.0f)};
   for (size_t p = 0; p < depth.size(); ++p) {
     if (depth[p] < 1.0f) aov.data[p] = rgba[4 * p] / 255.0f;
   }

@@ -18,7 +18,8 @@ namespace core {
 
 struct LegacyShadowSettings {
   bool enabled = true;
-  int resolution = 1024;       // texels a side, a power of two (GL 1.4 textures)
+  int resolution = 512;  // texels a side, a power of two (GL 1.4 textures); one tile at 640x480 is
+                         // 512x480, so the map costs two scene draws
   float max_distance = 60.0f;  // metres of view depth covered (less when the camera's far is)
   float polygon_offset_factor = 1.5f;  // glPolygonOffset while rendering the map (slope bias)
   float polygon_offset_units = 4.0f;
@@ -26,7 +27,7 @@ struct LegacyShadowSettings {
 
 struct LegacyShadowPlan {
   bool enabled = false;
-  int resolution = 1024;
+  int resolution = 512;
   glm::mat4 world_to_light{1.0f};   // world -> the map's clip space (ortho, GL z in [-1, 1])
   glm::mat4 view_to_texture{1.0f};  // eye space -> [0, 1]^3 map coordinates
   std::array<glm::vec4, 4> texgen_planes{};  // rows of view_to_texture: S, T, R, Q
