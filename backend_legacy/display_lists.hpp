@@ -1,6 +1,6 @@
 // display_lists.hpp: each mesh compiled once into a GL display list (positions and normals from
-// client arrays, dereferenced at compile time), as the Wii's GX draws from display lists. TEXCOORD_0
-// goes to texture unit kBaseColorUnit (base_color_textures.hpp), where a mesh has it.
+// client arrays, dereferenced at compile time), as the Wii's GX draws from display lists.
+// TEXCOORD_0 goes to texture unit kBaseColorUnit (base_color_textures.hpp), where a mesh has it.
 #pragma once
 
 #include <vector>

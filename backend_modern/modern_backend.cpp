@@ -10,19 +10,18 @@
 #include "backend_modern/forward_pass.hpp"
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
-#include "backend_modern/texture_cache.hpp"
 #include "backend_modern/render_targets.hpp"
 #include "backend_modern/shadow_cascade_pass.hpp"
 #include "backend_modern/shadow_mask_pass.hpp"
 #include "backend_modern/ssao_pass.hpp"
+#include "backend_modern/texture_cache.hpp"
 #include "backend_modern/volume_pass.hpp"
 
 namespace modern {
 namespace {
 
-const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth",
-                                        "volume",  "ao_raw", "ao",     "ao_reference",
-                                        "shadow"};
+const std::vector<std::string> kAovs = {"ambient", "direct", "normal",       "depth", "volume",
+                                        "ao_raw",  "ao",     "ao_reference", "shadow"};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -45,8 +44,16 @@ void read_rows(GlDevice& d, GLuint fbo, int attachment, int w, int h, GLenum for
 class ModernBackend final : public core::Backend {
  public:
   ModernBackend()
-      : meshes_(d_), textures_(d_), targets_(d_), prepass_(d_), volumes_(d_), ssao_(d_), forward_(d_),
-        cascades_(d_), mask_(d_), drop_(d_) {}
+      : meshes_(d_),
+        textures_(d_),
+        targets_(d_),
+        prepass_(d_),
+        volumes_(d_),
+        ssao_(d_),
+        forward_(d_),
+        cascades_(d_),
+        mask_(d_),
+        drop_(d_) {}
 
   core::Result<bool> init(const core::GetProcAddress& gpa) {
     const int version =
@@ -59,8 +66,8 @@ class ModernBackend final : public core::Backend {
     d_.software = d_.renderer.find("llvmpipe") != std::string::npos ||
                   d_.renderer.find("softpipe") != std::string::npos;
     d_.install_debug_callback();
-    for (auto ok : {forward_.init(), prepass_.init(), volumes_.init(), ssao_.init(), cascades_.init(),
-                    mask_.init(), drop_.init()}) {
+    for (auto ok : {forward_.init(), prepass_.init(), volumes_.init(), ssao_.init(),
+                    cascades_.init(), mask_.init(), drop_.init()}) {
       if (!ok) return ok.error();
     }
     if (auto e = d_.take_errors("modern init"); !e.empty())

@@ -135,8 +135,8 @@ void SsaoPass::filter(const core::FramePlan& plan, GLuint depth, int from, int t
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* frame,
-                    bool time_passes, const std::function<void()>& write_shadows) {
+void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* frame, bool time_passes,
+                    const std::function<void()>& write_shadows) {
   ensure(plan.width, plan.height);
   auto& gl = d_.gl;
   gl.Viewport(0, 0, plan.width, plan.height);

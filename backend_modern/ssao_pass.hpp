@@ -22,8 +22,8 @@ class SsaoPass {
   // `write_shadows` draws into the raw target's shadow channels (g: world shadow, b: drop
   // shadow) with that target's framebuffer bound, so the filter runs over AO and shadows at once.
   // With SSAO off the raw target is cleared to (0.5, 1, 1, 1) and only the shadows are drawn.
-  void draw(const core::FramePlan& plan, GLuint depth_texture, core::Frame* frame,
-            bool time_passes, const std::function<void()>& write_shadows = {});
+  void draw(const core::FramePlan& plan, GLuint depth_texture, core::Frame* frame, bool time_passes,
+            const std::function<void()>& write_shadows = {});
   GLuint raw() const { return tex_[kRaw]; }
   GLuint filtered() const { return tex_[kFiltered]; }
   GLuint reference() const { return tex_[kReference]; }

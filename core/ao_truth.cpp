@@ -72,7 +72,7 @@ bool SceneRaycaster::inside(const glm::vec3& p) const {
 }
 
 SceneRaycaster::Hit SceneRaycaster::cast(const glm::vec3& org, const glm::vec3& dir, float tnear,
-                                          float tfar) const {
+                                         float tfar) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh{};

@@ -84,7 +84,8 @@ std::vector<float> floor_lines(float lo, float hi) {
   std::vector<float> v;
   for (float x = -10.0f; x < lo - 0.5f; x += 2.0f) v.push_back(x);
   for (int k = 0; lo + k * kIndoorCell <= hi + 1e-4f; ++k) v.push_back(lo + k * kIndoorCell);
-  for (float x = 10.0f - 2.0f * std::floor((10.0f - hi - 0.5f) / 2.0f); x <= 10.0f + 1e-4f; x += 2.0f) {
+  for (float x = 10.0f - 2.0f * std::floor((10.0f - hi - 0.5f) / 2.0f); x <= 10.0f + 1e-4f;
+       x += 2.0f) {
     if (x > hi + 0.5f) v.push_back(x);
   }
   if (v.back() < 10.0f - 1e-4f) v.push_back(10.0f);
@@ -92,8 +93,9 @@ std::vector<float> floor_lines(float lo, float hi) {
 }
 
 Mesh floor_mesh() {
-  // A 20 x 20 m slab 1 m thick (solid ground for the ray-cast ao_truth), top at y = 0, on one grid: coarse, but 0.2 m cells under the indoor volume
-  // (x 0.1..6.9, z -5.9..0.9), with no T-junction between the two.
+  // A 20 x 20 m slab 1 m thick (solid ground for the ray-cast ao_truth), top at y = 0, on one grid:
+  // coarse, but 0.2 m cells under the indoor volume (x 0.1..6.9, z -5.9..0.9), with no T-junction
+  // between the two.
   return make_grid_slab(floor_lines(0.1f, 6.9f), floor_lines(-5.9f, 0.9f), -1.0f, 0.0f);
 }
 

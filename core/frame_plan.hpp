@@ -36,7 +36,7 @@ struct PlanSettings {
   bool ssao_reference = false;  // also compute ao_reference (dense; for tests and the report)
   LegacyShadowSettings legacy_shadow;  // the legacy path's one sun map (core/legacy_shadow_fit)
   bool drop_shadow = true;             // false: plan as if the scene had no drop shadow
-  ShadowSettings shadows;       // the sun's cascades (core/cascades.hpp); shadows.enabled switches
+  ShadowSettings shadows;  // the sun's cascades (core/cascades.hpp); shadows.enabled switches
 };
 
 // One ambient volume, ready for the modern volume pass.

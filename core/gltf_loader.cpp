@@ -1,5 +1,5 @@
-#include "core/error.hpp"
 #include "core/gltf_loader.hpp"
+#include "core/error.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -25,7 +25,6 @@ namespace {
 std::string str(size_t n) {
   return std::to_string(n);
 }
-
 
 // `i` when it names one of the `n` things called `what`, else an error.
 size_t checked_index(int i, size_t n, const std::string& what) {

@@ -1,5 +1,5 @@
-#include "core/error.hpp"
 #include "core/gltf_parse.hpp"
+#include "core/error.hpp"
 
 #include <sys/stat.h>
 
@@ -56,7 +56,6 @@ constexpr std::string_view kKnownExtensions[] = {"KHR_mesh_quantization",
 std::string str(uint64_t n) {
   return std::to_string(n);
 }
-
 
 void check_depth(std::string_view text) {
   int depth = 0;

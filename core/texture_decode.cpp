@@ -1,5 +1,5 @@
-#include "core/error.hpp"
 #include "core/texture_decode.hpp"
+#include "core/error.hpp"
 
 #include <string_view>
 

@@ -26,10 +26,11 @@ namespace {
 struct BenchOptions : SessionOptions {
   int frames = 120;
   std::string json;
-  bool ssao_compare = false;  // off, vo, points, horizon in one run (platforms/cli/ssao_compare.hpp)
-  std::string plot;           // with --ssao-compare: the error-against-ms PNG
-  float ssao_connect = 0.0f;  // with --ssao-compare: core::SsaoPlan::connect for vo
-  int shadow_resolution = 0;  // cascade texels a side; 0: the scene's (512 by default)
+  bool ssao_compare =
+      false;         // off, vo, points, horizon in one run (platforms/cli/ssao_compare.hpp)
+  std::string plot;  // with --ssao-compare: the error-against-ms PNG
+  float ssao_connect = 0.0f;    // with --ssao-compare: core::SsaoPlan::connect for vo
+  int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
   bool shadow_compare = false;  // 512 against 2048 cascades (platforms/cli/shadow_compare.hpp)
 };
 
@@ -114,8 +115,8 @@ int run_bench(const BenchOptions& o) {
     auto frame = session->backend->render(plan, aov_req);
     if (!frame) return report(frame.error());
     constexpr int kTruthSamples = 64;
-    const core::Aov truth =
-        core::ao_truth(*scene, plan, frame->aovs.at("depth"), scene->settings.ssao_radius, kTruthSamples);
+    const core::Aov truth = core::ao_truth(*scene, plan, frame->aovs.at("depth"),
+                                           scene->settings.ssao_radius, kTruthSamples);
     auto rmse = [&](const core::Aov& a) {
       double sum = 0;
       size_t n = 0;
@@ -129,7 +130,8 @@ int run_bench(const BenchOptions& o) {
     j["ssao"] = {{"method", o.ssao},
                  {"rmse_raw", rmse(frame->aovs.at("ao_raw"))},
                  {"rmse", rmse(frame->aovs.at("ao"))},
-                 {"truth", "ao_truth, Embree ray parity, " + std::to_string(kTruthSamples) + " Halton points a pixel"}};
+                 {"truth", "ao_truth, Embree ray parity, " + std::to_string(kTruthSamples) +
+                               " Halton points a pixel"}};
   }
   for (const auto& [name, v] : pass_ms) j["passes"][name] = stats_of(v).median;
   // Per cascade: generation time and casters, mean over the frames (alternation makes cascades
@@ -185,8 +187,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       *exit_code = report(core::bad_input("--plot needs --ssao-compare"));
       return;
     }
-    if (o->shadow_resolution != 0 &&
-        (o->shadow_resolution < 16 || o->shadow_resolution > 8192)) {
+    if (o->shadow_resolution != 0 && (o->shadow_resolution < 16 || o->shadow_resolution > 8192)) {
       *exit_code = report(core::bad_input("--shadow-resolution must be 16..8192"));
       return;
     }

@@ -75,11 +75,15 @@ int run_render(const RenderOptions& o) {
   for (const std::string& a : *aovs) {
     if (a != "ao_truth" && a != "shadow_reference") req.aovs.push_back(a);
   }
-  if (truth && std::find(req.aovs.begin(), req.aovs.end(), "depth") == req.aovs.end()) req.aovs.push_back("depth");
+  if (truth && std::find(req.aovs.begin(), req.aovs.end(), "depth") == req.aovs.end())
+    req.aovs.push_back("depth");
   auto frame = session->backend->render(plan, req);
   if (!frame) return report(frame.error());
-  if (truth) frame->aovs["ao_truth"] = core::ao_truth(*scene, plan, frame->aovs.at("depth"), scene->settings.ssao_radius);
-  if (shadow_truth) frame->aovs["shadow_reference"] = core::shadow_reference(*scene, plan).visibility;
+  if (truth)
+    frame->aovs["ao_truth"] =
+        core::ao_truth(*scene, plan, frame->aovs.at("depth"), scene->settings.ssao_radius);
+  if (shadow_truth)
+    frame->aovs["shadow_reference"] = core::shadow_reference(*scene, plan).visibility;
 
   if (auto r = ensure_parent(o.out); !r) return report(r.error());
   if (auto r = core::write_png_rgba8(o.out, frame->width, frame->height, frame->color); !r)

@@ -39,7 +39,6 @@ void BM_plan_frame_default(benchmark::State& state) {
 }
 BENCHMARK(BM_plan_frame_default);
 
-
 // --- culling (core/culling.hpp) and shadow planning: issue 5's throughput figures -----------
 // items_per_second is sphere-frustum (box-frustum) tests per second on one core: objects times
 // the 6 planes of a frustum count as one test per object. Bounds: builtin:town for 10k objects,

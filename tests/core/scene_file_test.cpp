@@ -298,7 +298,8 @@ TEST(SceneFile, shadow_settings_are_read_into_the_scene) {
 }
 
 TEST(SceneFile, ssao_radius_is_read_into_the_settings) {
-  core::Result<core::Scene> r = parse(R"({"gltf": "builtin:default", "settings": {"ssao": {"radius": 0.35}}})");
+  core::Result<core::Scene> r =
+      parse(R"({"gltf": "builtin:default", "settings": {"ssao": {"radius": 0.35}}})");
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_FLOAT_EQ(r->settings.ssao_radius, 0.35f);
 }

@@ -106,7 +106,9 @@ struct BadInput {
 };
 
 // Names the case in ctest's listing instead of printing its bytes.
-void PrintTo(const BadInput& b, std::ostream* os) { *os << b.args; }
+void PrintTo(const BadInput& b, std::ostream* os) {
+  *os << b.args;
+}
 
 class CliErrors : public ::testing::TestWithParam<BadInput> {};
 
@@ -149,7 +151,10 @@ TEST(Cli, scene_file_renders_on_both_backends) {
   for (const char* b : {"modern", "legacy"}) {
     std::string out;
     const std::string png = std::string(TWINLIGHT_OUT) + "/dusk_" + b + ".png";
-    EXPECT_EQ(run_cli("render --scene " + scene + " --backend " + b + " --size 160x120 --out " + png, &out), 0)
+    EXPECT_EQ(
+        run_cli("render --scene " + scene + " --backend " + b + " --size 160x120 --out " + png,
+                &out),
+        0)
         << out;
   }
 }
@@ -159,9 +164,13 @@ TEST(Cli, sh_prints_the_rig_ambient_of_the_scene_file_per_normal) {
   // head-on, plus the -y light's tail of 1/16: 0.53125 - 0.005 = 0.52625.
   std::string out;
   const std::string scene = std::string(TWINLIGHT_TEST_SCENES) + "/dusk.scene.json";
-  ASSERT_EQ(run_cli("sh --scene " + scene + " --rig light --normal 0,2,0 --normal 0,-1,0", &out), 0) << out;
+  ASSERT_EQ(run_cli("sh --scene " + scene + " --rig light --normal 0,2,0 --normal 0,-1,0", &out), 0)
+      << out;
   float x, y, z, r, g, bl, r2;
-  ASSERT_EQ(std::sscanf(out.c_str(), "%f %f %f %f %f %f\n%*f %*f %*f %f", &x, &y, &z, &r, &g, &bl, &r2), 7) << out;
+  ASSERT_EQ(
+      std::sscanf(out.c_str(), "%f %f %f %f %f %f\n%*f %*f %*f %f", &x, &y, &z, &r, &g, &bl, &r2),
+      7)
+      << out;
   std::printf("%s", out.c_str());
   EXPECT_FLOAT_EQ(y, 1.0f);  // the normal is normalised
   EXPECT_NEAR(r, 0.52625f, 1e-5f);
