@@ -38,15 +38,6 @@ void BoundsSoA::push(const Bounds& b) {
   max_z.push_back(b.max.z);
 }
 
-Bounds transform_bounds(const Bounds& local, const glm::mat4& m) {
-  // Arvo: the world box of a transformed box from the matrix's absolute values.
-  const glm::vec3 c = glm::vec3(m * glm::vec4(local.center(), 1.0f));
-  const glm::vec3 e = 0.5f * (local.max - local.min);
-  glm::vec3 w(0.0f);
-  for (int i = 0; i < 3; ++i) w += glm::abs(glm::vec3(m[i])) * e[i];
-  return {c - w, c + w};
-}
-
 BoundsSoA object_bounds(const Scene& scene) {
   BoundsSoA b;
   b.reserve(scene.objects.size());

@@ -27,7 +27,6 @@ struct BoundsSoA {
 
 // The world bounds of every object of a scene (mesh bounds through the object's matrix).
 BoundsSoA object_bounds(const Scene& scene);
-Bounds transform_bounds(const Bounds& local, const glm::mat4& m);
 
 // Up to 8 planes n.x + d >= 0 inside; normals need not be unit for the box test, but the sphere
 // test compares against the radius, so they are normalised.

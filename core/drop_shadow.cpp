@@ -10,18 +10,6 @@ namespace {
 
 constexpr float kStartAbove = 0.1f;  // metres above the node's lowest point the ray starts
 
-Bounds world_bounds(const Bounds& local, const glm::mat4& m) {
-  Bounds b{glm::vec3(1e30f), glm::vec3(-1e30f)};
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 c((i & 1) ? local.max.x : local.min.x, (i & 2) ? local.max.y : local.min.y,
-                      (i & 4) ? local.max.z : local.min.z);
-    const glm::vec3 w = glm::vec3(m * glm::vec4(c, 1.0f));
-    b.min = glm::min(b.min, w);
-    b.max = glm::max(b.max, w);
-  }
-  return b;
-}
-
 // A vertical ray at (x, z) going down from y0 against triangle abc: the height of the hit.
 std::optional<float> vertical_hit(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
                                   float x, float z, float y0) {
@@ -42,14 +30,14 @@ std::optional<float> vertical_hit(const glm::vec3& a, const glm::vec3& b, const 
 std::optional<GroundHit> find_ground(const Scene& scene, int object) {
   if (object < 0 || object >= int(scene.objects.size())) return std::nullopt;
   const Object& node = scene.objects[object];
-  const Bounds nb = world_bounds(scene.meshes[node.mesh].bounds, node.world);
+  const Bounds nb = transform_bounds(scene.meshes[node.mesh].bounds, node.world);
   const float x = nb.center().x, z = nb.center().z, y0 = nb.min.y + kStartAbove;
   std::optional<GroundHit> best;
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     if (int(i) == object) continue;
     const Object& o = scene.objects[i];
     const Mesh& m = scene.meshes[o.mesh];
-    const Bounds b = world_bounds(m.bounds, o.world);
+    const Bounds b = transform_bounds(m.bounds, o.world);
     if (x < b.min.x || x > b.max.x || z < b.min.z || z > b.max.z || b.min.y > y0) continue;
     if (best && b.max.y < best->point.y) continue;
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
@@ -115,7 +103,7 @@ DropShadowPlan plan_drop_shadow(const Scene& scene, const glm::mat4& view) {
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     if (int(i) == box->caster) continue;
     const Bounds b =
-        world_bounds(scene.meshes[scene.objects[i].mesh].bounds, scene.objects[i].world);
+        transform_bounds(scene.meshes[scene.objects[i].mesh].bounds, scene.objects[i].world);
     if (glm::all(glm::lessThanEqual(b.min, hi)) && glm::all(glm::lessThanEqual(lo, b.max)))
       p.receivers.push_back(int(i));
   }

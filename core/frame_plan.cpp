@@ -31,18 +31,6 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const glm::mat4& view) {
   return draws;
 }
 
-Bounds world_bounds(const Bounds& local, const glm::mat4& m) {
-  Bounds b{glm::vec3(1e30f), glm::vec3(-1e30f)};
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 c((i & 1) ? local.max.x : local.min.x, (i & 2) ? local.max.y : local.min.y,
-                      (i & 4) ? local.max.z : local.min.z);
-    const glm::vec3 w = glm::vec3(m * glm::vec4(c, 1.0f));
-    b.min = glm::min(b.min, w);
-    b.max = glm::max(b.max, w);
-  }
-  return b;
-}
-
 bool overlaps(const Bounds& a, const Bounds& b) {
   return glm::all(glm::lessThanEqual(a.min, b.max)) && glm::all(glm::lessThanEqual(b.min, a.max));
 }
@@ -55,12 +43,13 @@ std::vector<std::vector<float>> plan_vertex_blend(const Scene& scene,
   std::vector<Bounds> proxies;
   std::vector<glm::mat4> to_volume;
   for (const Volume& v : scene.volumes) {
-    proxies.push_back(world_bounds({glm::vec3(-1.0f), glm::vec3(1.0f)}, volume_proxy_to_world(v)));
+    proxies.push_back(
+        transform_bounds({glm::vec3(-1.0f), glm::vec3(1.0f)}, volume_proxy_to_world(v)));
     to_volume.push_back(glm::inverse(volume_to_world(v)));
   }
   for (size_t d = 0; d < draws.size(); ++d) {
     const Mesh& mesh = scene.meshes[draws[d].mesh];
-    const Bounds wb = world_bounds(mesh.bounds, draws[d].model);
+    const Bounds wb = transform_bounds(mesh.bounds, draws[d].model);
     bool touched = false;
     for (const Bounds& p : proxies) touched |= overlaps(wb, p);
     if (!touched) continue;

@@ -25,13 +25,9 @@ glm::mat4 light_basis(const glm::vec3& sun_from) {
 Box3 scene_box(const Scene& scene, const glm::mat4& light) {
   Box3 b;
   for (const Object& o : scene.objects) {
-    const Bounds& lb = scene.meshes[o.mesh].bounds;
-    const glm::mat4 m = light * o.world;
-    for (int i = 0; i < 8; ++i) {
-      const glm::vec3 c((i & 1) ? lb.max.x : lb.min.x, (i & 2) ? lb.max.y : lb.min.y,
-                        (i & 4) ? lb.max.z : lb.min.z);
-      b.add(glm::vec3(m * glm::vec4(c, 1.0f)));
-    }
+    const Bounds lb = transform_bounds(scene.meshes[o.mesh].bounds, light * o.world);
+    b.add(lb.min);
+    b.add(lb.max);
   }
   return b;
 }

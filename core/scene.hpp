@@ -20,6 +20,9 @@ struct Bounds {
   glm::vec3 center() const { return 0.5f * (min + max); }
 };
 
+// The axis-aligned box around `local` taken through the affine `m` (world bounds of a mesh).
+Bounds transform_bounds(const Bounds& local, const glm::mat4& m);
+
 struct Mesh {
   std::string name;
   std::vector<glm::vec3> positions;

@@ -56,14 +56,9 @@ Bounds scene_bounds(const Scene& scene) {
   for (const Object& o : scene.objects) {
     const Mesh& mesh = scene.meshes[o.mesh];
     if (mesh.positions.empty()) continue;
-    for (int corner = 0; corner < 8; ++corner) {
-      glm::vec3 local((corner & 1) ? mesh.bounds.max.x : mesh.bounds.min.x,
-                      (corner & 2) ? mesh.bounds.max.y : mesh.bounds.min.y,
-                      (corner & 4) ? mesh.bounds.max.z : mesh.bounds.min.z);
-      glm::vec3 world = glm::vec3(o.world * glm::vec4(local, 1.0f));
-      b.min = glm::min(b.min, world);
-      b.max = glm::max(b.max, world);
-    }
+    const Bounds w = transform_bounds(mesh.bounds, o.world);
+    b.min = glm::min(b.min, w.min);
+    b.max = glm::max(b.max, w.max);
     any = true;
   }
   return any ? b : Bounds{};
