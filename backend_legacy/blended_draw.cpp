@@ -14,6 +14,7 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
   gl.MatrixMode(GL_MODELVIEW);
   for (size_t i = 0; i < plan.draws.size(); ++i) {
     const core::DrawItem& item = plan.draws[i];
+    if (!item.main_visible) continue;  // main-camera culling (core)
     per_draw(item);
     gl.LoadMatrixf(glm::value_ptr(item.model_view));
     const std::vector<float>& blend = plan.vertex_blend[i];

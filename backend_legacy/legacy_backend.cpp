@@ -73,6 +73,10 @@ class LegacyBackend final : public core::Backend {
         return core::bad_input("legacy backend: AOV '" + a + "' is not produced yet");
       }
     }
+    if (plan.target == core::PlanTarget::kModern) {
+      return core::bad_input(
+          "legacy backend: the frame was planned for the modern backend only (PlanTarget)");
+    }
     if (plan.width > fb_width_ || plan.height > fb_height_) {
       return core::bad_input("legacy backend: frame " + std::to_string(plan.width) + "x" +
                              std::to_string(plan.height) +

@@ -52,6 +52,7 @@ void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& li
   auto& gl = d.gl;
   gl.MatrixMode(GL_MODELVIEW);
   for (const core::DrawItem& item : plan.draws) {
+    if (!item.main_visible) continue;  // main-camera culling (core)
     per_draw(item);
     gl.LoadMatrixf(glm::value_ptr(item.model_view));
     lists.call(item.mesh);

@@ -98,7 +98,13 @@ void ShadowMaps::render_sun(const core::FramePlan& plan, const DisplayLists& lis
   render(
       s.world_to_light, s.resolution, lists,
       [&](const std::function<void(int, const glm::mat4&)>& draw) {
-        for (const core::DrawItem& item : plan.draws) draw(item.mesh, item.model);
+        for (const core::DrawItem& item : plan.draws) {
+          // The shadow cookie: the object's depth baked to the map's near plane (GL 1.0's
+          // glDepthRange; the modern path does it in depth.vert).
+          if (item.shadow_cookie) d_.gl.DepthRange(0.0, 0.0);
+          draw(item.mesh, item.model);
+          if (item.shadow_cookie) d_.gl.DepthRange(0.0, 1.0);
+        }
       },
       fb_w, fb_h, GL_FRONT, s.polygon_offset_factor, s.polygon_offset_units);
 }

@@ -102,6 +102,7 @@ void drop_shadow_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayL
   gl.Enable(GL_CLIP_PLANE1);
   gl.Color4f(1, 1, 1, 1);
   for (const core::DrawItem& item : plan.draws) {
+    if (!item.main_visible) continue;
     if (!std::binary_search(p.receivers.begin(), p.receivers.end(), item.object)) continue;
     gl.LoadMatrixf(&item.model_view[0][0]);
     lists.call(item.mesh);

@@ -49,7 +49,9 @@ void DepthPrepass::draw(const core::FramePlan& plan, const MeshCache& meshes) {
   gl.CullFace(GL_BACK);
   gl.UseProgram(program_);
   gl.ProgramUniformMatrix4fv(program_, 1, 1, GL_FALSE, glm::value_ptr(plan.projection));
+  gl.ProgramUniform1i(program_, 2, 0);  // u_depth_mode: plain
   for (const core::DrawItem& d : plan.draws) {
+    if (!d.main_visible) continue;  // main-camera culling (core)
     const GpuMesh& m = meshes.at(d.mesh);
     gl.ProgramUniformMatrix4fv(program_, 0, 1, GL_FALSE, glm::value_ptr(d.model_view));
     gl.BindVertexArray(m.vao);

@@ -16,6 +16,7 @@ class DepthPrepass {
   core::Result<bool> init();
   void draw(const core::FramePlan& plan, const MeshCache& meshes);
   GLuint depth_texture() const { return depth_; }
+  GLuint fbo() const { return fbo_; }
 
  private:
   void ensure(int width, int height);

@@ -70,7 +70,9 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes,
   gl.ProgramUniform1f(prog, kDropStrength,
                       plan.drop_shadow.enabled ? plan.drop_shadow.strength : 0.0f);
   gl.BindTextureUnit(4, shadow_);
-  for (const core::DrawItem& d : plan.draws) {
+  for (size_t i = 0; i < plan.draws.size(); ++i) {
+    const core::DrawItem& d = plan.draws[i];
+    if (!d.main_visible || (visible_ && !(*visible_)[i])) continue;  // culled in core / queried
     const GpuMesh& m = meshes.at(d.mesh);
     gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model_view));
     gl.ProgramUniformMatrix3fv(prog, kNormalView, 1, GL_FALSE, glm::value_ptr(d.normal_view));

@@ -21,10 +21,13 @@ class ForwardPass {
             RenderTargets& targets, GLuint volume_keep, GLuint ao, bool with_aovs);
   // The filtered AO/shadow target whose g channel shadows the sun in the next draws (0: lit).
   void set_shadow(GLuint filtered) { shadow_ = filtered; }
+  // Per draw, whether the occlusion queries found it visible (null: every main-visible draw).
+  void set_visible(const std::vector<uint8_t>* visible) { visible_ = visible; }
 
  private:
   GlDevice& d_;
   GLuint shadow_ = 0;
+  const std::vector<uint8_t>* visible_ = nullptr;
   GLuint color_only_ = 0;  // variant writing colour alone (benchmarks, plain renders)
   GLuint with_aovs_ = 0;   // variant writing every AOV target too
 };

@@ -10,6 +10,7 @@
 #include "backend_modern/forward_pass.hpp"
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
+#include "backend_modern/occlusion_queries.hpp"
 #include "backend_modern/render_targets.hpp"
 #include "backend_modern/shadow_cascade_pass.hpp"
 #include "backend_modern/shadow_mask_pass.hpp"
@@ -20,8 +21,9 @@
 namespace modern {
 namespace {
 
-const std::vector<std::string> kAovs = {"ambient", "direct", "normal",       "depth", "volume",
-                                        "ao_raw",  "ao",     "ao_reference", "shadow"};
+const std::vector<std::string> kAovs = {"ambient", "direct",    "normal", "depth",
+                                        "volume",  "ao_raw",    "ao",     "ao_reference",
+                                        "shadow",  "shadow_raw"};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -53,7 +55,8 @@ class ModernBackend final : public core::Backend {
         forward_(d_),
         cascades_(d_),
         mask_(d_),
-        drop_(d_) {}
+        drop_(d_),
+        queries_(d_) {}
 
   core::Result<bool> init(const core::GetProcAddress& gpa) {
     const int version =
@@ -67,7 +70,7 @@ class ModernBackend final : public core::Backend {
                   d_.renderer.find("softpipe") != std::string::npos;
     d_.install_debug_callback();
     for (auto ok : {forward_.init(), prepass_.init(), volumes_.init(), ssao_.init(),
-                    cascades_.init(), mask_.init(), drop_.init()}) {
+                    cascades_.init(), mask_.init(), drop_.init(), queries_.init()}) {
       if (!ok) return ok.error();
     }
     if (auto e = d_.take_errors("modern init"); !e.empty())
@@ -88,6 +91,10 @@ class ModernBackend final : public core::Backend {
         return core::bad_input("modern backend: AOV '" + a + "' is not produced yet");
       }
     }
+    if (plan.target == core::PlanTarget::kLegacy) {
+      return core::bad_input(
+          "modern backend: the frame was planned for the legacy backend only (PlanTarget)");
+    }
     core::Frame frame;
     frame.width = plan.width;
     frame.height = plan.height;
@@ -102,6 +109,12 @@ class ModernBackend final : public core::Backend {
     if (!plan.volumes.empty() || ssao || shadows) {
       PassTimer t(d_, &frame, "depth", req.time_passes);
       prepass_.draw(plan, meshes_);
+    }
+    // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.
+    const bool query = plan.occlusion_queries && (!plan.volumes.empty() || ssao || shadows);
+    if (query) {
+      PassTimer t(d_, &frame, "occlusion_queries", req.time_passes);
+      queries_.issue(plan, prepass_.fbo());
     }
     GLuint keep = 0, ao = 0;
     if (!plan.volumes.empty()) {
@@ -126,6 +139,8 @@ class ModernBackend final : public core::Backend {
       if (ssao) ao = ssao_.filtered();
     }
     forward_.set_shadow(shadows ? ssao_.filtered() : 0);
+    if (query) queries_.read(plan, &frame);
+    forward_.set_visible(query ? &queries_.visible() : nullptr);
     {
       PassTimer t(d_, &frame, "main", req.time_passes);
       forward_.draw(plan, meshes_, textures_, targets_, keep, ao, aovs);
@@ -160,7 +175,8 @@ class ModernBackend final : public core::Backend {
   }
 
   static core::Error check_shadow_request(bool shadows, const core::FrameRequest& req) {
-    if (shadows || std::find(req.aovs.begin(), req.aovs.end(), "shadow") == req.aovs.end())
+    if (shadows || (std::find(req.aovs.begin(), req.aovs.end(), "shadow") == req.aovs.end() &&
+                    std::find(req.aovs.begin(), req.aovs.end(), "shadow_raw") == req.aovs.end()))
       return {};
     return core::bad_input("modern backend: AOV 'shadow' needs shadows on (PlanSettings::shadows)");
   }
@@ -179,10 +195,12 @@ class ModernBackend final : public core::Backend {
 
   void read_aov(const core::FramePlan& plan, const std::string& name, core::Frame& frame) {
     core::Aov aov;
-    if (name == "shadow") {  // the filtered mask: g (world) x b (drop) of the AO/shadow target
-      read_texture_red(ssao_.filtered(), plan.width, plan.height, aov.data, 1);
+    if (name == "shadow" || name == "shadow_raw") {
+      // g (world) x b (drop) of the AO/shadow target: after the bilateral filter, or before it.
+      const GLuint tex = name == "shadow" ? ssao_.filtered() : ssao_.raw();
+      read_texture_red(tex, plan.width, plan.height, aov.data, 1);
       std::vector<float> drop;
-      read_texture_red(ssao_.filtered(), plan.width, plan.height, drop, 2);
+      read_texture_red(tex, plan.width, plan.height, drop, 2);
       for (size_t i = 0; i < aov.data.size(); ++i) aov.data[i] *= drop[i];
       frame.aovs[name] = std::move(aov);
       return;
@@ -220,6 +238,7 @@ class ModernBackend final : public core::Backend {
   ShadowCascadePass cascades_;
   ShadowMaskPass mask_;
   DropShadowPass drop_;
+  OcclusionQueries queries_;
 };
 
 }  // namespace

@@ -8,7 +8,8 @@ namespace modern {
 namespace {
 
 // Uniform locations fixed by layout(location) in depth.vert.
-enum : GLint { kModelView = 0, kProjection = 1 };
+enum : GLint { kModelView = 0, kProjection = 1, kDepthMode = 2 };
+enum : GLint { kPlain = 0, kVertexClamp = 1, kCookie = 2 };
 
 const char* const kPassNames[core::kMaxCascades] = {
     "shadow_cascade_1", "shadow_cascade_2", "shadow_cascade_3", "shadow_cascade_4",
@@ -69,7 +70,9 @@ void ShadowCascadePass::draw(const core::FramePlan& plan, const MeshCache& meshe
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.DepthMask(GL_TRUE);
-  gl.Enable(GL_DEPTH_CLAMP);  // pancaking
+  // Pancaking: per fragment by depth clamp, or per vertex in depth.vert (core::Pancake).
+  const bool vertex_clamp = s.pancake == core::Pancake::kVertex;
+  if (!vertex_clamp) gl.Enable(GL_DEPTH_CLAMP);
   gl.Disable(GL_CULL_FACE);   // both faces: open meshes cast too; the bias is the receiver's
   gl.UseProgram(program_);
   const float one = 1.0f;
@@ -84,6 +87,8 @@ void ShadowCascadePass::draw(const core::FramePlan& plan, const MeshCache& meshe
       const core::DrawItem& d = plan.draws[i];
       const GpuMesh& m = meshes.at(d.mesh);
       gl.ProgramUniformMatrix4fv(program_, kModelView, 1, GL_FALSE, glm::value_ptr(d.model));
+      gl.ProgramUniform1i(program_, kDepthMode,
+                          d.shadow_cookie ? kCookie : vertex_clamp ? kVertexClamp : kPlain);
       gl.BindVertexArray(m.vao);
       gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
     }

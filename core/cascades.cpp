@@ -13,6 +13,8 @@ ShadowSettings resolve_shadow_settings(const ShadowSettings& s, const RenderSett
   ShadowSettings r = s;
   if (r.cascades <= 0) r.cascades = scene.shadow_cascades > 0 ? scene.shadow_cascades : 3;
   if (r.resolution <= 0) r.resolution = scene.shadow_resolution > 0 ? scene.shadow_resolution : 512;
+  if (r.pancake == Pancake::kUnset) r.pancake = scene.shadow_pancake;
+  if (r.pancake == Pancake::kUnset) r.pancake = Pancake::kDepthClamp;
   r.cascades = std::clamp(r.cascades, 1, kMaxCascades);
   r.resolution = std::clamp(r.resolution, 16, 8192);
   r.split_lambda = std::clamp(r.split_lambda, 0.0f, 1.0f);

@@ -9,7 +9,13 @@
 // shifts the map by whole texels and shadows do not swim.
 // Pancaking: the light's near plane is pulled in to the sphere (depth range = its diameter,
 // best precision); casters between the sun and that plane are flattened onto it by depth clamp
-// (GL_DEPTH_CLAMP in the modern pass), so they still cast.
+// (GL_DEPTH_CLAMP in the modern pass), so they still cast. `Pancake::kVertex` clamps each
+// vertex instead, as the talk's consoles did: a triangle reaching far toward the sun then has its
+// depth bent back along its whole face, and light leaks through it behind the near plane (the
+// talk's sliver). The shadow cookie (scene file `shadow_cookie`) removes it for the objects it
+// names: their every vertex is baked to the near plane, so they occlude everything behind them in
+// light space, their own surfaces included: they lose their self-shadowing, so the talk keeps the
+// cookie for walls and other large occluders.
 #pragma once
 
 #include <array>
@@ -29,12 +35,13 @@ struct ShadowSettings {
   bool enabled = true;
   int cascades = 0;
   int resolution = 0;
+  Pancake pancake = Pancake::kUnset;  // unset: the scene's, then depth clamp
   float split_lambda = 0.75f;  // practical split: 1 logarithmic, 0 uniform
   float max_distance = 80.0f;  // metres of view depth covered (less when the camera's far is)
   // Contribution culling: a caster whose bounding sphere covers fewer texels of a cascade (its
-  // diameter) is skipped; cascade 4.. use the last value. The main camera's is in pixels.
+  // diameter) is skipped; cascade 4.. use the last value. (The main camera's, 1 px, is
+  // PlanSettings::main_contribution_px.)
   std::array<float, 3> contribution_px = {5.0f, 15.0f, 25.0f};
-  float main_contribution_px = 1.0f;
   // Depth bias, in texels of the cascade's world size turned into its depth units: the dynamic
   // (receiver-plane) bias is clamped to [bias_min, bias_max]; where a pixel quad straddles two
   // cascades the derivatives mean nothing, and `static_bias` is used instead.

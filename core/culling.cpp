@@ -39,10 +39,27 @@ void BoundsSoA::push(const Bounds& b) {
 }
 
 BoundsSoA object_bounds(const Scene& scene) {
+  // Written in place (no push_back): this runs for every object every frame.
+  const size_t n = scene.objects.size();
   BoundsSoA b;
-  b.reserve(scene.objects.size());
-  for (const Object& o : scene.objects)
-    b.push(transform_bounds(scene.meshes[o.mesh].bounds, o.world));
+  for (auto* v :
+       {&b.cx, &b.cy, &b.cz, &b.radius, &b.min_x, &b.min_y, &b.min_z, &b.max_x, &b.max_y, &b.max_z})
+    v->resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Object& o = scene.objects[i];
+    const Bounds w = transform_bounds(scene.meshes[o.mesh].bounds, o.world);
+    const glm::vec3 c = 0.5f * (w.min + w.max), e = w.max - w.min;
+    b.cx[i] = c.x;
+    b.cy[i] = c.y;
+    b.cz[i] = c.z;
+    b.radius[i] = 0.5f * std::sqrt(glm::dot(e, e));
+    b.min_x[i] = w.min.x;
+    b.min_y[i] = w.min.y;
+    b.min_z[i] = w.min.z;
+    b.max_x[i] = w.max.x;
+    b.max_y[i] = w.max.y;
+    b.max_z[i] = w.max.z;
+  }
   return b;
 }
 

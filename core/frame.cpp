@@ -4,7 +4,7 @@ namespace core {
 
 const std::vector<std::string>& all_aov_names() {
   static const std::vector<std::string> names = {
-      "ao",     "ao_raw",  "ao_reference", "ao_truth", "shadow", "shadow_reference",
+      "ao",     "ao_raw",  "ao_reference", "ao_truth", "shadow", "shadow_raw", "shadow_reference",
       "volume", "ambient", "direct",       "normal",   "depth"};
   return names;
 }

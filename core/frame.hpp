@@ -20,6 +20,8 @@ struct Frame {
   std::vector<uint8_t> color;  // RGBA8, sRGB-encoded
   std::map<std::string, Aov> aovs;
   std::map<std::string, double> pass_ms;  // per pass, when the request asked for timing
+  // What the backend counted (draws culled by occlusion queries, ...), by name.
+  std::map<std::string, double> counters;
 };
 
 // The AOVs of DESIGN.md with their channel counts.

@@ -1,8 +1,12 @@
 #include "core/frame_plan.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/culling.hpp"
 #include "core/rig.hpp"
 #include "core/view.hpp"
 #include "core/volume.hpp"
@@ -10,23 +14,65 @@
 namespace core {
 namespace {
 
-std::vector<DrawItem> plan_draws(const Scene& scene, const glm::mat4& view) {
+// The normal matrix: the inverse transpose is the cofactor matrix over the determinant, whose
+// columns are cross products of the matrix's columns.
+glm::mat3 inverse_transpose(const glm::mat3& m) {
+  const glm::vec3 bc = glm::cross(m[1], m[2]), ca = glm::cross(m[2], m[0]),
+                  ab = glm::cross(m[0], m[1]);
+  return glm::mat3(bc, ca, ab) * (1.0f / glm::dot(m[0], bc));
+}
+
+// Main-camera culling (frustum, then contribution) over the objects' bounds: keep[i] says
+// whether object i stays in the main view.
+MainCulling cull_main(const BoundsSoA& b, const Camera& camera, const glm::mat4& view_projection,
+                      int height, float min_px, std::vector<uint8_t>& keep) {
+  keep.assign(b.size(), 1);
+  const Frustum f = frustum_from_matrix(view_projection);
+  cull_spheres(b, f, keep.data());
+  const size_t in_frustum = cull_boxes(b, f, keep.data());
+  const float ppu = float(height) / (2.0f * std::tan(glm::radians(camera.fov_y_deg) * 0.5f));
+  const size_t big = cull_small_perspective(b, camera.position, ppu, min_px, keep.data());
+  MainCulling m;
+  m.drawn = int(big);
+  m.removed_frustum = int(b.size() - in_frustum);
+  m.removed_contribution = int(in_frustum - big);
+  return m;
+}
+
+// Every object's draw, each written once while it is in cache (a DrawItem is large and there is
+// one per object every frame). Only a draw that stays in the main view gets its view-space
+// matrices and its occlusion-query box: the main view's passes alone read them.
+std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
+                                 const std::vector<uint8_t>& keep, const glm::mat4& view,
+                                 const Camera& camera) {
   std::vector<DrawItem> draws;
   draws.reserve(scene.objects.size());
+  const float reach = camera.near * 2.0f;
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
-    DrawItem d;
+    DrawItem& d = draws.emplace_back();
     d.object = static_cast<int>(i);
     d.mesh = o.mesh;
     d.model = o.world;
-    d.model_view = view * o.world;
-    d.normal_view = glm::transpose(glm::inverse(glm::mat3(d.model_view)));
     const Material& material = scene.materials.at(o.material);
     d.albedo = material.base_color;
     d.texture = material.base_color_texture;
+    d.shadow_cookie = o.shadow_cookie;
     // A texture without coordinates cannot be sampled: the factor alone is the albedo.
     if (scene.meshes.at(o.mesh).uvs.empty()) d.texture = -1;
-    draws.push_back(d);
+    d.main_visible = keep[i] != 0;
+    if (!d.main_visible) continue;
+    d.model_view = view * d.model;
+    d.normal_view = inverse_transpose(glm::mat3(d.model_view));
+    const glm::vec3 lo(b.min_x[i], b.min_y[i], b.min_z[i]), hi(b.max_x[i], b.max_y[i], b.max_z[i]);
+    const glm::vec3 half = 0.505f * (hi - lo) + glm::vec3(0.01f);
+    const glm::vec3 mid = 0.5f * (lo + hi);
+    // Not queried when the camera is within the box grown by twice the near distance: the near
+    // plane could cut the box's front faces away, and such a draw is simply drawn.
+    d.query = glm::any(glm::greaterThan(glm::abs(camera.position - mid) - half, glm::vec3(reach)));
+    // view * translate(mid) * scale(half), column by column.
+    d.query_box_view = glm::mat4(view[0] * half.x, view[1] * half.y, view[2] * half.z,
+                                 view * glm::vec4(mid, 1.0f));
   }
   return draws;
 }
@@ -47,19 +93,29 @@ std::vector<std::vector<float>> plan_vertex_blend(const Scene& scene,
         transform_bounds({glm::vec3(-1.0f), glm::vec3(1.0f)}, volume_proxy_to_world(v)));
     to_volume.push_back(glm::inverse(volume_to_world(v)));
   }
+  std::vector<int> touching;
+  std::vector<glm::mat4> mesh_to_volume;
   for (size_t d = 0; d < draws.size(); ++d) {
     const Mesh& mesh = scene.meshes[draws[d].mesh];
     const Bounds wb = transform_bounds(mesh.bounds, draws[d].model);
-    bool touched = false;
-    for (const Bounds& p : proxies) touched |= overlaps(wb, p);
-    if (!touched) continue;
+    // volumes_blend, over the volumes whose proxy the draw's box meets (elsewhere a volume's
+    // blend is 0), each with its mesh-to-volume matrix hoisted out of the vertex loop.
+    touching.clear();
+    mesh_to_volume.clear();
+    for (size_t k = 0; k < proxies.size(); ++k) {
+      if (!overlaps(wb, proxies[k])) continue;
+      touching.push_back(int(k));
+      mesh_to_volume.push_back(to_volume[k] * draws[d].model);
+    }
+    if (touching.empty()) continue;
     out[d].resize(mesh.positions.size());
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
-      const glm::vec3 p = glm::vec3(draws[d].model * glm::vec4(mesh.positions[i], 1.0f));
-      float keep = 1.0f;  // volumes_blend, with the inverses hoisted out of the loop
-      for (size_t k = 0; k < scene.volumes.size(); ++k) {
-        const Volume& v = scene.volumes[k];
-        keep *= 1.0f - volume_falloff(volume_radius(v, to_volume[k], p), v.falloff_start);
+      const glm::vec4 p(mesh.positions[i], 1.0f);
+      float keep = 1.0f;
+      for (size_t t = 0; t < touching.size(); ++t) {
+        const Volume& v = scene.volumes[touching[t]];
+        const float r = volume_radius_unit(v, glm::vec3(mesh_to_volume[t] * p));
+        keep *= 1.0f - volume_falloff(r, v.falloff_start);
       }
       out[d][i] = 1.0f - keep;
     }
@@ -114,26 +170,40 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   p.sun_dir_view = glm::normalize(to_view * scene.sun.from);
   p.sun_radiance = scene.sun.color * scene.sun.intensity;
 
-  const Sh9 dark9 = sh_pad9(p.dark_sh_view);
-  const int n = settings.sphere_lut_size;
-  std::tie(p.ambient_lut_aov, p.dark_lut_aov) =
-      bake_sphere_lut_range_pair(p.light_sh_view, dark9, n);
+  const bool legacy = settings.target != PlanTarget::kModern;
+  const bool modern = settings.target != PlanTarget::kLegacy;
   p.color_lut_gain = 0.5f * p.exposure;
-  p.ambient_lut_color = bake_sphere_lut_gain(p.light_sh_view, n, p.color_lut_gain);
-  p.dark_lut_color = bake_sphere_lut_gain(dark9, n, p.color_lut_gain);
+  if (legacy) {
+    SphereLutSet t = bake_sphere_lut_set(p.light_sh_view, sh_pad9(p.dark_sh_view),
+                                         settings.sphere_lut_size, p.color_lut_gain);
+    p.ambient_lut_aov = std::move(t.light_range);
+    p.dark_lut_aov = std::move(t.dark_range);
+    p.ambient_lut_color = std::move(t.light_gain);
+    p.dark_lut_color = std::move(t.dark_gain);
+  }
   const float sun_max = std::max({p.sun_radiance.r, p.sun_radiance.g, p.sun_radiance.b});
   p.direct_aov_gain = sun_max > 0.0f ? 1.0f / sun_max : 1.0f;
 
-  p.draws = plan_draws(scene, p.view);
-  p.ssao = plan_ssao(settings.ssao, settings.ssao_reference, scene.settings.ssao_radius,
-                     p.projection, settings.height);
-  p.shadows = plan_shadows(scene, camera, float(settings.width) / float(settings.height), p.view,
-                           settings.shadows, p.draws, shadow_cache);
-  p.legacy_shadow = fit_legacy_shadow(scene, camera, float(settings.width) / float(settings.height),
-                                      p.view, settings.legacy_shadow);
+  const BoundsSoA bounds = object_bounds(scene);
+  std::vector<uint8_t> keep;
+  p.main_culling = cull_main(bounds, camera, p.view_projection, settings.height,
+                             settings.main_contribution_px, keep);
+  p.draws = plan_draws(scene, bounds, keep, p.view, camera);
+  p.occlusion_queries = settings.occlusion_queries;
+  p.target = settings.target;
+  const float aspect = float(settings.width) / float(settings.height);
+  if (modern) {
+    p.ssao = plan_ssao(settings.ssao, settings.ssao_reference, scene.settings.ssao_radius,
+                       p.projection, settings.height);
+    p.shadows = plan_shadows(scene, camera, aspect, p.view, settings.shadows, p.draws, bounds,
+                             shadow_cache);
+  }
+  if (legacy) {
+    p.legacy_shadow = fit_legacy_shadow(scene, camera, aspect, p.view, settings.legacy_shadow);
+  }
   if (settings.drop_shadow) p.drop_shadow = plan_drop_shadow(scene, p.view);
-  if (settings.volumes) {
-    p.volumes = plan_volumes(scene, p.view);
+  if (settings.volumes) p.volumes = plan_volumes(scene, p.view);
+  if (settings.volumes && legacy) {
     p.vertex_blend = plan_vertex_blend(scene, p.draws);
   } else {
     p.vertex_blend.resize(p.draws.size());

@@ -26,6 +26,8 @@ struct RigBlend {
   float t = 0.0f;                   // 0: the scene's light rig, 1: the target
 };
 
+enum class PlanTarget { kBoth, kModern, kLegacy };
+
 struct PlanSettings {
   int width = 640;
   int height = 480;
@@ -37,6 +39,15 @@ struct PlanSettings {
   LegacyShadowSettings legacy_shadow;  // the legacy path's one sun map (core/legacy_shadow_fit)
   bool drop_shadow = true;             // false: plan as if the scene had no drop shadow
   ShadowSettings shadows;  // the sun's cascades (core/cascades.hpp); shadows.enabled switches
+  // The main camera's culling: a draw outside the view frustum, or whose bounding sphere spans
+  // fewer pixels than this, is left out of the main view's passes (it may still cast shadows).
+  float main_contribution_px = 1.0f;
+  // Modern path: after the depth pre-pass, an occlusion query per main draw (its box), read
+  // before the main pass; a draw no sample of whose box passed is not drawn there.
+  bool occlusion_queries = true;
+  // Which backend the plan is for: what only the other one reads is not planned (the legacy
+  // lookup tables, vertex blends and sun map; the modern cascades, volumes' proxies and SSAO).
+  PlanTarget target = PlanTarget::kBoth;
 };
 
 // One ambient volume, ready for the modern volume pass.
@@ -48,6 +59,9 @@ struct PlannedVolume {
 };
 
 struct DrawItem {
+  // User-provided, so that a vector of them (one per object, every frame) is not zeroed before
+  // the member initialisers run.
+  DrawItem() {}  // NOLINT(modernize-use-equals-default)
   int object = 0;
   int mesh = 0;
   glm::mat4 model{1.0f};
@@ -55,6 +69,20 @@ struct DrawItem {
   glm::mat3 normal_view{1.0f};  // inverse transpose of model_view's 3x3
   glm::vec3 albedo{0.8f};
   int texture = -1;  // base colour, index into *FramePlan::textures (multiplies albedo), or -1
+  bool shadow_cookie = false;  // baked to the near plane of every shadow map (Object)
+  // Main-camera culling (PlanSettings::main_contribution_px): false, the main view's passes skip
+  // it; shadow passes use their own lists.
+  bool main_visible = true;
+  // The occlusion query's box: the unit cube [-1, 1]^3 to view space (the world bounds, grown by
+  // 1 % and 1 cm so that the box never lies behind its own surface), and whether to query at all
+  // (not when the camera's near plane could cut the box: then it is taken as visible).
+  glm::mat4 query_box_view{1.0f};
+  bool query = false;
+};
+
+// What main-camera culling removed this frame (every object lands in one bucket).
+struct MainCulling {
+  int drawn = 0, removed_frustum = 0, removed_contribution = 0;
 };
 
 struct FramePlan {
@@ -104,6 +132,9 @@ struct FramePlan {
   float direct_aov_gain = 1.0f;  // 1 / max channel of the sun radiance: keeps vertex colour <= 1
 
   std::vector<DrawItem> draws;
+  MainCulling main_culling;
+  bool occlusion_queries = true;          // PlanSettings::occlusion_queries (modern path)
+  PlanTarget target = PlanTarget::kBoth;  // a backend refuses a plan made for the other one
   const std::vector<Mesh>* meshes = nullptr;
   const std::vector<Texture>* textures = nullptr;  // sRGB RGBA8; changes with geometry_revision
   uint64_t geometry_revision = 0;

@@ -21,7 +21,15 @@ struct Bounds {
 };
 
 // The axis-aligned box around `local` taken through the affine `m` (world bounds of a mesh).
-Bounds transform_bounds(const Bounds& local, const glm::mat4& m);
+// Arvo: the world box of a transformed box from the matrix's absolute values. Inline: it runs
+// for every object every frame (core/culling.cpp object_bounds).
+inline Bounds transform_bounds(const Bounds& local, const glm::mat4& m) {
+  const glm::vec3 c = glm::vec3(m * glm::vec4(local.center(), 1.0f));
+  const glm::vec3 e = 0.5f * (local.max - local.min);
+  glm::vec3 w(0.0f);
+  for (int i = 0; i < 3; ++i) w += glm::abs(glm::vec3(m[i])) * e[i];
+  return {c - w, c + w};
+}
 
 struct Mesh {
   std::string name;
@@ -44,6 +52,9 @@ struct Object {
   int mesh = 0;
   int material = 0;
   glm::mat4 world{1.0f};
+  // The scene file's `shadow_cookie` lists it: its light-space depth is baked to each shadow
+  // map's near plane (core/cascades.hpp, "Pancaking").
+  bool shadow_cookie = false;
 };
 
 struct Camera {
@@ -93,6 +104,11 @@ struct DropShadowDesc {
   float height = 2.0f;
 };
 
+// How casters between the sun and a cascade's pulled-in near plane are flattened onto it
+// (core/cascades.hpp): per fragment by depth clamp, or per vertex in the vertex shader, the
+// talk's console line, which bends a long triangle's depth and shows its sliver.
+enum class Pancake { kUnset, kDepthClamp, kVertex };
+
 struct RenderSettings {
   float exposure = 1.0f;  // linear multiplier before the tone map (core/tone_map.hpp)
   float ssao_radius =
@@ -100,6 +116,7 @@ struct RenderSettings {
   // scene file settings.shadows: 0 = unset (core/cascades.hpp resolves 3 cascades of 512)
   int shadow_cascades = 0;
   int shadow_resolution = 0;
+  Pancake shadow_pancake = Pancake::kUnset;  // settings.shadows.pancake
 };
 
 // A decoded base-colour image: RGBA8, rows top first, sRGB-encoded bytes as the file stored them

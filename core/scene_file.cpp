@@ -31,7 +31,6 @@ constexpr std::string_view kTopKeys[] = {"gltf",          "transform", "floor", 
                                          "shadow_cookie", "settings"};
 constexpr std::string_view kTransformKeys[] = {"scale", "rotation_deg", "translate"};
 constexpr std::string_view kFloorKeys[] = {"y", "center", "size", "thickness", "color"};
-constexpr std::string_view kTopNotYet[] = {"shadow_cookie"};
 constexpr std::string_view kCameraKeys[] = {"position", "target", "up", "fov_y_deg", "near", "far"};
 constexpr std::string_view kLightKeys[] = {"from", "color", "intensity"};
 constexpr std::string_view kRigsKeys[] = {"light", "dark"};
@@ -42,7 +41,7 @@ constexpr std::string_view kVolumeKeys[] = {"shape",        "center",        "si
 constexpr std::string_view kDropShadowKeys[] = {"node", "width", "height"};
 constexpr std::string_view kSettingsKeys[] = {"exposure", "ssao", "shadows"};
 constexpr std::string_view kSsaoKeys[] = {"radius"};
-constexpr std::string_view kShadowsKeys[] = {"cascades", "resolution"};
+constexpr std::string_view kShadowsKeys[] = {"cascades", "resolution", "pancake"};
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 // A problem at a key path, thrown inside this file only; parse_scene_json makes it an Error.
@@ -197,13 +196,6 @@ void check_keys(const Json& obj, const std::string& path,
     std::string list;
     for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
     fail(child(path, key), "unknown key (expected one of: " + list + ")");
-  }
-}
-
-void reject_not_yet(const Json& obj, const std::string& path,
-                    std::span<const std::string_view> keys) {
-  for (std::string_view k : keys) {
-    if (find(obj, k)) fail("", "key '" + child(path, k) + "' is not supported yet");
   }
 }
 
@@ -439,11 +431,14 @@ DropShadowDesc read_drop_shadow(const Json& j, const std::string& path, const Sc
   return d;
 }
 
-void check_shadow_cookie(const Json& j, const std::string& path, const Scene& scene) {
+// Every object of each named node (a glTF node of several primitives is several objects).
+void read_shadow_cookie(const Json& j, const std::string& path, Scene& scene) {
   expect(j, path, j.is_array(), "an array of node names");
   for (size_t i = 0; i < j.size(); ++i) read_string(j[i], element(path, i));
   for (size_t i = 0; i < j.size(); ++i) {
-    expect_node(scene, j[i].get_ref<const std::string&>(), element(path, i));
+    const std::string& name = j[i].get_ref<const std::string&>();
+    expect_node(scene, name, element(path, i));
+    for (Object& o : scene.objects) o.shadow_cookie = o.shadow_cookie || o.name == name;
   }
 }
 
@@ -461,6 +456,17 @@ void read_shadows(const Json& j, const std::string& path, RenderSettings& settin
     settings.shadow_cascades = read_int(*v, child(path, "cascades"), 1, 8);
   if (const Json* v = find(j, "resolution"))
     settings.shadow_resolution = read_int(*v, child(path, "resolution"), 16, 8192);
+  if (const Json* v = find(j, "pancake")) {
+    const std::string at = child(path, "pancake");
+    const std::string mode = read_string(*v, at);
+    if (mode == "depth_clamp") {
+      settings.shadow_pancake = Pancake::kDepthClamp;
+    } else if (mode == "vertex") {
+      settings.shadow_pancake = Pancake::kVertex;
+    } else {
+      fail(at, "expected \"depth_clamp\" or \"vertex\", got \"" + mode + "\"");
+    }
+  }
 }
 
 void read_settings(const Json& j, const std::string& path, RenderSettings& settings) {
@@ -517,8 +523,6 @@ FloorDesc read_floor(const Json& j, const std::string& path) {
   return f;
 }
 
-// Everything is read and checked first; keys of techniques not built yet are refused last, so
-// that their errors (a type, a missing node) are reported before "not supported yet".
 Scene read_scene(const Json& root, const std::string& file, const std::string& base_dir,
                  const LoadOptions& options) {
   expect_object(root, "");
@@ -537,9 +541,8 @@ Scene read_scene(const Json& root, const std::string& file, const std::string& b
   if (const Json* v = find(root, "volumes")) scene.volumes = read_volumes(*v, "volumes");
   if (const Json* v = find(root, "drop_shadow"))
     scene.drop_shadow = read_drop_shadow(*v, "drop_shadow", scene);
-  if (const Json* v = find(root, "shadow_cookie")) check_shadow_cookie(*v, "shadow_cookie", scene);
+  if (const Json* v = find(root, "shadow_cookie")) read_shadow_cookie(*v, "shadow_cookie", scene);
   if (const Json* v = find(root, "settings")) read_settings(*v, "settings", scene.settings);
-  reject_not_yet(root, "", kTopNotYet);
   scene.source = file;
   return scene;
 }

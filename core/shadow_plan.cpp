@@ -64,12 +64,14 @@ std::vector<int> cull_cascade(const BoundsSoA& bounds, const CascadeFit& fit, fl
 
 ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
                         const glm::mat4& view, const ShadowSettings& requested,
-                        const std::vector<DrawItem>& draws, ShadowCasterCache* cache) {
+                        const std::vector<DrawItem>& draws, const BoundsSoA& bounds,
+                        ShadowCasterCache* cache) {
   const auto t0 = std::chrono::steady_clock::now();
   ShadowPlan plan;
   const ShadowSettings s = resolve_shadow_settings(requested, scene.settings);
   plan.enabled = s.enabled;
   plan.resolution = s.resolution;
+  plan.pancake = s.pancake;
   plan.pcf_weights = gaussian_pcf_weights();
   if (!s.enabled) return plan;
 
@@ -78,7 +80,6 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
   const glm::mat4 inv_view = glm::inverse(view);
   std::vector<int> draw_of(scene.objects.size(), -1);
   for (size_t d = 0; d < draws.size(); ++d) draw_of[draws[d].object] = int(d);
-  const BoundsSoA bounds = object_bounds(scene);
 
   if (cache) {
     cache->begin_frame(level_id(scene), camera.position, s.cascades, s.alternate,

@@ -43,6 +43,7 @@ struct ShadowCascadePlan {
 struct ShadowPlan {
   bool enabled = false;
   int resolution = 512;
+  Pancake pancake = Pancake::kDepthClamp;
   std::vector<ShadowCascadePlan> cascades;
   // The 4x4 PCF: taps at -1.5, -0.5, 0.5, 1.5 texels on each axis, each a hardware 2x2 compare,
   // weighted by a Gaussian (sigma 1 texel) separable in u and v, normalised.
@@ -50,9 +51,13 @@ struct ShadowPlan {
   float cull_ms = 0.0f;  // CPU time planning the shadows (fit + culling)
 };
 
+struct BoundsSoA;
+
 // Plans the shadows of a frame. `cache` may be null: then every cascade is culled every frame.
+// `bounds`: the objects' world bounds (core/culling.hpp object_bounds), computed once a frame.
 ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
                         const glm::mat4& view, const ShadowSettings& settings,
-                        const std::vector<DrawItem>& draws, ShadowCasterCache* cache);
+                        const std::vector<DrawItem>& draws, const BoundsSoA& bounds,
+                        ShadowCasterCache* cache);
 
 }  // namespace core

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace core {
 namespace {
@@ -17,8 +18,10 @@ std::vector<glm::vec3> eval_texels(const Sh9& sh, int size) {
   return v;
 }
 
+// Round half up of a value in [0, 255] (what lround does there, without the libm call: this
+// runs for every texel of four tables every frame).
 uint8_t quantise(float x) {
-  return static_cast<uint8_t>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255.0f));
+  return static_cast<uint8_t>(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f);
 }
 
 SphereLut encode(const std::vector<glm::vec3>& v, int size, glm::vec3 lo, glm::vec3 scale) {
@@ -70,8 +73,10 @@ SphereLut bake_sphere_lut_range(const Sh9& view_sh, int size) {
   return encode(v, size, lo, scale);
 }
 
-std::pair<SphereLut, SphereLut> bake_sphere_lut_range_pair(const Sh9& a, const Sh9& b, int size) {
-  const std::vector<glm::vec3> va = eval_texels(a, size), vb = eval_texels(b, size);
+namespace {
+
+std::pair<SphereLut, SphereLut> encode_pair(const std::vector<glm::vec3>& va,
+                                            const std::vector<glm::vec3>& vb, int size) {
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const auto* v : {&va, &vb}) {
     for (const glm::vec3& x : *v) {
@@ -81,6 +86,21 @@ std::pair<SphereLut, SphereLut> bake_sphere_lut_range_pair(const Sh9& a, const S
   }
   const glm::vec3 scale = glm::max(hi - lo, glm::vec3(1e-4f));
   return {encode(va, size, lo, scale), encode(vb, size, lo, scale)};
+}
+
+}  // namespace
+
+std::pair<SphereLut, SphereLut> bake_sphere_lut_range_pair(const Sh9& a, const Sh9& b, int size) {
+  return encode_pair(eval_texels(a, size), eval_texels(b, size), size);
+}
+
+SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, float gain) {
+  const std::vector<glm::vec3> vl = eval_texels(light, size), vd = eval_texels(dark, size);
+  SphereLutSet s;
+  std::tie(s.light_range, s.dark_range) = encode_pair(vl, vd, size);
+  s.light_gain = encode(vl, size, glm::vec3(0.0f), glm::vec3(1.0f / gain));
+  s.dark_gain = encode(vd, size, glm::vec3(0.0f), glm::vec3(1.0f / gain));
+  return s;
 }
 
 SphereLut bake_sphere_lut_gain(const Sh9& view_sh, int size, float gain) {

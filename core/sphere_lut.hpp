@@ -51,4 +51,11 @@ SphereLut bake_sphere_lut_range(const Sh9& view_sh, int size);
 std::pair<SphereLut, SphereLut> bake_sphere_lut_range_pair(const Sh9& a, const Sh9& b, int size);
 SphereLut bake_sphere_lut_gain(const Sh9& view_sh, int size, float gain);
 
+// The four tables of a legacy frame at once, each rig evaluated once: the light and dark rigs'
+// shared-range pair (the AOV encoding) and both with `gain` (the colour encoding).
+struct SphereLutSet {
+  SphereLut light_range, dark_range, light_gain, dark_gain;
+};
+SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, float gain);
+
 }  // namespace core

@@ -34,7 +34,10 @@ glm::vec3 cube_to_ball(const glm::vec3& c) {
 }
 
 float volume_radius(const Volume& v, const glm::mat4& world_to_volume, const glm::vec3& p_world) {
-  const glm::vec3 u = glm::vec3(world_to_volume * glm::vec4(p_world, 1.0f));
+  return volume_radius_unit(v, glm::vec3(world_to_volume * glm::vec4(p_world, 1.0f)));
+}
+
+float volume_radius_unit(const Volume& v, const glm::vec3& u) {
   if (v.shape == Volume::Shape::kSphere) return glm::length(u);
   if (std::max({std::abs(u.x), std::abs(u.y), std::abs(u.z)}) > 1.0f) return 2.0f;
   return glm::length(cube_to_ball(u));

@@ -28,6 +28,8 @@ glm::mat4 volume_proxy_to_world(const Volume& v);
 glm::vec3 cube_to_ball(const glm::vec3& c);
 // x of the header: the point's normalised radius in the volume, >1 outside (box: 2 outside).
 float volume_radius(const Volume& v, const glm::mat4& world_to_volume, const glm::vec3& p_world);
+// The same for a point `u` already in the volume's unit ball / cube.
+float volume_radius_unit(const Volume& v, const glm::vec3& u);
 float volume_falloff(float radius, float falloff_start);
 float volume_blend(const Volume& v, const glm::vec3& p_world);
 float volumes_blend(const std::vector<Volume>& volumes, const glm::vec3& p_world);

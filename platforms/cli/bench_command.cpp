@@ -66,18 +66,22 @@ int run_bench(const BenchOptions& o) {
   ps.height = size->second;
   ps.ssao = *ssao;
   ps.shadows.resolution = o.shadow_resolution;
+  ps.target = plan_target(session->backend->name());
   core::ShadowCasterCache shadow_cache;  // the cascades' alternation, as a running game has it
   std::vector<std::map<std::string, std::vector<double>>> cascade_counts;
   core::FrameRequest req;
   req.time_passes = true;
   std::vector<double> frame_ms, plan_ms;
-  std::map<std::string, std::vector<double>> pass_ms;
+  std::map<std::string, std::vector<double>> pass_ms, counters;
   const int warmup = 3;
   for (int i = 0; i < warmup + o.frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps, &shadow_cache);
     const double p = ms_since(t0);
     if (i >= warmup) {
+      counters["main_drawn"].push_back(plan.main_culling.drawn);
+      counters["main_removed_frustum"].push_back(plan.main_culling.removed_frustum);
+      counters["main_removed_contribution"].push_back(plan.main_culling.removed_contribution);
       cascade_counts.resize(plan.shadows.cascades.size());
       for (size_t c = 0; c < plan.shadows.cascades.size(); ++c) {
         const core::ShadowCascadePlan& k = plan.shadows.cascades[c];
@@ -94,6 +98,7 @@ int run_bench(const BenchOptions& o) {
     frame_ms.push_back(f);
     plan_ms.push_back(p);
     for (const auto& [name, ms] : frame->pass_ms) pass_ms[name].push_back(ms);
+    for (const auto& [name, n] : frame->counters) counters[name].push_back(n);
   }
   const Stats fs = stats_of(frame_ms);
   nlohmann::json j;
@@ -134,6 +139,8 @@ int run_bench(const BenchOptions& o) {
                                " Halton points a pixel"}};
   }
   for (const auto& [name, v] : pass_ms) j["passes"][name] = stats_of(v).median;
+  // Main-camera culling (core) and the occlusion queries (modern), medians over the frames.
+  for (const auto& [name, v] : counters) j["culling"][name] = stats_of(v).median;
   // Per cascade: generation time and casters, mean over the frames (alternation makes cascades
   // 2 and 3 differ frame to frame); the mask pass's time.
   if (!cascade_counts.empty()) {

@@ -67,4 +67,10 @@ core::Result<core::SsaoMethod> parse_ssao(const std::string& mode) {
   return core::bad_input("--ssao '" + mode + "': expected vo, points, horizon or off");
 }
 
+core::PlanTarget plan_target(const std::string& backend_name) {
+  if (backend_name == "modern") return core::PlanTarget::kModern;
+  if (backend_name == "legacy") return core::PlanTarget::kLegacy;
+  return core::PlanTarget::kBoth;
+}
+
 }  // namespace cli

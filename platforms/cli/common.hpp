@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/error.hpp"
+#include "core/frame_plan.hpp"
 #include "core/ssao_plan.hpp"
 
 namespace cli {
@@ -34,5 +35,7 @@ core::Result<std::vector<std::string>> parse_aovs(const std::string& text);
 // --ssao: vo (the talk's line integrals), its rivals points and horizon (core::SsaoMethod), or
 // off.
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode);
+// What to plan for a backend by its name: only what it reads (core::PlanTarget).
+core::PlanTarget plan_target(const std::string& backend_name);
 
 }  // namespace cli

@@ -65,6 +65,7 @@ int run_render(const RenderOptions& o) {
   ps.height = size->second;
   ps.ssao = *ssao;
   ps.ssao_reference = std::find(aovs->begin(), aovs->end(), "ao_reference") != aovs->end();
+  ps.target = plan_target(session->backend->name());
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
   // ao_truth is no backend's: it is ray-cast on the CPU (core/ao_truth.hpp) over the depth AOV.
   const bool truth = std::find(aovs->begin(), aovs->end(), "ao_truth") != aovs->end();

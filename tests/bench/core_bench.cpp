@@ -122,16 +122,24 @@ void BM_box_frustum(benchmark::State& state) {
 BENCHMARK(BM_box_frustum)->Arg(10000)->Arg(1000000);
 
 // plan_frame for the 10k-object town, with shadows (3 cascades, alternation through a cache, as
-// a running game plans it) and without.
+// a running game plans it) and without; planned for both backends (0), for the modern one alone
+// (1, what `twinlight render --backend modern` plans) and for the legacy one alone (2).
 void BM_plan_frame_town_10k(benchmark::State& state) {
   const core::Scene& s = town_10k();
   core::PlanSettings ps;
   ps.shadows.enabled = state.range(0) != 0;
+  ps.target = core::PlanTarget(state.range(1));
   core::ShadowCasterCache cache;
   for (auto _ : state) benchmark::DoNotOptimize(core::plan_frame(s, s.camera, ps, &cache));
   state.counters["objects"] = double(s.objects.size());
 }
-BENCHMARK(BM_plan_frame_town_10k)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_plan_frame_town_10k)
+    ->ArgNames({"shadows", "target"})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({0, 0})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

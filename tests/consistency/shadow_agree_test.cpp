@@ -46,7 +46,7 @@ TEST(ShadowAgree, legacy_and_modern_shadow_agree_on_95_percent_away_from_edges) 
   const core::ShadowAgreement both = agree(m.with_drop, l.with_drop);
   const core::ShadowAgreement world = agree(m.world_only, l.world_only);
   const core::ShadowReference ref = core::shadow_reference(default_scene(), plan_with(false));
-  const core::Frame truth{kW, kH, {}, {{"shadow", ref.visibility}, {"depth", ref.depth}}, {}};
+  const core::Frame truth{kW, kH, {}, {{"shadow", ref.visibility}, {"depth", ref.depth}}, {}, {}};
   const core::ShadowAgreement mr = agree(m.world_only, truth);
   const core::ShadowAgreement lr = agree(l.world_only, truth);
   std::printf(

@@ -271,20 +271,27 @@ TEST(SceneFile, negative_sun_colour_or_intensity_and_non_positive_exposure_are_r
   EXPECT_NE(m.find(kFile + ": settings.exposure: must be > 0, got 0"), std::string::npos);
 }
 
-TEST(SceneFile, unsupported_keys_are_rejected_as_not_supported_yet) {
-  // Valid values of techniques not built yet: checked in full, then refused.
-  const char* kDefault = R"({"gltf": "builtin:default", )";
-  struct Case {
-    const char* body;
-    const char* key;
-  };
-  const Case cases[] = {
-      {R"("shadow_cookie": ["Wall_North", "Room"]})", "shadow_cookie"},
-  };
-  for (const Case& c : cases) {
-    std::string m = error_of(std::string(kDefault) + c.body);
-    EXPECT_EQ(m, kFile + ": key '" + c.key + "' is not supported yet");
+TEST(SceneFile, shadow_cookie_marks_the_named_objects_and_pancake_is_read) {
+  core::Result<core::Scene> r = parse(
+      R"({"gltf": "builtin:default", "shadow_cookie": ["Wall_North", "Room"],
+          "settings": {"shadows": {"pancake": "vertex"}}})");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  int cookies = 0;
+  for (const core::Object& o : r->objects) {
+    cookies += o.shadow_cookie;
+    EXPECT_EQ(o.shadow_cookie, o.name == "Wall_North" || o.name == "Room") << o.name;
   }
+  EXPECT_EQ(cookies, 2);
+  EXPECT_EQ(r->settings.shadow_pancake, core::Pancake::kVertex);
+  r = parse(R"({"gltf": "builtin:default", "settings": {"shadows": {"pancake": "depth_clamp"}}})");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->settings.shadow_pancake, core::Pancake::kDepthClamp);
+  for (const core::Object& o : r->objects) EXPECT_FALSE(o.shadow_cookie) << o.name;
+  EXPECT_EQ(
+      error_of(R"({"gltf": "builtin:default", "settings": {"shadows": {"pancake": "near"}}})"),
+      kFile + ": settings.shadows.pancake: expected \"depth_clamp\" or \"vertex\", got \"near\"");
+  EXPECT_EQ(error_of(R"({"gltf": "builtin:default", "settings": {"shadows": {"pancake": 1}}})"),
+            kFile + ": settings.shadows.pancake: expected a string, got number");
 }
 
 TEST(SceneFile, shadow_settings_are_read_into_the_scene) {
