@@ -48,6 +48,8 @@ struct ShadowSettings {
   float bias_min_texels = 0.35f;
   float bias_max_texels = 6.0f;
   float static_bias_texels = 6.0f;
+  // The 4x4 PCF's Gaussian, in texels (core::ShadowPlan::pcf_weights).
+  float pcf_sigma_texels = 0.75f;
   // The talk's alternation: cascade 1 culled every frame, cascades 2 and 3 on alternate frames
   // (core/shadow_caster_cache.hpp). A list culled one frame is reused the next, so it is culled
   // with the region grown by `alternation_margin` metres.

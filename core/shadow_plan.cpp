@@ -12,11 +12,11 @@
 namespace core {
 namespace {
 
-std::array<float, 4> gaussian_pcf_weights() {
+std::array<float, 4> gaussian_pcf_weights(float sigma) {
   std::array<float, 4> w{};
   float sum = 0.0f;
   for (int i = 0; i < 4; ++i) {
-    const float x = float(i) - 1.5f;
+    const float x = (float(i) - 1.5f) / sigma;
     w[i] = std::exp(-0.5f * x * x);
     sum += w[i];
   }
@@ -72,7 +72,7 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
   plan.enabled = s.enabled;
   plan.resolution = s.resolution;
   plan.pancake = s.pancake;
-  plan.pcf_weights = gaussian_pcf_weights();
+  plan.pcf_weights = gaussian_pcf_weights(std::max(s.pcf_sigma_texels, 0.1f));
   if (!s.enabled) return plan;
 
   const float far = std::min(camera.far, s.max_distance);

@@ -46,7 +46,8 @@ struct ShadowPlan {
   Pancake pancake = Pancake::kDepthClamp;
   std::vector<ShadowCascadePlan> cascades;
   // The 4x4 PCF: taps at -1.5, -0.5, 0.5, 1.5 texels on each axis, each a hardware 2x2 compare,
-  // weighted by a Gaussian (sigma 1 texel) separable in u and v, normalised.
+  // weighted by a Gaussian (ShadowSettings::pcf_sigma_texels, 0.75) separable in u and v,
+  // normalised.
   std::array<float, 4> pcf_weights{};
   float cull_ms = 0.0f;  // CPU time planning the shadows (fit + culling)
 };
