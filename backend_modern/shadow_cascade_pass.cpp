@@ -73,7 +73,7 @@ void ShadowCascadePass::draw(const core::FramePlan& plan, const MeshCache& meshe
   // Pancaking: per fragment by depth clamp, or per vertex in depth.vert (core::Pancake).
   const bool vertex_clamp = s.pancake == core::Pancake::kVertex;
   if (!vertex_clamp) gl.Enable(GL_DEPTH_CLAMP);
-  gl.Disable(GL_CULL_FACE);   // both faces: open meshes cast too; the bias is the receiver's
+  gl.Disable(GL_CULL_FACE);  // both faces: open meshes cast too; the bias is the receiver's
   gl.UseProgram(program_);
   const float one = 1.0f;
   for (size_t c = 0; c < s.cascades.size(); ++c) {
@@ -88,7 +88,9 @@ void ShadowCascadePass::draw(const core::FramePlan& plan, const MeshCache& meshe
       const GpuMesh& m = meshes.at(d.mesh);
       gl.ProgramUniformMatrix4fv(program_, kModelView, 1, GL_FALSE, glm::value_ptr(d.model));
       gl.ProgramUniform1i(program_, kDepthMode,
-                          d.shadow_cookie ? kCookie : vertex_clamp ? kVertexClamp : kPlain);
+                          d.shadow_cookie ? kCookie
+                          : vertex_clamp  ? kVertexClamp
+                                          : kPlain);
       gl.BindVertexArray(m.vao);
       gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
     }

@@ -36,7 +36,7 @@ struct ShadowSettings {
   int cascades = 0;
   int resolution = 0;
   Pancake pancake = Pancake::kUnset;  // unset: the scene's, then depth clamp
-  float split_lambda = 0.75f;  // practical split: 1 logarithmic, 0 uniform
+  float split_lambda = 0.75f;         // practical split: 1 logarithmic, 0 uniform
   float max_distance = 80.0f;  // metres of view depth covered (less when the camera's far is)
   // Contribution culling: a caster whose bounding sphere covers fewer texels of a cascade (its
   // diameter) is skipped; cascade 4.. use the last value. (The main camera's, 1 px, is

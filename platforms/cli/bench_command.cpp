@@ -32,6 +32,7 @@ struct BenchOptions : SessionOptions {
   float ssao_connect = 0.0f;    // with --ssao-compare: core::SsaoPlan::connect for vo
   int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
   bool shadow_compare = false;  // 512 against 2048 cascades (platforms/cli/shadow_compare.hpp)
+  bool no_occlusion_queries = false;  // core::PlanSettings::occlusion_queries off
 };
 
 struct Stats {
@@ -67,6 +68,7 @@ int run_bench(const BenchOptions& o) {
   ps.ssao = *ssao;
   ps.shadows.resolution = o.shadow_resolution;
   ps.target = plan_target(session->backend->name());
+  ps.occlusion_queries = !o.no_occlusion_queries;
   core::ShadowCasterCache shadow_cache;  // the cascades' alternation, as a running game has it
   std::vector<std::map<std::string, std::vector<double>>> cascade_counts;
   core::FrameRequest req;
@@ -186,6 +188,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0.0f, 10.0f));
   cmd->add_option("--shadow-resolution", o->shadow_resolution,
                   "cascade shadow map texels a side (16..8192; default: the scene's, 512)");
+  cmd->add_flag("--no-occlusion-queries", o->no_occlusion_queries,
+                "draw every main-view draw without asking (modern; to time the queries' saving)");
   cmd->add_flag("--shadow-compare", o->shadow_compare,
                 "512x512 against 2048x2048 cascades in one run: cost and error against "
                 "shadow_reference");
