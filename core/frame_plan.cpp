@@ -44,10 +44,14 @@ MainCulling cull_main(const BoundsSoA& b, const Camera& camera, const glm::mat4&
 // matrices and its occlusion-query box: the main view's passes alone read them.
 std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
                                  const std::vector<uint8_t>& keep, const glm::mat4& view,
-                                 const Camera& camera) {
+                                 const Camera& camera, float aspect) {
   std::vector<DrawItem> draws;
   draws.reserve(scene.objects.size());
-  const float reach = camera.near * 2.0f;
+  // A box farther than this from the camera (on some axis) is entered by every view ray in front
+  // of the near plane: a ray at angle a off the axis reaches depth dist * cos(a), and cos(a) is
+  // at least 1 / |near-plane corner direction| inside the frustum. Twice that, for safety.
+  const float ty = std::tan(glm::radians(camera.fov_y_deg) * 0.5f), tx = ty * aspect;
+  const float reach = 2.0f * camera.near * std::sqrt(1.0f + tx * tx + ty * ty);
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
     DrawItem& d = draws.emplace_back();
@@ -67,8 +71,8 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
     const glm::vec3 lo(b.min_x[i], b.min_y[i], b.min_z[i]), hi(b.max_x[i], b.max_y[i], b.max_z[i]);
     const glm::vec3 half = 0.505f * (hi - lo) + glm::vec3(0.01f);
     const glm::vec3 mid = 0.5f * (lo + hi);
-    // Not queried when the camera is within the box grown by twice the near distance: the near
-    // plane could cut the box's front faces away, and such a draw is simply drawn.
+    // Not queried when the camera is within the box grown by `reach`: the near plane could cut
+    // the box's front faces away, and such a draw is simply drawn.
     d.query = glm::any(glm::greaterThan(glm::abs(camera.position - mid) - half, glm::vec3(reach)));
     // view * translate(mid) * scale(half), column by column.
     d.query_box_view = glm::mat4(view[0] * half.x, view[1] * half.y, view[2] * half.z,
@@ -188,7 +192,8 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   std::vector<uint8_t> keep;
   p.main_culling = cull_main(bounds, camera, p.view_projection, settings.height,
                              settings.main_contribution_px, keep);
-  p.draws = plan_draws(scene, bounds, keep, p.view, camera);
+  p.draws = plan_draws(scene, bounds, keep, p.view, camera,
+                       float(settings.width) / float(settings.height));
   p.occlusion_queries = settings.occlusion_queries;
   p.target = settings.target;
   const float aspect = float(settings.width) / float(settings.height);
