@@ -239,6 +239,9 @@ Result<Scene> make_town_scene(int blocks, uint64_t seed) {
   s.camera.fov_y_deg = 60.0f;
   s.camera.near = 0.5f;
   s.camera.far = std::max(50.0f, 2.0f * std::sqrt(2.0f) * extent + 0.5f * view);
+  // The camera looks over the whole town: the sun's cascades reach its far corner.
+  s.settings.shadow_max_distance =
+      glm::distance(s.camera.position, glm::vec3(extent, 0.0f, extent));
   return s;
 }
 

@@ -13,6 +13,8 @@ ShadowSettings resolve_shadow_settings(const ShadowSettings& s, const RenderSett
   ShadowSettings r = s;
   if (r.cascades <= 0) r.cascades = scene.shadow_cascades > 0 ? scene.shadow_cascades : 3;
   if (r.resolution <= 0) r.resolution = scene.shadow_resolution > 0 ? scene.shadow_resolution : 512;
+  if (r.max_distance <= 0.0f)
+    r.max_distance = scene.shadow_max_distance > 0.0f ? scene.shadow_max_distance : 80.0f;
   if (r.pancake == Pancake::kUnset) r.pancake = scene.shadow_pancake;
   if (r.pancake == Pancake::kUnset) r.pancake = Pancake::kDepthClamp;
   r.cascades = std::clamp(r.cascades, 1, kMaxCascades);

@@ -37,7 +37,11 @@ struct ShadowSettings {
   int resolution = 0;
   Pancake pancake = Pancake::kUnset;  // unset: the scene's, then depth clamp
   float split_lambda = 0.75f;         // practical split: 1 logarithmic, 0 uniform
-  float max_distance = 80.0f;  // metres of view depth covered (less when the camera's far is)
+  // The view depths the cascades cover: from the nearest object the main view keeps (or the
+  // camera's near; core/shadow_plan.cpp cascade_depth_range) to `max_distance` metres or the
+  // camera's far. 0: the scene's (settings.shadows.max_distance; builtin:town's reaches its far
+  // corner), else 80 m.
+  float max_distance = 0.0f;
   // Contribution culling: a caster whose bounding sphere covers fewer texels of a cascade (its
   // diameter) is skipped; cascade 4.. use the last value. (The main camera's, 1 px, is
   // PlanSettings::main_contribution_px.)

@@ -117,6 +117,7 @@ struct RenderSettings {
   int shadow_cascades = 0;
   int shadow_resolution = 0;
   Pancake shadow_pancake = Pancake::kUnset;  // settings.shadows.pancake
+  float shadow_max_distance = 0.0f;          // settings.shadows.max_distance; 0 = unset (80 m)
 };
 
 // A decoded base-colour image: RGBA8, rows top first, sRGB-encoded bytes as the file stored them

@@ -41,7 +41,7 @@ constexpr std::string_view kVolumeKeys[] = {"shape",        "center",        "si
 constexpr std::string_view kDropShadowKeys[] = {"node", "width", "height"};
 constexpr std::string_view kSettingsKeys[] = {"exposure", "ssao", "shadows"};
 constexpr std::string_view kSsaoKeys[] = {"radius"};
-constexpr std::string_view kShadowsKeys[] = {"cascades", "resolution", "pancake"};
+constexpr std::string_view kShadowsKeys[] = {"cascades", "resolution", "pancake", "max_distance"};
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 // A problem at a key path, thrown inside this file only; parse_scene_json makes it an Error.
@@ -456,6 +456,8 @@ void read_shadows(const Json& j, const std::string& path, RenderSettings& settin
     settings.shadow_cascades = read_int(*v, child(path, "cascades"), 1, 8);
   if (const Json* v = find(j, "resolution"))
     settings.shadow_resolution = read_int(*v, child(path, "resolution"), 16, 8192);
+  if (const Json* v = find(j, "max_distance"))
+    settings.shadow_max_distance = read_positive(*v, child(path, "max_distance"));
   if (const Json* v = find(j, "pancake")) {
     const std::string at = child(path, "pancake");
     const std::string mode = read_string(*v, at);

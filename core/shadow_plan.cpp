@@ -60,6 +60,32 @@ std::vector<int> cull_cascade(const BoundsSoA& bounds, const CascadeFit& fit, fl
   return objects;
 }
 
+// A depth rounded to an eighth of its power of two, up or down.
+float quantise_depth(float d, bool up) {
+  const float step = std::exp2(std::floor(std::log2(d))) / 8.0f;
+  return (up ? std::ceil(d / step) : std::floor(d / step)) * step;
+}
+
+// The view depths the cascades split: from the nearest object the main view keeps (its bounding
+// sphere's near side, rounded down to an eighth of its power of two so that a moving camera keeps
+// its splits), or the camera's near, to min(camera far, max_distance). A camera looking at a
+// town from afar splits its cascades over the town, not over the empty air in front of it.
+// (Fitting the far end to the objects too made builtin:default's 512 mask worse, 2.0 % against
+// 1.1 % mean error: its cascades' borders moved onto the room.)
+glm::vec2 cascade_depth_range(const BoundsSoA& b, const std::vector<DrawItem>& draws,
+                              const glm::mat4& view, const Camera& camera, float max_distance) {
+  const float far = std::min(camera.far, max_distance);
+  const glm::vec4 row(view[0][2], view[1][2], view[2][2], view[3][2]);  // view-space z
+  float lo = 1e30f;
+  for (const DrawItem& d : draws) {
+    if (!d.main_visible) continue;
+    const size_t i = size_t(d.object);
+    lo = std::min(lo, -glm::dot(row, glm::vec4(b.cx[i], b.cy[i], b.cz[i], 1.0f)) - b.radius[i]);
+  }
+  const float near = lo > camera.near && lo < 1e30f ? quantise_depth(lo, false) : camera.near;
+  return far > 2.0f * near ? glm::vec2(near, far) : glm::vec2(camera.near, far);
+}
+
 }  // namespace
 
 ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
@@ -75,8 +101,8 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
   plan.pcf_weights = gaussian_pcf_weights(std::max(s.pcf_sigma_texels, 0.1f));
   if (!s.enabled) return plan;
 
-  const float far = std::min(camera.far, s.max_distance);
-  const std::vector<float> splits = practical_splits(camera.near, far, s.cascades, s.split_lambda);
+  const glm::vec2 range = cascade_depth_range(bounds, draws, view, camera, s.max_distance);
+  const std::vector<float> splits = practical_splits(range.x, range.y, s.cascades, s.split_lambda);
   const glm::mat4 inv_view = glm::inverse(view);
   std::vector<int> draw_of(scene.objects.size(), -1);
   for (size_t d = 0; d < draws.size(); ++d) draw_of[draws[d].object] = int(d);

@@ -207,8 +207,9 @@ TEST(ShadowPlan, every_object_is_counted_once_per_cascade_in_the_town) {
     EXPECT_EQ(k.drawn + k.removed_frustum + k.removed_contribution + k.removed_alternation,
               int(town.objects.size()));
   }
-  // The town's camera flies 12 m up: the near cascades hold only air; the far one the streets.
-  EXPECT_GT(p.shadows.cascades[2].drawn, 0);
+  // Every cascade draws: they split the depths from the nearest object the view keeps to the
+  // town's far corner (settings.shadows.max_distance), not the air in front of the camera.
+  for (size_t c = 0; c < 3; ++c) EXPECT_GT(p.shadows.cascades[c].drawn, 0) << "cascade " << c + 1;
   EXPECT_GT(p.shadows.cascades[2].removed_contribution, 0);
   PlanSettings off;
   off.shadows.enabled = false;
@@ -216,4 +217,33 @@ TEST(ShadowPlan, every_object_is_counted_once_per_cascade_in_the_town) {
 }
 
 }  // namespace
+TEST(ShadowPlan, cascades_split_from_the_nearest_visible_object_to_max_distance) {
+  const Scene town = make_builtin_scene("town").value();
+  const FramePlan p = plan_frame(town, town.camera, PlanSettings{});
+  // The nearest kept object's near side, in view depth (its bounding sphere).
+  float nearest = 1e30f;
+  const BoundsSoA b = object_bounds(town);
+  for (const DrawItem& d : p.draws) {
+    if (!d.main_visible) continue;
+    const glm::vec3 c(b.cx[d.object], b.cy[d.object], b.cz[d.object]);
+    nearest = std::min(nearest, -(p.view * glm::vec4(c, 1.0f)).z - b.radius[d.object]);
+  }
+  const float far = town.settings.shadow_max_distance;
+  std::printf(
+      "town: nearest kept object at %.2f m; cascades [%.2f, %.2f] [%.2f, %.2f] [%.2f, %.2f]; "
+      "max_distance %.2f m\n",
+      nearest, p.shadows.cascades[0].near_split, p.shadows.cascades[0].far_split,
+      p.shadows.cascades[1].near_split, p.shadows.cascades[1].far_split,
+      p.shadows.cascades[2].near_split, p.shadows.cascades[2].far_split, far);
+  EXPECT_GT(nearest, 20.0f);  // the camera flies above the town's corner
+  EXPECT_LE(p.shadows.cascades[0].near_split, nearest);
+  EXPECT_GE(p.shadows.cascades[0].near_split, 0.875f * nearest);  // rounded down by <= 1/8
+  EXPECT_NEAR(p.shadows.cascades[2].far_split, far, 1e-3f * far);
+  // A scene that says nothing: 80 m, from the camera's near when an object is that close.
+  const Scene def = make_builtin_scene("default").value();
+  const FramePlan q = plan_frame(def, def.camera, PlanSettings{});
+  EXPECT_FLOAT_EQ(q.shadows.cascades[0].near_split, def.camera.near);
+  EXPECT_FLOAT_EQ(q.shadows.cascades[2].far_split, std::min(80.0f, def.camera.far));
+}
+
 }  // namespace core

@@ -283,6 +283,12 @@ TEST(SceneFile, shadow_cookie_marks_the_named_objects_and_pancake_is_read) {
   }
   EXPECT_EQ(cookies, 2);
   EXPECT_EQ(r->settings.shadow_pancake, core::Pancake::kVertex);
+  r = parse(R"({"gltf": "builtin:default", "settings": {"shadows": {"max_distance": 150}}})");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_FLOAT_EQ(r->settings.shadow_max_distance, 150.0f);
+  EXPECT_EQ(
+      error_of(R"({"gltf": "builtin:default", "settings": {"shadows": {"max_distance": -1}}})"),
+      kFile + ": settings.shadows.max_distance: must be > 0, got -1");
   r = parse(R"({"gltf": "builtin:default", "settings": {"shadows": {"pancake": "depth_clamp"}}})");
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->settings.shadow_pancake, core::Pancake::kDepthClamp);
