@@ -14,6 +14,7 @@
 #include "core/frame_plan.hpp"
 #include "core/scene_loader.hpp"
 #include "core/shadow_caster_cache.hpp"
+#include "platforms/cli/bench_session.hpp"
 #include "platforms/cli/commands.hpp"
 #include "platforms/cli/common.hpp"
 #include "platforms/cli/shadow_compare.hpp"
@@ -50,17 +51,12 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 int run_bench(const BenchOptions& o) {
-  auto size = parse_size(o.size);
-  if (!size) return report(size.error());
-  if (o.frames < 1 || o.frames > 100000)
-    return report(core::bad_input("--frames must be 1..100000"));
-  auto ssao = parse_ssao(o.ssao);
-  if (!ssao) return report(ssao.error());
-  auto scene = core::load_scene(o.scene, core::LoadOptions{o.allow_outside_files});
-  if (!scene) return report(scene.error());
-  auto session = platform::open_session({o.backend, o.platform, size->first, size->second});
-  if (!session) return report(session.error());
-  std::printf("twinlight: backend %s\n", session->reason.c_str());
+  auto opened = open_bench_session(o, o.frames);
+  if (!opened) return report(opened.error());
+  const auto* size = &opened->size;
+  const core::SsaoMethod* ssao = &opened->ssao;
+  core::Scene* scene = &opened->scene;
+  platform::Session* session = &opened->session;
 
   core::PlanSettings ps;
   ps.width = size->first;

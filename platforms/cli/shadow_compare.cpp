@@ -1,4 +1,5 @@
 #include "platforms/cli/shadow_compare.hpp"
+#include "platforms/cli/bench_session.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,19 +39,13 @@ bool is_shadow_pass(const std::string& name) {
 }  // namespace
 
 int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) {
-  auto size = parse_size(so.size);
-  if (!size) return report(size.error());
-  if (o.frames < 1 || o.frames > 100000)
-    return report(core::bad_input("--frames must be 1..100000"));
-  auto ssao = parse_ssao(so.ssao);
-  if (!ssao) return report(ssao.error());
-  auto scene = core::load_scene(so.scene, core::LoadOptions{so.allow_outside_files});
-  if (!scene) return report(scene.error());
-  auto session = platform::open_session({so.backend, so.platform, size->first, size->second});
-  if (!session) return report(session.error());
-  if (session->backend->name() != std::string("modern"))
-    return report(core::bad_input("--shadow-compare: cascades are the modern backend's"));
-  std::printf("twinlight: backend %s\n", session->reason.c_str());
+  auto opened =
+      open_bench_session(so, o.frames, "--shadow-compare: cascades are the modern backend's");
+  if (!opened) return report(opened.error());
+  const auto* size = &opened->size;
+  const core::SsaoMethod* ssao = &opened->ssao;
+  core::Scene* scene = &opened->scene;
+  platform::Session* session = &opened->session;
 
   std::vector<Run> runs(2);
   runs[0].resolution = 512;

@@ -1,4 +1,5 @@
 #include "platforms/cli/ssao_compare.hpp"
+#include "platforms/cli/bench_session.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -55,18 +56,12 @@ nlohmann::json number(double v) {
 }  // namespace
 
 int run_ssao_compare(const SessionOptions& so, const SsaoCompareOptions& o) {
-  auto size = parse_size(so.size);
-  if (!size) return report(size.error());
-  if (o.frames < 1 || o.frames > 100000)
-    return report(core::bad_input("--frames must be 1..100000"));
-  auto scene = core::load_scene(so.scene, core::LoadOptions{so.allow_outside_files});
-  if (!scene) return report(scene.error());
-  auto session = platform::open_session({so.backend, so.platform, size->first, size->second});
-  if (!session) return report(session.error());
-  if (session->backend->name() != std::string("modern"))
-    return report(
-        core::bad_input("--ssao-compare: SSAO is the modern backend's (--backend modern)"));
-  std::printf("twinlight: backend %s\n", session->reason.c_str());
+  auto opened = open_bench_session(
+      so, o.frames, "--ssao-compare: SSAO is the modern backend's (--backend modern)");
+  if (!opened) return report(opened.error());
+  const auto* size = &opened->size;
+  core::Scene* scene = &opened->scene;
+  platform::Session* session = &opened->session;
 
   std::vector<Method> methods = {{"off", core::SsaoMethod::kOff, {0.5f, 0.5f, 0.5f}},
                                  {"vo", core::SsaoMethod::kVolumetric, {0.85f, 0.2f, 0.15f}},

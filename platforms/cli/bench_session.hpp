@@ -1,0 +1,27 @@
+// bench_session.hpp: the opening that `bench`, `bench --shadow-compare` and `bench --ssao-compare`
+// share: --size, --frames and --ssao checked, the scene loaded, a session opened (the modern
+// backend required where the comparison is the modern path's), its reason printed.
+#pragma once
+
+#include <utility>
+
+#include "core/error.hpp"
+#include "core/scene.hpp"
+#include "core/ssao_plan.hpp"
+#include "platforms/cli/common.hpp"
+#include "platforms/context/session.hpp"
+
+namespace cli {
+
+struct BenchSession {
+  std::pair<int, int> size;
+  core::SsaoMethod ssao = core::SsaoMethod::kOff;
+  core::Scene scene;
+  platform::Session session;
+};
+
+// `modern_only`: null, or the error's text when the backend opened is not the modern one.
+core::Result<BenchSession> open_bench_session(const SessionOptions& o, int frames,
+                                              const char* modern_only = nullptr);
+
+}  // namespace cli
