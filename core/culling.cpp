@@ -114,30 +114,33 @@ size_t count_kept(const uint8_t* keep, size_t n) {
 // Plane by plane over all objects: each pass streams the arrays once with 4 constants in
 // registers. (Object by object with an inner plane loop vectorises worse: the planes spill.)
 // Blocks of 4096 keep the arrays in L1/L2 across the planes.
-size_t cull_spheres(const BoundsSoA& b, const Frustum& f, uint8_t* keep) {
+namespace {
+
+// Blocks of the arrays, and each plane over a block (see above).
+template <class PlaneTest>
+void per_block_and_plane(size_t n, const Frustum& f, PlaneTest test) {
   constexpr size_t kBlock = 4096;
-  const size_t n = b.size();
   for (size_t s = 0; s < n; s += kBlock) {
     const size_t m = std::min(kBlock, n - s);
-    for (int p = 0; p < f.count; ++p) {
-      const glm::vec4 q = f.planes[p];
-      sphere_plane(&b.cx[s], &b.cy[s], &b.cz[s], &b.radius[s], m, q.x, q.y, q.z, q.w, keep + s);
-    }
+    for (int p = 0; p < f.count; ++p) test(s, m, f.planes[p]);
   }
-  return count_kept(keep, n);
+}
+
+}  // namespace
+
+size_t cull_spheres(const BoundsSoA& b, const Frustum& f, uint8_t* keep) {
+  per_block_and_plane(b.size(), f, [&](size_t s, size_t m, const glm::vec4& q) {
+    sphere_plane(&b.cx[s], &b.cy[s], &b.cz[s], &b.radius[s], m, q.x, q.y, q.z, q.w, keep + s);
+  });
+  return count_kept(keep, b.size());
 }
 
 size_t cull_boxes(const BoundsSoA& b, const Frustum& f, uint8_t* keep) {
-  constexpr size_t kBlock = 4096;
   const size_t n = b.size();
-  for (size_t s = 0; s < n; s += kBlock) {
-    const size_t m = std::min(kBlock, n - s);
-    for (int p = 0; p < f.count; ++p) {
-      const glm::vec4 q = f.planes[p];
-      box_plane(&b.min_x[s], &b.min_y[s], &b.min_z[s], &b.max_x[s], &b.max_y[s], &b.max_z[s], m,
-                q.x, q.y, q.z, q.w, keep + s);
-    }
-  }
+  per_block_and_plane(n, f, [&](size_t s, size_t m, const glm::vec4& q) {
+    box_plane(&b.min_x[s], &b.min_y[s], &b.min_z[s], &b.max_x[s], &b.max_y[s], &b.max_z[s], m, q.x,
+              q.y, q.z, q.w, keep + s);
+  });
   return count_kept(keep, n);
 }
 

@@ -89,35 +89,30 @@ core::Frustum bench_frustum(int64_t n) {
   return core::frustum_from_matrix(q.view_projection);
 }
 
-void BM_sphere_frustum(benchmark::State& state) {
+// One frustum test over range(0) objects: items processed = tests run.
+template <class Cull>
+void bench_cull(benchmark::State& state, Cull cull) {
   const core::BoundsSoA& b = bounds_for(state.range(0));
   const core::Frustum f = bench_frustum(state.range(0));
   std::vector<uint8_t> keep(b.size());
   size_t kept = 0;
   for (auto _ : state) {
     std::fill(keep.begin(), keep.end(), 1);
-    kept = core::cull_spheres(b, f, keep.data());
+    kept = cull(b, f, keep.data());
     benchmark::DoNotOptimize(keep.data());
   }
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(b.size()));
   state.counters["objects"] = double(b.size());
   state.counters["kept"] = double(kept);
 }
+
+void BM_sphere_frustum(benchmark::State& state) {
+  bench_cull(state, core::cull_spheres);
+}
 BENCHMARK(BM_sphere_frustum)->Arg(10000)->Arg(1000000);
 
 void BM_box_frustum(benchmark::State& state) {
-  const core::BoundsSoA& b = bounds_for(state.range(0));
-  const core::Frustum f = bench_frustum(state.range(0));
-  std::vector<uint8_t> keep(b.size());
-  size_t kept = 0;
-  for (auto _ : state) {
-    std::fill(keep.begin(), keep.end(), 1);
-    kept = core::cull_boxes(b, f, keep.data());
-    benchmark::DoNotOptimize(keep.data());
-  }
-  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(b.size()));
-  state.counters["objects"] = double(b.size());
-  state.counters["kept"] = double(kept);
+  bench_cull(state, core::cull_boxes);
 }
 BENCHMARK(BM_box_frustum)->Arg(10000)->Arg(1000000);
 
