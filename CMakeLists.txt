@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(twinlight LANGUAGES C CXX VERSION 0.1.0)
 
-# twinlight: the Toy Story 3 lighting on two run-time backends. Layout and rules: README.md.
+# twinlight: the Toy Story 3 lighting on two run-time backends. Layout and rules: docs/architecture.md.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -51,7 +51,7 @@ function(twinlight_glad_loader name api prefix)
     COMMAND ${PYTHON3_WITH_GLAD} -m glad --quiet --reproducible --api ${api} --extensions= --out-path ${out} c --mx
     COMMENT "glad 2: ${api} multi-context loader" VERBATIM)
   add_library(${name} STATIC ${out}/src/gl.c)
-  target_include_directories(${name} PUBLIC ${out}/include)
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${out}/include>)
   target_compile_definitions(${name} PUBLIC gladLoadGLContext=${prefix}_gladLoadGLContext
     gladLoadGLContextUserPtr=${prefix}_gladLoadGLContextUserPtr GladGLContext=${prefix}_GladGLContext)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -63,6 +63,7 @@ if(TWINLIGHT_GL)
   add_subdirectory(backend_modern)
   add_subdirectory(backend_legacy)
   add_subdirectory(platforms)
+  include(platforms/package/install.cmake)
 endif()
 if(TWINLIGHT_TESTS)
   enable_testing()

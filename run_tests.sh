@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # The whole test suite, from nothing: packages, the default build and its tests (core, both
-# backends on llvmpipe through EGL and OSMesa, shaders, CLI), then core's tests under ASan+UBSan.
+# backends on llvmpipe through EGL and OSMesa, shaders, CLI), the installed package and the
+# examples built against it, core's tests under ASan+UBSan, then the fuzzers briefly.
 set -euo pipefail
 cd "$(dirname "$0")"
 bash setup.sh
 cmake --preset default >/dev/null
 cmake --build --preset default
 ctest --preset default
+# The installed package: every project under examples/ builds against it alone, and runs.
+bash tests/install/run_examples.sh
 cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan

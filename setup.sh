@@ -6,7 +6,7 @@ packages=(
   libglm-dev nlohmann-json3-dev libtinygltf-dev libcli11-dev
   libopenimageio-dev openimageio-tools libembree-dev
   libegl-dev libegl1 libgl1-mesa-dri libosmesa6 libosmesa6-dev
-  libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
+  libgtest-dev libgmock-dev libbenchmark-dev glslang-tools libfmt-dev
   libglfw3-dev xvfb clang-14 libclang-rt-14-dev
   libimgui-dev chromium fonts-dejavu-core
 )

@@ -5,9 +5,9 @@
 #include "backend_legacy/blended_draw.hpp"
 #include "backend_legacy/color_pass.hpp"
 #include "backend_legacy/scene_draw.hpp"
-#include "core/view.hpp"
+#include "core/base/view.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 namespace {
 
 void replace_with_texture(Gl14Device& d, GLenum target, GLuint texture) {
@@ -136,9 +136,9 @@ core::Aov decode_depth(const std::vector<float>& depth, float near, float far) {
   return aov;
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy
 
-namespace legacy {
+namespace twinlight::legacy {
 
 core::Aov decode_volume(const std::vector<uint8_t>& rgba, const std::vector<float>& depth) {
   core::Aov aov{1, std::vector<float>(depth.size(), 0.0f)};
@@ -148,4 +148,4 @@ core::Aov decode_volume(const std::vector<uint8_t>& rgba, const std::vector<floa
   return aov;
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -10,10 +10,10 @@
 
 #include "backend_legacy/display_lists.hpp"
 #include "backend_legacy/lookup_textures.hpp"
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 void ambient_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                   const LookupTextures& tex);
@@ -36,4 +36,4 @@ core::Aov decode_normal(const std::vector<uint8_t>& rgba, const std::vector<floa
 core::Aov decode_depth(const std::vector<float>& depth, float near, float far);
 core::Aov decode_volume(const std::vector<uint8_t>& rgba, const std::vector<float>& depth);
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -1,8 +1,8 @@
 #include "backend_legacy/base_color_textures.hpp"
 
-#include "core/legacy_texture.hpp"
+#include "core/scene_io/legacy_texture.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 BaseColorTextures::~BaseColorTextures() {
   release();
@@ -37,4 +37,4 @@ void BaseColorTextures::sync(const std::vector<core::Texture>* textures, uint64_
   revision_ = revision;
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "backend_legacy/gl14_device.hpp"
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 inline constexpr int kBaseColorUnit = 4;  // after the volume path's four lighting units
 
@@ -29,4 +29,4 @@ class BaseColorTextures {
   uint64_t revision_ = 0;
 };
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

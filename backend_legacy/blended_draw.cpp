@@ -4,7 +4,7 @@
 
 #include "backend_legacy/base_color_textures.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                   const VertexColor& color,
@@ -51,4 +51,4 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
   gl.LoadIdentity();
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

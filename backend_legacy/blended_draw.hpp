@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "backend_legacy/display_lists.hpp"
-#include "core/frame_plan.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 // RGBA of a vertex from its draw and its blend.
 using VertexColor = std::function<glm::vec4(const core::DrawItem&, float blend)>;
@@ -20,4 +20,4 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
                   const VertexColor& color,
                   const std::function<void(const core::DrawItem&)>& per_draw);
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

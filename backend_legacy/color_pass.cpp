@@ -3,7 +3,7 @@
 #include "backend_legacy/blended_draw.hpp"
 #include "backend_legacy/scene_draw.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 namespace {
 
 void combine(Gl14Device& d, GLenum op, GLenum src0, GLenum src1, float scale) {
@@ -139,4 +139,4 @@ void color_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& 
   disable_lighting(d);
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

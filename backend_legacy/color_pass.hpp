@@ -14,9 +14,9 @@
 #include "backend_legacy/base_color_textures.hpp"
 #include "backend_legacy/display_lists.hpp"
 #include "backend_legacy/lookup_textures.hpp"
-#include "core/frame_plan.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 void color_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                 const LookupTextures& tex, const BaseColorTextures& base);
@@ -24,4 +24,4 @@ void color_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& 
 // On unit `unit`: INTERPOLATE(this unit's texture, previous, primary alpha), the volume mix.
 void unit_mix_toward_texture_by_primary_alpha(Gl14Device& d, int unit, GLuint texture);
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -2,7 +2,7 @@
 
 #include "backend_legacy/base_color_textures.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 DisplayLists::~DisplayLists() {
   if (count_) d_.gl.DeleteLists(base_, count_);
@@ -41,4 +41,4 @@ void DisplayLists::sync(const std::vector<core::Mesh>& meshes, uint64_t revision
   revision_ = revision;
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "backend_legacy/gl14_device.hpp"
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 class DisplayLists {
  public:
@@ -24,4 +24,4 @@ class DisplayLists {
   uint64_t revision_ = 0;
 };
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

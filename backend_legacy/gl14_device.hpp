@@ -5,21 +5,22 @@
 #include <glad/gl.h>
 
 #include <chrono>
+#include <optional>
 #include <string>
 
-#include "core/frame.hpp"
+#include "core/base/frame.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 struct Gl14Device {
   GladGLContext gl{};
-  // Empty when glGetError reports nothing; else every pending error, named by where.
-  std::string take_errors(const char* where);
+  // Nothing when glGetError reports nothing; else every pending error, named by where.
+  std::optional<std::string> take_errors(const char* where);
 };
 
 class PassTimer {
  public:
-  PassTimer(Gl14Device& d, core::Frame* frame, const char* name, bool enabled);
+  PassTimer(Gl14Device& d, core::Frame* frame, core::Pass pass, bool enabled);
   ~PassTimer();
   PassTimer(const PassTimer&) = delete;
   PassTimer& operator=(const PassTimer&) = delete;
@@ -27,9 +28,9 @@ class PassTimer {
  private:
   Gl14Device& d_;
   core::Frame* frame_;
-  const char* name_;
+  core::Pass pass_;
   bool enabled_;
   std::chrono::steady_clock::time_point start_;
 };
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

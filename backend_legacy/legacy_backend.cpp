@@ -12,12 +12,14 @@
 #include "backend_legacy/lookup_textures.hpp"
 #include "backend_legacy/shadow_map_pass.hpp"
 #include "backend_legacy/shadow_passes.hpp"
-#include "core/tone_map.hpp"
+#include "core/sh/tone_map.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 namespace {
 
-const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth", "volume", "shadow"};
+using core::AovId;
+const core::AovSet kAovs = {AovId::kAmbient, AovId::kDirect, AovId::kNormal,
+                            AovId::kDepth,   AovId::kVolume, AovId::kShadow};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -27,7 +29,7 @@ class LegacyBackend final : public core::Backend {
  public:
   LegacyBackend() : lists_(d_), textures_(d_), base_colors_(d_), shadows_(d_) {}
 
-  core::Result<bool> init(const core::GetProcAddress& gpa) {
+  core::Status init(const core::GetProcAddress& gpa) {
     const int version =
         gladLoadGLContextUserPtr(&d_.gl, load_proc, const_cast<core::GetProcAddress*>(&gpa));
     if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 14 ||
@@ -57,22 +59,19 @@ class LegacyBackend final : public core::Backend {
     fb_width_ = viewport[2];
     fb_height_ = viewport[3];
     textures_.init();
-    if (auto e = d_.take_errors("legacy init"); !e.empty())
-      return core::Error{e, core::ErrorKind::kNoGl};
-    return true;
+    if (auto e = d_.take_errors("legacy init")) return core::Error{*e, core::ErrorKind::kNoGl};
+    return {};
   }
 
-  std::string name() const override { return "legacy"; }
-  std::vector<std::string> supported_aovs() const override { return kAovs; }
+  core::BackendKind kind() const override { return core::BackendKind::kLegacy; }
+  core::AovSet supported_aovs() const override { return kAovs; }
   std::string timing_method() const override { return "glFinish+cpu_clock"; }
 
   core::Result<core::Frame> render(const core::FramePlan& plan,
                                    const core::FrameRequest& req) override {
-    for (const std::string& a : req.aovs) {
-      if (std::find(kAovs.begin(), kAovs.end(), a) == kAovs.end()) {
-        return core::bad_input("legacy backend: AOV '" + a + "' is not produced yet");
-      }
-    }
+    for (AovId a : (req.aovs - kAovs).ids())
+      return core::bad_input("legacy backend: AOV '" + std::string(core::aov_name(a)) +
+                             "' is not produced here");
     if (plan.target == core::PlanTarget::kModern) {
       return core::bad_input(
           "legacy backend: the frame was planned for the modern backend only (PlanTarget)");
@@ -87,23 +86,23 @@ class LegacyBackend final : public core::Backend {
     frame.height = plan.height;
     lists_.sync(*plan.meshes, plan.geometry_revision);
     base_colors_.sync(plan.textures, plan.geometry_revision);
-    if (auto e = render_shadow_maps(plan, frame, req.time_passes); !e.empty())
-      return core::Error{e, core::ErrorKind::kNoGl};
+    if (auto e = render_shadow_maps(plan, frame, req.time_passes))
+      return core::Error{*e, core::ErrorKind::kNoGl};
     {
-      PassTimer t(d_, &frame, "main", req.time_passes);
+      PassTimer t(d_, &frame, core::Pass::kMain, req.time_passes);
       textures_.upload(Table::kLightColor, plan.ambient_lut_color);
       if (!plan.volumes.empty()) textures_.upload(Table::kDarkColor, plan.dark_lut_color);
       color_pass(d_, plan, lists_, textures_, base_colors_);
       if (plan.legacy_shadow.enabled) sun_shadowed_pass(d_, plan, lists_, shadows_, base_colors_);
     }
     if (plan.drop_shadow.enabled) {
-      PassTimer t(d_, &frame, "drop_shadow", req.time_passes);
+      PassTimer t(d_, &frame, core::Pass::kDropShadow, req.time_passes);
       drop_shadow_pass(d_, plan, lists_, shadows_, plan.drop_shadow.strength);
     }
-    if (auto e = d_.take_errors("legacy colour and shadow passes"); !e.empty())
-      return core::Error{e, core::ErrorKind::kNoGl};
+    if (auto e = d_.take_errors("legacy colour and shadow passes"))
+      return core::Error{*e, core::ErrorKind::kNoGl};
     if (req.read_color) {
-      PassTimer t(d_, &frame, "readback", req.time_passes);
+      PassTimer t(d_, &frame, core::Pass::kReadback, req.time_passes);
       frame.color = read_rgba8(d_, plan.width, plan.height);
       const auto& table = core::linear8_to_srgb8_table();
       for (size_t i = 0; i < frame.color.size(); i += 4) {
@@ -112,55 +111,53 @@ class LegacyBackend final : public core::Backend {
       }
     }
     if (!req.aovs.empty()) render_aovs(plan, req, frame);
-    if (auto e = d_.take_errors("legacy frame"); !e.empty())
-      return core::Error{e, core::ErrorKind::kNoGl};
+    if (auto e = d_.take_errors("legacy frame")) return core::Error{*e, core::ErrorKind::kNoGl};
     return frame;
   }
 
  private:
   // The sun's one map and the drop shadow's, before the colour pass (they use the framebuffer).
-  std::string render_shadow_maps(const core::FramePlan& plan, core::Frame& frame, bool time) {
+  std::optional<std::string> render_shadow_maps(const core::FramePlan& plan, core::Frame& frame,
+                                                bool time) {
     if (plan.legacy_shadow.enabled) {
-      PassTimer t(d_, &frame, "shadow_cascade_1", time);
+      PassTimer t(d_, &frame, core::Pass::kSunMap, time);
       shadows_.render_sun(plan, lists_, fb_width_, fb_height_);
     }
     if (plan.drop_shadow.enabled) {
-      PassTimer t(d_, &frame, "drop_shadow", time);
+      PassTimer t(d_, &frame, core::Pass::kDropShadow, time);
       shadows_.render_drop(plan, lists_, fb_width_, fb_height_);
     }
     return d_.take_errors("legacy shadow maps");
   }
 
   void render_aovs(const core::FramePlan& plan, const core::FrameRequest& req, core::Frame& frame) {
-    PassTimer t(d_, &frame, "aovs", req.time_passes);
+    PassTimer t(d_, &frame, core::Pass::kAovs, req.time_passes);
     const int w = plan.width, h = plan.height;
     const std::vector<float> depth = read_depth(d_, w, h);  // the colour pass's depth buffer
-    auto wants = [&](const char* n) {
-      return std::find(req.aovs.begin(), req.aovs.end(), n) != req.aovs.end();
-    };
-    if (wants("depth")) frame.aovs["depth"] = decode_depth(depth, plan.near, plan.far);
-    if (wants("ambient")) {
+    auto wants = [&](AovId id) { return req.aovs.has(id); };
+    if (wants(AovId::kDepth)) frame.aovs[AovId::kDepth] = decode_depth(depth, plan.near, plan.far);
+    if (wants(AovId::kAmbient)) {
       textures_.upload(Table::kLightAov, plan.ambient_lut_aov);
       textures_.upload(Table::kDarkAov, plan.dark_lut_aov);
       ambient_pass(d_, plan, lists_, textures_);
-      frame.aovs["ambient"] = decode_ambient(read_rgba8(d_, w, h), depth, plan.ambient_lut_aov);
+      frame.aovs[AovId::kAmbient] = decode_ambient(read_rgba8(d_, w, h), depth, plan.ambient_lut_aov);
     }
-    if (wants("direct")) {
+    if (wants(AovId::kDirect)) {
       direct_pass(d_, plan, lists_);
-      frame.aovs["direct"] = decode_direct(read_rgba8(d_, w, h), depth, plan.direct_aov_gain);
+      frame.aovs[AovId::kDirect] = decode_direct(read_rgba8(d_, w, h), depth, plan.direct_aov_gain);
     }
-    if (wants("volume")) {
+    if (wants(AovId::kVolume)) {
       volume_pass(d_, plan, lists_);
-      frame.aovs["volume"] = decode_volume(read_rgba8(d_, w, h), depth);
+      frame.aovs[AovId::kVolume] = decode_volume(read_rgba8(d_, w, h), depth);
     }
-    if (wants("normal")) {
+    if (wants(AovId::kNormal)) {
       normal_pass(d_, plan, lists_, textures_);
-      frame.aovs["normal"] = decode_normal(read_rgba8(d_, w, h), depth);
+      frame.aovs[AovId::kNormal] = decode_normal(read_rgba8(d_, w, h), depth);
     }
-    if (wants("shadow")) {
+    if (wants(AovId::kShadow)) {
       sun_shadow_aov_pass(d_, plan, lists_, shadows_);
       drop_shadow_pass(d_, plan, lists_, shadows_, 1.0f);
-      frame.aovs["shadow"] = decode_shadow(read_rgba8(d_, w, h), depth);
+      frame.aovs[AovId::kShadow] = decode_shadow(read_rgba8(d_, w, h), depth);
     }
   }
 
@@ -181,4 +178,4 @@ core::Result<std::unique_ptr<core::Backend>> create_backend(const core::GetProcA
   return std::unique_ptr<core::Backend>(std::move(b));
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

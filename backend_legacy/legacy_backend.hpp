@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include "core/backend.hpp"
+#include "core/plan/backend.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 core::Result<std::unique_ptr<core::Backend>> create_backend(const core::GetProcAddress& gpa);
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -1,8 +1,8 @@
 #include "backend_legacy/lookup_textures.hpp"
 
-#include "core/normal_cube.hpp"
+#include "core/sh/normal_cube.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 namespace {
 
 constexpr int kCubeSize = 32;
@@ -93,4 +93,4 @@ void unbind_texgen(Gl14Device& d) {
   gl.MatrixMode(GL_MODELVIEW);
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

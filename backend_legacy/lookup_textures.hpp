@@ -5,9 +5,9 @@
 #pragma once
 
 #include "backend_legacy/gl14_device.hpp"
-#include "core/sphere_lut.hpp"
+#include "core/sh/sphere_lut.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 enum class Table { kLightColor, kDarkColor, kLightAov, kDarkAov, kCount };
 
@@ -36,4 +36,4 @@ void bind_sphere_texgen(Gl14Device& d);
 void bind_cube_texgen(Gl14Device& d);
 void unbind_texgen(Gl14Device& d);
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -2,7 +2,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-namespace legacy {
+namespace twinlight::legacy {
 
 void begin_pass(Gl14Device& d, const core::FramePlan& plan) {
   auto& gl = d.gl;
@@ -60,4 +60,4 @@ void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& li
   gl.LoadIdentity();
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

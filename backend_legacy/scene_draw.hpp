@@ -6,9 +6,9 @@
 
 #include "backend_legacy/display_lists.hpp"
 #include "backend_legacy/gl14_device.hpp"
-#include "core/frame_plan.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 void begin_pass(Gl14Device& d, const core::FramePlan& plan);
 // GL_LIGHT0 from the plan's view-space sun with diffuse = sun radiance * gain; no ambient, no
@@ -19,4 +19,4 @@ void disable_lighting(Gl14Device& d);
 void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
               const std::function<void(const core::DrawItem&)>& per_draw);
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -5,7 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-namespace legacy {
+namespace twinlight::legacy {
 namespace {
 
 // Clip space of the whole map -> clip space of the tile whose pixels start at `origin` and span
@@ -158,4 +158,4 @@ void unbind_shadow_lookup(Gl14Device& d, int unit) {
   gl.ActiveTexture(GL_TEXTURE0);
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

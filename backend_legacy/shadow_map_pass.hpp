@@ -17,9 +17,9 @@
 #include <glm/glm.hpp>
 
 #include "backend_legacy/display_lists.hpp"
-#include "core/frame_plan.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 class ShadowMaps {
  public:
@@ -50,4 +50,4 @@ void bind_shadow_lookup(Gl14Device& d, int unit, GLuint tex, const std::array<gl
                         float r_bias);
 void unbind_shadow_lookup(Gl14Device& d, int unit);
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

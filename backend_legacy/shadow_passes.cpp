@@ -4,7 +4,7 @@
 
 #include "backend_legacy/scene_draw.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 namespace {
 
 // Sun-map bias along R, in texels of its world size turned into depth units (on top of the
@@ -142,4 +142,4 @@ core::Aov decode_shadow(const std::vector<uint8_t>& rgba, const std::vector<floa
   return aov;
 }
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -16,10 +16,10 @@
 #include "backend_legacy/base_color_textures.hpp"
 #include "backend_legacy/display_lists.hpp"
 #include "backend_legacy/shadow_map_pass.hpp"
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace legacy {
+namespace twinlight::legacy {
 
 void sun_shadowed_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                        const ShadowMaps& maps, const BaseColorTextures& base);
@@ -31,4 +31,4 @@ void sun_shadow_aov_pass(Gl14Device& d, const core::FramePlan& plan, const Displ
                          const ShadowMaps& maps);
 core::Aov decode_shadow(const std::vector<uint8_t>& rgba, const std::vector<float>& depth);
 
-}  // namespace legacy
+}  // namespace twinlight::legacy

@@ -4,19 +4,21 @@
 
 #include "backend_modern/program.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 DepthPrepass::~DepthPrepass() {
   d_.gl.DeleteProgram(program_);
   d_.gl.DeleteFramebuffers(1, &fbo_);
   d_.gl.DeleteTextures(1, &depth_);
+  d_.gl.DeleteFramebuffers(1, &back_fbo_);
+  d_.gl.DeleteTextures(1, &back_);
 }
 
-core::Result<bool> DepthPrepass::init() {
+core::Status DepthPrepass::init() {
   auto p = build_program(d_, "depth.vert", "depth.frag", "");
   if (!p) return p.error();
   program_ = *p;
-  return true;
+  return {};
 }
 
 void DepthPrepass::ensure(int width, int height) {
@@ -24,29 +26,36 @@ void DepthPrepass::ensure(int width, int height) {
   auto& gl = d_.gl;
   gl.DeleteFramebuffers(1, &fbo_);
   gl.DeleteTextures(1, &depth_);
-  gl.CreateTextures(GL_TEXTURE_2D, 1, &depth_);
-  gl.TextureStorage2D(depth_, 1, GL_DEPTH_COMPONENT32F, width, height);
-  gl.TextureParameteri(depth_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  gl.TextureParameteri(depth_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  gl.CreateFramebuffers(1, &fbo_);
-  gl.NamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
-  gl.NamedFramebufferDrawBuffer(fbo_, GL_NONE);
+  gl.DeleteFramebuffers(1, &back_fbo_);
+  gl.DeleteTextures(1, &back_);
+  depth_ = d_.create_texture({.format = GL_DEPTH_COMPONENT32F, .width = width, .height = height});
+  fbo_ = d_.create_framebuffer(depth_, true);
+  back_ = d_.create_texture({.format = GL_DEPTH_COMPONENT32F, .width = width, .height = height});
+  back_fbo_ = d_.create_framebuffer(back_, true);
   width_ = width;
   height_ = height;
 }
 
 void DepthPrepass::draw(const core::FramePlan& plan, const MeshCache& meshes) {
   ensure(plan.width, plan.height);
+  draw_layer(plan, meshes, fbo_, GL_BACK);
+}
+
+void DepthPrepass::draw_back(const core::FramePlan& plan, const MeshCache& meshes) {
+  ensure(plan.width, plan.height);
+  draw_layer(plan, meshes, back_fbo_, GL_FRONT);
+}
+
+void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& meshes, GLuint fbo,
+                              GLenum cull) {
   auto& gl = d_.gl;
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  d_.begin_pass({.framebuffer = fbo,
+                 .width = plan.width,
+                 .height = plan.height,
+                 .depth_test = true,
+                 .cull = cull});
   const float one = 1.0f;
-  gl.ClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &one);
-  gl.Viewport(0, 0, plan.width, plan.height);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(GL_LESS);
-  gl.DepthMask(GL_TRUE);
-  gl.Enable(GL_CULL_FACE);
-  gl.CullFace(GL_BACK);
+  gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
   gl.UseProgram(program_);
   gl.ProgramUniformMatrix4fv(program_, 1, 1, GL_FALSE, glm::value_ptr(plan.projection));
   gl.ProgramUniform1i(program_, 2, 0);  // u_depth_mode: plain
@@ -61,4 +70,4 @@ void DepthPrepass::draw(const core::FramePlan& plan, const MeshCache& meshes) {
   gl.UseProgram(0);
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

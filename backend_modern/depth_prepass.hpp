@@ -1,28 +1,33 @@
 // depth_prepass.hpp: depth-only draws (position-only stream) into a depth texture, from which the
-// volume pass rebuilds view-space positions. Runs only when the plan has a pass that needs it.
+// volume, SSAO and shadow-mask passes rebuild view-space positions. Runs only when the plan has a
+// pass that needs it. draw_back() fills a second layer with front faces culled: the nearest back
+// face, where a closed object seen in front ends (SsaoPlan::back_faces).
 #pragma once
 
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
-#include "core/error.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 class DepthPrepass {
  public:
   explicit DepthPrepass(GlDevice& d) : d_(d) {}
   ~DepthPrepass();
-  core::Result<bool> init();
+  core::Status init();
   void draw(const core::FramePlan& plan, const MeshCache& meshes);
+  void draw_back(const core::FramePlan& plan, const MeshCache& meshes);
   GLuint depth_texture() const { return depth_; }
+  GLuint back_texture() const { return back_; }
   GLuint fbo() const { return fbo_; }
 
  private:
   void ensure(int width, int height);
   GlDevice& d_;
-  GLuint program_ = 0, fbo_ = 0, depth_ = 0;
+  void draw_layer(const core::FramePlan& plan, const MeshCache& meshes, GLuint fbo, GLenum cull);
+  GLuint program_ = 0, fbo_ = 0, depth_ = 0, back_fbo_ = 0, back_ = 0;
   int width_ = 0, height_ = 0;
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

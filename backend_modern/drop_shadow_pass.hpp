@@ -9,23 +9,23 @@
 
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
-#include "core/error.hpp"
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 class DropShadowPass {
  public:
   explicit DropShadowPass(GlDevice& d) : d_(d) {}
   ~DropShadowPass();
-  core::Result<bool> init();
+  core::Status init();
   // The caster from above into the pass's own depth map (binds its framebuffer).
   void draw_map(const core::FramePlan& plan, const MeshCache& meshes, core::Frame* frame,
                 bool time_passes);
-  // Into the bound framebuffer's b channel only (colour mask), full screen.
-  void draw_mask(const core::FramePlan& plan, GLuint depth_texture, core::Frame* frame,
-                 bool time_passes);
+  // Into `target`'s b channel only (colour mask), full screen.
+  void draw_mask(const core::FramePlan& plan, GLuint depth_texture, GLuint target,
+                 core::Frame* frame, bool time_passes);
 
  private:
   void ensure(int resolution);
@@ -34,4 +34,4 @@ class DropShadowPass {
   int resolution_ = 0;
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

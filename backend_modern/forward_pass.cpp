@@ -4,7 +4,7 @@
 
 #include "backend_modern/program.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 namespace {
 
 // Uniform locations fixed by layout(location) in forward.vert / forward.frag.
@@ -32,14 +32,14 @@ ForwardPass::~ForwardPass() {
   d_.gl.DeleteProgram(with_aovs_);
 }
 
-core::Result<bool> ForwardPass::init() {
+core::Status ForwardPass::init() {
   auto a = build_program(d_, "forward.vert", "forward.frag", "#define TL_AOVS 0\n");
   if (!a) return a.error();
   color_only_ = *a;
   auto b = build_program(d_, "forward.vert", "forward.frag", "#define TL_AOVS 1\n");
   if (!b) return b.error();
   with_aovs_ = *b;
-  return true;
+  return {};
 }
 
 void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes,
@@ -47,14 +47,10 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes,
                        GLuint ao, bool with_aovs) {
   auto& gl = d_.gl;
   const GLuint prog = with_aovs ? with_aovs_ : color_only_;
-  gl.BindFramebuffer(GL_FRAMEBUFFER, targets.fbo());
+  d_.begin_pass({.framebuffer = targets.fbo(), .width = plan.width, .height = plan.height,
+                 .depth_test = true});
   targets.select(with_aovs);
   targets.clear(with_aovs);
-  gl.Viewport(0, 0, plan.width, plan.height);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(GL_LESS);
-  gl.Enable(GL_CULL_FACE);
-  gl.CullFace(GL_BACK);
   gl.UseProgram(prog);
   gl.ProgramUniformMatrix4fv(prog, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
   gl.ProgramUniform3fv(prog, kSunDir, 1, glm::value_ptr(plan.sun_dir_view));
@@ -90,4 +86,4 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes,
   gl.UseProgram(0);
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

@@ -6,16 +6,16 @@
 #include "backend_modern/mesh_cache.hpp"
 #include "backend_modern/render_targets.hpp"
 #include "backend_modern/texture_cache.hpp"
-#include "core/error.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 class ForwardPass {
  public:
   explicit ForwardPass(GlDevice& d) : d_(d) {}
   ~ForwardPass();
-  core::Result<bool> init();
+  core::Status init();
   // volume_keep: the volume pass's buffer; ao: the filtered SSAO target (0 when not planned).
   void draw(const core::FramePlan& plan, const MeshCache& meshes, const TextureCache& textures,
             RenderTargets& targets, GLuint volume_keep, GLuint ao, bool with_aovs);
@@ -32,4 +32,4 @@ class ForwardPass {
   GLuint with_aovs_ = 0;   // variant writing every AOV target too
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

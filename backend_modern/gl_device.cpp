@@ -1,6 +1,6 @@
 #include "backend_modern/gl_device.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 namespace {
 
 void GLAD_API_PTR on_debug(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
@@ -18,21 +18,74 @@ void GlDevice::install_debug_callback() {
   gl.DebugMessageCallback(on_debug, this);
 }
 
-std::string GlDevice::take_errors(const char* where) {
+std::optional<std::string> GlDevice::take_errors(const char* where) {
   for (GLenum e = gl.GetError(); e != GL_NO_ERROR; e = gl.GetError()) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "glGetError 0x%04x", e);
     errors_.push_back(buf);
   }
-  if (errors_.empty()) return {};
+  if (errors_.empty()) return std::nullopt;
   std::string all = std::string("GL error in ") + where + ":";
   for (const std::string& m : errors_) all += " " + m + ";";
   errors_.clear();
   return all;
 }
 
-PassTimer::PassTimer(GlDevice& d, core::Frame* frame, const char* name, bool enabled)
-    : d_(d), frame_(frame), name_(name), enabled_(enabled) {
+void GlDevice::begin_pass(const PassState& s) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, s.framebuffer);
+  gl.Viewport(0, 0, s.width, s.height);
+  s.depth_test ? gl.Enable(GL_DEPTH_TEST) : gl.Disable(GL_DEPTH_TEST);
+  gl.DepthFunc(s.depth_func);
+  gl.DepthMask(s.depth_write ? GL_TRUE : GL_FALSE);
+  if (s.cull == GL_NONE) {
+    gl.Disable(GL_CULL_FACE);
+  } else {
+    gl.Enable(GL_CULL_FACE);
+    gl.CullFace(s.cull);
+  }
+  s.depth_clamp ? gl.Enable(GL_DEPTH_CLAMP) : gl.Disable(GL_DEPTH_CLAMP);
+  s.blend ? gl.Enable(GL_BLEND) : gl.Disable(GL_BLEND);
+  gl.BlendFunc(s.blend_src, s.blend_dst);
+  gl.ColorMask(s.color_mask[0], s.color_mask[1], s.color_mask[2], s.color_mask[3]);
+}
+
+GLuint GlDevice::create_texture(const TextureDesc& t) {
+  GLuint tex = 0;
+  if (t.layers > 0) {
+    gl.CreateTextures(GL_TEXTURE_2D_ARRAY, 1, &tex);
+    gl.TextureStorage3D(tex, 1, t.format, t.width, t.height, t.layers);
+  } else {
+    gl.CreateTextures(GL_TEXTURE_2D, 1, &tex);
+    gl.TextureStorage2D(tex, 1, t.format, t.width, t.height);
+  }
+  gl.TextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GLint(t.filter));
+  gl.TextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GLint(t.filter));
+  gl.TextureParameteri(tex, GL_TEXTURE_WRAP_S, GLint(t.wrap));
+  gl.TextureParameteri(tex, GL_TEXTURE_WRAP_T, GLint(t.wrap));
+  if (t.wrap == GL_CLAMP_TO_BORDER) gl.TextureParameterfv(tex, GL_TEXTURE_BORDER_COLOR, t.border.data());
+  if (t.depth_compare) {
+    gl.TextureParameteri(tex, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl.TextureParameteri(tex, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  }
+  return tex;
+}
+
+GLuint GlDevice::create_framebuffer(GLuint texture, bool depth, int layer) {
+  GLuint fbo = 0;
+  gl.CreateFramebuffers(1, &fbo);
+  const GLenum attachment = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0;
+  if (layer >= 0)
+    gl.NamedFramebufferTextureLayer(fbo, attachment, texture, 0, layer);
+  else
+    gl.NamedFramebufferTexture(fbo, attachment, texture, 0);
+  if (depth) gl.NamedFramebufferDrawBuffer(fbo, GL_NONE);
+  if (gl.CheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    record("a render target's framebuffer is incomplete");
+  return fbo;
+}
+
+PassTimer::PassTimer(GlDevice& d, core::Frame* frame, core::Pass pass, bool enabled)
+    : d_(d), frame_(frame), pass_(pass), enabled_(enabled) {
   if (!enabled_) return;
   if (d_.software) {
     d_.gl.Finish();
@@ -57,7 +110,7 @@ PassTimer::~PassTimer() {
     d_.gl.DeleteQueries(1, &query_);
     ms = double(ns) * 1e-6;
   }
-  frame_->pass_ms[name_] += ms;
+  frame_->pass_ms[pass_] += ms;
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

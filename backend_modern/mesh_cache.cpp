@@ -1,6 +1,6 @@
 #include "backend_modern/mesh_cache.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 namespace {
 constexpr GLuint kFloats = 8;  // position 3, normal 3, uv 2
 }  // namespace
@@ -53,4 +53,4 @@ void MeshCache::sync(const std::vector<core::Mesh>& meshes, uint64_t revision) {
   revision_ = revision;
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

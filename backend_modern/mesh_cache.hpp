@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "backend_modern/gl_device.hpp"
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ibo = 0;
@@ -29,4 +29,4 @@ class MeshCache {
   uint64_t revision_ = 0;
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

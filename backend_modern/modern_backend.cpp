@@ -1,4 +1,6 @@
-// modern_backend.cpp: core::Backend over GL 4.5 core: upload, forward pass, readback.
+// modern_backend.cpp: core::Backend over GL 4.5 core. One frame: depth pre-pass, occlusion
+// queries, volumes, SSAO, shadow cascades and mask, drop shadow, the bilateral filter, the main
+// pass, readback; each pass lives in its own file.
 #include "backend_modern/modern_backend.hpp"
 
 #include <algorithm>
@@ -18,12 +20,13 @@
 #include "backend_modern/texture_cache.hpp"
 #include "backend_modern/volume_pass.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 namespace {
 
-const std::vector<std::string> kAovs = {"ambient", "direct",    "normal", "depth",
-                                        "volume",  "ao_raw",    "ao",     "ao_reference",
-                                        "shadow",  "shadow_raw"};
+using core::AovId;
+const core::AovSet kAovs = {AovId::kAmbient, AovId::kDirect, AovId::kNormal,      AovId::kDepth,
+                            AovId::kVolume,  AovId::kAoRaw,  AovId::kAo,          AovId::kAoReference,
+                            AovId::kShadow,  AovId::kShadowRaw};
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -58,7 +61,7 @@ class ModernBackend final : public core::Backend {
         drop_(d_),
         queries_(d_) {}
 
-  core::Result<bool> init(const core::GetProcAddress& gpa) {
+  core::Status init(const core::GetProcAddress& gpa) {
     const int version =
         gladLoadGLContextUserPtr(&d_.gl, load_proc, const_cast<core::GetProcAddress*>(&gpa));
     if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 45) {
@@ -73,24 +76,21 @@ class ModernBackend final : public core::Backend {
                     cascades_.init(), mask_.init(), drop_.init(), queries_.init()}) {
       if (!ok) return ok.error();
     }
-    if (auto e = d_.take_errors("modern init"); !e.empty())
-      return core::Error{e, core::ErrorKind::kNoGl};
-    return true;
+    if (auto e = d_.take_errors("modern init")) return core::Error{*e, core::ErrorKind::kNoGl};
+    return {};
   }
 
-  std::string name() const override { return "modern"; }
-  std::vector<std::string> supported_aovs() const override { return kAovs; }
+  core::BackendKind kind() const override { return core::BackendKind::kModern; }
+  core::AovSet supported_aovs() const override { return kAovs; }
   std::string timing_method() const override {
     return d_.software ? "glFinish+cpu_clock" : "GL_TIME_ELAPSED";
   }
 
   core::Result<core::Frame> render(const core::FramePlan& plan,
                                    const core::FrameRequest& req) override {
-    for (const std::string& a : req.aovs) {
-      if (std::find(kAovs.begin(), kAovs.end(), a) == kAovs.end()) {
-        return core::bad_input("modern backend: AOV '" + a + "' is not produced yet");
-      }
-    }
+    for (AovId a : (req.aovs - kAovs).ids())
+      return core::bad_input("modern backend: AOV '" + std::string(core::aov_name(a)) +
+                             "' is not produced here");
     if (plan.target == core::PlanTarget::kLegacy) {
       return core::bad_input(
           "modern backend: the frame was planned for the legacy backend only (PlanTarget)");
@@ -102,23 +102,29 @@ class ModernBackend final : public core::Backend {
     meshes_.sync(*plan.meshes, plan.geometry_revision);
     textures_.sync(plan.textures, plan.geometry_revision);
     targets_.ensure(plan.width, plan.height);
-    if (auto e = check_ao_request(plan, req); !e.message.empty()) return e;
+    if (auto e = check_ao_request(plan, req); !e) return e.error();
     const bool ssao = plan.ssao.method != core::SsaoMethod::kOff;
     const bool shadows = plan.shadows.enabled && !plan.shadows.cascades.empty();
-    if (auto e = check_shadow_request(shadows, req); !e.message.empty()) return e;
+    if (auto e = check_shadow_request(shadows, req); !e) return e.error();
     if (!plan.volumes.empty() || ssao || shadows) {
-      PassTimer t(d_, &frame, "depth", req.time_passes);
+      PassTimer t(d_, &frame, core::Pass::kDepth, req.time_passes);
       prepass_.draw(plan, meshes_);
     }
+    const bool back = ssao && plan.ssao.back_faces;
+    if (back) {
+      PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);
+      prepass_.draw_back(plan, meshes_);
+    }
+    ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
     // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.
     const bool query = plan.occlusion_queries && (!plan.volumes.empty() || ssao || shadows);
     if (query) {
-      PassTimer t(d_, &frame, "occlusion_queries", req.time_passes);
+      PassTimer t(d_, &frame, core::Pass::kOcclusionQueries, req.time_passes);
       queries_.issue(plan, prepass_.fbo());
     }
     GLuint keep = 0, ao = 0;
     if (!plan.volumes.empty()) {
-      PassTimer t(d_, &frame, "volumes", req.time_passes);
+      PassTimer t(d_, &frame, core::Pass::kVolumes, req.time_passes);
       volumes_.draw(plan, prepass_.depth_texture());
       keep = volumes_.keep_texture();
     }
@@ -127,12 +133,13 @@ class ModernBackend final : public core::Backend {
     if (drop) drop_.draw_map(plan, meshes_, &frame, req.time_passes);
     if (ssao || shadows) {
       // The shadow mask goes into the shared target's g channel before the bilateral filter.
-      std::function<void()> write_shadows;
+      std::function<void(GLuint)> write_shadows;
       if (shadows) {
-        write_shadows = [&] {
-          mask_.draw(plan, prepass_.depth_texture(), cascades_.depth_array(), &frame,
+        write_shadows = [&](GLuint target) {
+          mask_.draw(plan, prepass_.depth_texture(), cascades_.depth_array(), target, &frame,
                      req.time_passes);
-          if (drop) drop_.draw_mask(plan, prepass_.depth_texture(), &frame, req.time_passes);
+          if (drop)
+            drop_.draw_mask(plan, prepass_.depth_texture(), target, &frame, req.time_passes);
         };
       }
       ssao_.draw(plan, prepass_.depth_texture(), &frame, req.time_passes, write_shadows);
@@ -142,31 +149,31 @@ class ModernBackend final : public core::Backend {
     if (query) queries_.read(plan, &frame);
     forward_.set_visible(query ? &queries_.visible() : nullptr);
     {
-      PassTimer t(d_, &frame, "main", req.time_passes);
+      PassTimer t(d_, &frame, core::Pass::kMain, req.time_passes);
       forward_.draw(plan, meshes_, textures_, targets_, keep, ao, aovs);
     }
     {
-      PassTimer t(d_, &frame, "readback", req.time_passes);
+      PassTimer t(d_, &frame, core::Pass::kReadback, req.time_passes);
       if (req.read_color) {
         read_rows(d_, targets_.fbo(), kColor, plan.width, plan.height, GL_RGBA, GL_UNSIGNED_BYTE, 4,
                   frame.color);
       }
-      for (const std::string& a : req.aovs) read_aov(plan, a, frame);
+      for (AovId a : req.aovs.ids()) read_aov(plan, a, frame);
     }
-    if (auto e = d_.take_errors("modern frame"); !e.empty())
-      return core::Error{e, core::ErrorKind::kNoGl};
+    if (auto e = d_.take_errors("modern frame")) return core::Error{*e, core::ErrorKind::kNoGl};
     return frame;
   }
 
  private:
   // AO AOVs exist only where the plan has SSAO (and ao_reference only where it asked for it).
-  static core::Error check_ao_request(const core::FramePlan& plan, const core::FrameRequest& req) {
-    for (const std::string& a : req.aovs) {
-      if (a.rfind("ao", 0) != 0) continue;
+  static core::Status check_ao_request(const core::FramePlan& plan, const core::FrameRequest& req) {
+    for (AovId a : req.aovs.ids()) {
+      if (!core::is_ao(a)) continue;
       if (plan.ssao.method == core::SsaoMethod::kOff) {
-        return core::bad_input("modern backend: AOV '" + a + "' needs SSAO on (--ssao vo)");
+        return core::bad_input("modern backend: AOV '" + std::string(core::aov_name(a)) +
+                               "' needs SSAO on (--ssao vo)");
       }
-      if (a == "ao_reference" && !plan.ssao.reference) {
+      if (a == AovId::kAoReference && !plan.ssao.reference) {
         return core::bad_input(
             "modern backend: AOV 'ao_reference' was not planned (PlanSettings::ssao_reference)");
       }
@@ -174,10 +181,8 @@ class ModernBackend final : public core::Backend {
     return {};
   }
 
-  static core::Error check_shadow_request(bool shadows, const core::FrameRequest& req) {
-    if (shadows || (std::find(req.aovs.begin(), req.aovs.end(), "shadow") == req.aovs.end() &&
-                    std::find(req.aovs.begin(), req.aovs.end(), "shadow_raw") == req.aovs.end()))
-      return {};
+  static core::Status check_shadow_request(bool shadows, const core::FrameRequest& req) {
+    if (shadows || !(req.aovs.has(AovId::kShadow) || req.aovs.has(AovId::kShadowRaw))) return {};
     return core::bad_input("modern backend: AOV 'shadow' needs shadows on (PlanSettings::shadows)");
   }
 
@@ -193,11 +198,11 @@ class ModernBackend final : public core::Backend {
     }
   }
 
-  void read_aov(const core::FramePlan& plan, const std::string& name, core::Frame& frame) {
+  void read_aov(const core::FramePlan& plan, AovId name, core::Frame& frame) {
     core::Aov aov;
-    if (name == "shadow" || name == "shadow_raw") {
+    if (name == AovId::kShadow || name == AovId::kShadowRaw) {
       // g (world) x b (drop) of the AO/shadow target: after the bilateral filter, or before it.
-      const GLuint tex = name == "shadow" ? ssao_.filtered() : ssao_.raw();
+      const GLuint tex = name == AovId::kShadow ? ssao_.filtered() : ssao_.raw();
       read_texture_red(tex, plan.width, plan.height, aov.data, 1);
       std::vector<float> drop;
       read_texture_red(tex, plan.width, plan.height, drop, 2);
@@ -205,22 +210,22 @@ class ModernBackend final : public core::Backend {
       frame.aovs[name] = std::move(aov);
       return;
     }
-    if (name.rfind("ao", 0) == 0) {
-      const GLuint tex = name == "ao_raw" ? ssao_.raw()
-                         : name == "ao"   ? ssao_.filtered()
-                                          : ssao_.reference();
+    if (core::is_ao(name)) {
+      const GLuint tex = name == AovId::kAoRaw ? ssao_.raw()
+                         : name == AovId::kAo  ? ssao_.filtered()
+                                               : ssao_.reference();
       read_texture_red(tex, plan.width, plan.height, aov.data);
       frame.aovs[name] = std::move(aov);
       return;
     }
     std::vector<float> rgba;
     const int w = plan.width, h = plan.height;
-    if (name == "depth" || name == "volume") {
+    if (name == AovId::kDepth || name == AovId::kVolume) {
       aov.channels = 1;
-      const int att = name == "depth" ? kDepthLinear : kVolume;
+      const int att = name == AovId::kDepth ? kDepthLinear : kVolume;
       read_rows(d_, targets_.fbo(), att, w, h, GL_RED, GL_FLOAT, 1, aov.data);
     } else {
-      const int att = name == "ambient" ? kAmbient : name == "direct" ? kDirect : kNormal;
+      const int att = name == AovId::kAmbient ? kAmbient : name == AovId::kDirect ? kDirect : kNormal;
       read_rows(d_, targets_.fbo(), att, w, h, GL_RGB, GL_FLOAT, 3, aov.data);
       aov.channels = 3;
     }
@@ -250,4 +255,4 @@ core::Result<std::unique_ptr<core::Backend>> create_backend(const core::GetProcA
   return std::unique_ptr<core::Backend>(std::move(b));
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

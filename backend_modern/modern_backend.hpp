@@ -3,12 +3,12 @@
 
 #include <memory>
 
-#include "core/backend.hpp"
+#include "core/plan/backend.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 // Loads GL 4.5 core entry points from `gpa` for the current context. Fails (kNoGl) when the
 // context is older than 4.5.
 core::Result<std::unique_ptr<core::Backend>> create_backend(const core::GetProcAddress& gpa);
 
-}  // namespace modern
+}  // namespace twinlight::modern

@@ -4,7 +4,7 @@
 
 #include "backend_modern/program.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 namespace {
 
 // depth.vert's uniforms.
@@ -21,7 +21,7 @@ OcclusionQueries::~OcclusionQueries() {
   gl.DeleteProgram(program_);
 }
 
-core::Result<bool> OcclusionQueries::init() {
+core::Status OcclusionQueries::init() {
   auto p = build_program(d_, "depth.vert", "depth.frag", "");
   if (!p) return p.error();
   program_ = *p;
@@ -41,7 +41,7 @@ core::Result<bool> OcclusionQueries::init() {
   gl.EnableVertexArrayAttrib(vao_, 0);
   gl.VertexArrayAttribFormat(vao_, 0, 3, GL_FLOAT, GL_FALSE, 0);
   gl.VertexArrayAttribBinding(vao_, 0, 0);
-  return true;
+  return {};
 }
 
 void OcclusionQueries::issue(const core::FramePlan& plan, GLuint depth_fbo) {
@@ -52,12 +52,14 @@ void OcclusionQueries::issue(const core::FramePlan& plan, GLuint depth_fbo) {
     queries_.resize(n);
     gl.CreateQueries(GL_ANY_SAMPLES_PASSED, GLsizei(n - old), queries_.data() + old);
   }
-  gl.BindFramebuffer(GL_FRAMEBUFFER, depth_fbo);
-  gl.Viewport(0, 0, plan.width, plan.height);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(GL_LEQUAL);
-  gl.DepthMask(GL_FALSE);
-  gl.Disable(GL_CULL_FACE);
+  // Against the pre-pass depth, writing nothing; both faces, so a box the camera is near counts.
+  d_.begin_pass({.framebuffer = depth_fbo,
+                 .width = plan.width,
+                 .height = plan.height,
+                 .depth_test = true,
+                 .depth_func = GL_LEQUAL,
+                 .depth_write = false,
+                 .cull = GL_NONE});
   gl.UseProgram(program_);
   gl.ProgramUniformMatrix4fv(program_, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
   gl.ProgramUniform1i(program_, kDepthMode, 0);
@@ -72,9 +74,6 @@ void OcclusionQueries::issue(const core::FramePlan& plan, GLuint depth_fbo) {
   }
   gl.BindVertexArray(0);
   gl.UseProgram(0);
-  gl.DepthMask(GL_TRUE);
-  gl.DepthFunc(GL_LESS);
-  gl.Enable(GL_CULL_FACE);
   issued_ = true;
 }
 
@@ -102,4 +101,4 @@ void OcclusionQueries::read(const core::FramePlan& plan, core::Frame* frame) {
   }
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

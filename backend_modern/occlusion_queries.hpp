@@ -9,17 +9,17 @@
 #include <vector>
 
 #include "backend_modern/gl_device.hpp"
-#include "core/error.hpp"
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 class OcclusionQueries {
  public:
   explicit OcclusionQueries(GlDevice& d) : d_(d) {}
   ~OcclusionQueries();
-  core::Result<bool> init();
+  core::Status init();
   // Issues the queries into the pre-pass framebuffer `depth_fbo` (its depth attachment is read).
   void issue(const core::FramePlan& plan, GLuint depth_fbo);
   // Waits for the results; visible()[d] says whether draw d goes into the main pass. Adds the
@@ -36,4 +36,4 @@ class OcclusionQueries {
   bool issued_ = false;
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

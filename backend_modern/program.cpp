@@ -2,7 +2,7 @@
 
 #include "shaders/embedded.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 namespace {
 
 core::Result<GLuint> compile(GlDevice& d, GLenum stage, const char* name,
@@ -56,4 +56,4 @@ core::Result<GLuint> build_program(GlDevice& d, const char* vertex_name, const c
   return prog;
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

@@ -4,11 +4,11 @@
 #include <string>
 
 #include "backend_modern/gl_device.hpp"
-#include "core/error.hpp"
+#include "core/base/error.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 core::Result<GLuint> build_program(GlDevice& d, const char* vertex_name, const char* fragment_name,
                                    const std::string& defines);
 
-}  // namespace modern
+}  // namespace twinlight::modern

@@ -1,6 +1,6 @@
 #include "backend_modern/render_targets.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 RenderTargets::~RenderTargets() {
   release();
@@ -21,9 +21,8 @@ void RenderTargets::ensure(int width, int height) {
   static const GLenum kFormats[kAttachmentCount] = {GL_RGBA8,   GL_RGBA32F, GL_RGBA32F,
                                                     GL_RGBA32F, GL_R32F,    GL_R32F};
   gl.CreateFramebuffers(1, &fbo_);
-  gl.CreateTextures(GL_TEXTURE_2D, kAttachmentCount, tex_);
   for (int i = 0; i < kAttachmentCount; ++i) {
-    gl.TextureStorage2D(tex_[i], 1, kFormats[i], width, height);
+    tex_[i] = d_.create_texture({.format = kFormats[i], .width = width, .height = height});
     gl.NamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0 + i, tex_[i], 0);
   }
   gl.CreateRenderbuffers(1, &depth_);
@@ -52,4 +51,4 @@ void RenderTargets::clear(bool with_aovs) {
   d_.gl.ClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &one);
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

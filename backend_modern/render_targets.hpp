@@ -5,7 +5,7 @@
 
 #include "backend_modern/gl_device.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 enum Attachment { kColor = 0, kAmbient, kDirect, kNormal, kDepthLinear, kVolume, kAttachmentCount };
 
@@ -27,4 +27,4 @@ class RenderTargets {
   GLuint tex_[kAttachmentCount] = {};
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

@@ -7,17 +7,17 @@
 
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
-#include "core/error.hpp"
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 class ShadowCascadePass {
  public:
   explicit ShadowCascadePass(GlDevice& d) : d_(d) {}
   ~ShadowCascadePass();
-  core::Result<bool> init();
+  core::Status init();
   void draw(const core::FramePlan& plan, const MeshCache& meshes, core::Frame* frame,
             bool time_passes);
   // The depth array, set up for hardware compare (sampler2DArrayShadow, linear: 2x2 PCF a tap).
@@ -32,4 +32,4 @@ class ShadowCascadePass {
   int resolution_ = 0, layers_ = 0;
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

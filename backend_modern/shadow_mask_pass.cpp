@@ -7,7 +7,7 @@
 
 #include "backend_modern/program.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 namespace {
 
 // Uniform locations fixed by layout(location) in shadow_mask.frag.
@@ -28,17 +28,17 @@ ShadowMaskPass::~ShadowMaskPass() {
   d_.gl.DeleteVertexArrays(1, &vao_);
 }
 
-core::Result<bool> ShadowMaskPass::init() {
+core::Status ShadowMaskPass::init() {
   auto p = build_program(d_, "fullscreen.vert", "shadow_mask.frag", "");
   if (!p) return p.error();
   program_ = *p;
   d_.gl.CreateVertexArrays(1, &vao_);
-  return true;
+  return {};
 }
 
 void ShadowMaskPass::draw(const core::FramePlan& plan, GLuint depth, GLuint shadow_array,
-                          core::Frame* frame, bool time_passes) {
-  PassTimer t(d_, frame, "shadow_mask", time_passes);
+                          GLuint target, core::Frame* frame, bool time_passes) {
+  PassTimer t(d_, frame, core::Pass::kShadowMask, time_passes);
   const core::ShadowPlan& s = plan.shadows;
   auto& gl = d_.gl;
   const int n = std::min<int>(int(s.cascades.size()), core::kMaxCascades);
@@ -50,11 +50,11 @@ void ShadowMaskPass::draw(const core::FramePlan& plan, GLuint depth, GLuint shad
     bias[c] = {s.cascades[c].bias_min, s.cascades[c].bias_max, s.cascades[c].static_bias};
     to_shadow[c] = s.cascades[c].view_to_shadow;
   }
-  gl.Viewport(0, 0, plan.width, plan.height);
-  gl.Disable(GL_DEPTH_TEST);
-  gl.Disable(GL_BLEND);
-  gl.Disable(GL_CULL_FACE);
-  gl.ColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE);  // g: the world shadow
+  d_.begin_pass({.framebuffer = target,
+                 .width = plan.width,
+                 .height = plan.height,
+                 .cull = GL_NONE,
+                 .color_mask = {GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE}});  // g: shadow, a: depth
   gl.UseProgram(program_);
   gl.BindTextureUnit(0, depth);
   gl.BindTextureUnit(1, shadow_array);
@@ -74,7 +74,6 @@ void ShadowMaskPass::draw(const core::FramePlan& plan, GLuint depth, GLuint shad
   gl.BindTextureUnit(0, 0);
   gl.BindTextureUnit(1, 0);
   gl.UseProgram(0);
-  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

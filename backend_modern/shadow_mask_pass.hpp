@@ -6,19 +6,19 @@
 #pragma once
 
 #include "backend_modern/gl_device.hpp"
-#include "core/error.hpp"
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 class ShadowMaskPass {
  public:
   explicit ShadowMaskPass(GlDevice& d) : d_(d) {}
   ~ShadowMaskPass();
-  core::Result<bool> init();
-  // Draws into the bound framebuffer's g channel only (colour mask), full screen.
-  void draw(const core::FramePlan& plan, GLuint depth_texture, GLuint shadow_array,
+  core::Status init();
+  // Draws into `target`'s g channel only (colour mask), full screen.
+  void draw(const core::FramePlan& plan, GLuint depth_texture, GLuint shadow_array, GLuint target,
             core::Frame* frame, bool time_passes);
 
  private:
@@ -26,4 +26,4 @@ class ShadowMaskPass {
   GLuint program_ = 0, vao_ = 0;
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

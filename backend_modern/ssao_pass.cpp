@@ -5,9 +5,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "backend_modern/program.hpp"
-#include "core/ssao_plan.hpp"
+#include "core/ssao/ssao_plan.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 namespace {
 
 // Uniform locations fixed by layout(location) in ssao.frag and bilateral.frag.
@@ -28,8 +28,9 @@ enum : GLint {
   kSlices = 134,
   kSteps = 135,
   kConnect = 136,  // ssao.frag
+  kBackFaces = 137,
 };
-enum : GLint { kBilateralProjection = 0, kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };
+enum : GLint { kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };  // bilateral.frag
 
 }  // namespace
 
@@ -41,7 +42,7 @@ SsaoPass::~SsaoPass() {
   gl.DeleteTextures(kTargets, tex_);
 }
 
-core::Result<bool> SsaoPass::init() {
+core::Status SsaoPass::init() {
   auto vo = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 0\n");
   if (!vo) return vo.error();
   vo_ = *vo;
@@ -59,7 +60,7 @@ core::Result<bool> SsaoPass::init() {
   if (!bil) return bil.error();
   bilateral_ = *bil;
   d_.gl.CreateVertexArrays(1, &vao_);  // the full-screen triangle needs no attribute
-  return true;
+  return {};
 }
 
 void SsaoPass::ensure(int width, int height) {
@@ -67,15 +68,10 @@ void SsaoPass::ensure(int width, int height) {
   auto& gl = d_.gl;
   gl.DeleteFramebuffers(kTargets, fbo_);
   gl.DeleteTextures(kTargets, tex_);
-  gl.CreateTextures(GL_TEXTURE_2D, kTargets, tex_);
-  gl.CreateFramebuffers(kTargets, fbo_);
   for (int i = 0; i < kTargets; ++i) {
-    gl.TextureStorage2D(tex_[i], 1, GL_RGBA32F, width, height);
-    gl.TextureParameteri(tex_[i], GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.TextureParameteri(tex_[i], GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.TextureParameteri(tex_[i], GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.TextureParameteri(tex_[i], GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl.NamedFramebufferTexture(fbo_[i], GL_COLOR_ATTACHMENT0, tex_[i], 0);
+    tex_[i] = d_.create_texture(
+        {.format = GL_RGBA32F, .width = width, .height = height, .filter = GL_LINEAR});
+    fbo_[i] = d_.create_framebuffer(tex_[i], false);
   }
   width_ = width;
   height_ = height;
@@ -84,7 +80,8 @@ void SsaoPass::ensure(int width, int height) {
 void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, int target) {
   auto& gl = d_.gl;
   const core::SsaoPlan& s = plan.ssao;
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_[target]);
+  d_.begin_pass({.framebuffer = fbo_[target], .width = plan.width, .height = plan.height, .cull = GL_NONE});
+  gl.BindVertexArray(vao_);
   gl.UseProgram(prog);
   gl.BindTextureUnit(0, depth);
   gl.ProgramUniformMatrix4fv(prog, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
@@ -96,6 +93,10 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
     gl.ProgramUniform1i(prog, kPairs, int(s.points.size() / 2));
     gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
     gl.ProgramUniform1f(prog, kConnect, s.connect);
+  }
+  if (prog == vo_ || prog == reference_) {
+    gl.ProgramUniform1i(prog, kBackFaces, s.back_faces && back_ != 0);
+    gl.BindTextureUnit(2, back_);
   }
   if (!s.points.empty()) {
     gl.ProgramUniform2fv(prog, kPoints, GLsizei(std::min<size_t>(s.points.size(), 17)),
@@ -120,15 +121,12 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void SsaoPass::filter(const core::FramePlan& plan, GLuint depth, int from, int to,
-                      glm::vec2 direction) {
+void SsaoPass::filter(const core::FramePlan& plan, int from, int to, glm::vec2 direction) {
   auto& gl = d_.gl;
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_[to]);
+  d_.begin_pass({.framebuffer = fbo_[to], .width = plan.width, .height = plan.height, .cull = GL_NONE});
+  gl.BindVertexArray(vao_);
   gl.UseProgram(bilateral_);
   gl.BindTextureUnit(0, tex_[from]);
-  gl.BindTextureUnit(1, depth);
-  gl.ProgramUniformMatrix4fv(bilateral_, kBilateralProjection, 1, GL_FALSE,
-                             glm::value_ptr(plan.projection));
   gl.ProgramUniform2f(bilateral_, kDirection, direction.x, direction.y);
   gl.ProgramUniform1f(bilateral_, kThreshold, plan.ssao.depth_threshold);
   gl.ProgramUniform1fv(bilateral_, kBilateralWeights, 5, core::kBilateralWeights);
@@ -136,49 +134,36 @@ void SsaoPass::filter(const core::FramePlan& plan, GLuint depth, int from, int t
 }
 
 void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* frame, bool time_passes,
-                    const std::function<void()>& write_shadows) {
+                    const std::function<void(GLuint)>& write_shadows) {
   ensure(plan.width, plan.height);
   auto& gl = d_.gl;
-  gl.Viewport(0, 0, plan.width, plan.height);
-  gl.Disable(GL_DEPTH_TEST);
-  gl.Disable(GL_CULL_FACE);
-  gl.Disable(GL_BLEND);
-  gl.BindVertexArray(vao_);
   if (plan.ssao.method == core::SsaoMethod::kOff) {
-    const float none[4] = {0.5f, 1.0f, 1.0f, 1.0f};  // a plane's AO; both shadows lit
+    // A plane's AO; both shadows lit; the depth the shadow mask pass writes into a.
+    const float none[4] = {0.5f, 1.0f, 1.0f, 1.0f};
     gl.ClearNamedFramebufferfv(fbo_[kRaw], GL_COLOR, 0, none);
   } else {
-    PassTimer t(d_, frame, "ssao", time_passes);
+    PassTimer t(d_, frame, core::Pass::kSsao, time_passes);
     const core::SsaoMethod m = plan.ssao.method;
     estimate(m == core::SsaoMethod::kPoints    ? points_
              : m == core::SsaoMethod::kHorizon ? horizon_
                                                : vo_,
              plan, depth, kRaw);
   }
-  if (write_shadows) {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_[kRaw]);
-    write_shadows();
-    gl.Viewport(0, 0, plan.width, plan.height);
-    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    gl.Disable(GL_DEPTH_TEST);
-    gl.Disable(GL_CULL_FACE);
-    gl.Disable(GL_BLEND);
-    gl.BindVertexArray(vao_);
-  }
+  if (write_shadows) write_shadows(fbo_[kRaw]);
   {
-    PassTimer t(d_, frame, "bilateral", time_passes);
-    filter(plan, depth, kRaw, kPing, {1, 0});
-    filter(plan, depth, kPing, kFiltered, {0, 1});
+    PassTimer t(d_, frame, core::Pass::kBilateral, time_passes);
+    filter(plan, kRaw, kPing, {1, 0});
+    filter(plan, kPing, kFiltered, {0, 1});
   }
   if (plan.ssao.reference) {
-    PassTimer t(d_, frame, "ssao_reference", time_passes);
+    PassTimer t(d_, frame, core::Pass::kSsaoReference, time_passes);
     estimate(reference_, plan, depth, kReference);
   }
   gl.BindVertexArray(0);
   gl.BindTextureUnit(0, 0);
   gl.BindTextureUnit(1, 0);
+  gl.BindTextureUnit(2, 0);
   gl.UseProgram(0);
-  gl.Enable(GL_CULL_FACE);
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

@@ -1,5 +1,5 @@
 // ssao_pass.hpp: line-integral SSAO (shaders/ssao.frag) from the pre-pass depth into a
-// three-channel target (AO; the two shadow channels later), then the shared 5x5 cross-bilateral
+// three-channel target (r: AO; g and b, the world and drop shadows, written by their passes), then the shared 5x5 cross-bilateral
 // filter (shaders/bilateral.frag, two separable passes). With plan.ssao.reference it also fills
 // ao_reference, the same estimator over a dense grid of lines.
 #pragma once
@@ -7,23 +7,25 @@
 #include <functional>
 
 #include "backend_modern/gl_device.hpp"
-#include "core/error.hpp"
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 class SsaoPass {
  public:
   explicit SsaoPass(GlDevice& d) : d_(d) {}
   ~SsaoPass();
-  core::Result<bool> init();
+  core::Status init();
   // Fills ao_raw (and ao_reference when planned), then filters into filtered(). Between the two,
   // `write_shadows` draws into the raw target's shadow channels (g: world shadow, b: drop
-  // shadow) with that target's framebuffer bound, so the filter runs over AO and shadows at once.
+  // shadow) into the framebuffer it is given, so the filter runs over AO and shadows at once.
   // With SSAO off the raw target is cleared to (0.5, 1, 1, 1) and only the shadows are drawn.
   void draw(const core::FramePlan& plan, GLuint depth_texture, core::Frame* frame, bool time_passes,
-            const std::function<void()>& write_shadows = {});
+            const std::function<void(GLuint target)>& write_shadows = {});
+  // The back-face depth layer for this frame (SsaoPlan::back_faces), or 0.
+  void set_back_depth(GLuint texture) { back_ = texture; }
   GLuint raw() const { return tex_[kRaw]; }
   GLuint filtered() const { return tex_[kFiltered]; }
   GLuint reference() const { return tex_[kReference]; }
@@ -32,11 +34,12 @@ class SsaoPass {
   enum { kRaw, kPing, kFiltered, kReference, kTargets };
   void ensure(int width, int height);
   void estimate(GLuint program, const core::FramePlan& plan, GLuint depth, int target);
-  void filter(const core::FramePlan& plan, GLuint depth, int from, int to, glm::vec2 direction);
+  void filter(const core::FramePlan& plan, int from, int to, glm::vec2 direction);
   GlDevice& d_;
   GLuint vo_ = 0, points_ = 0, horizon_ = 0, reference_ = 0, bilateral_ = 0, vao_ = 0;
+  GLuint back_ = 0;
   GLuint tex_[kTargets] = {}, fbo_[kTargets] = {};
   int width_ = 0, height_ = 0;
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

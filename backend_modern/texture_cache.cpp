@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <bit>
 
-namespace modern {
+namespace twinlight::modern {
 
 TextureCache::~TextureCache() {
   release();
@@ -36,4 +36,4 @@ void TextureCache::sync(const std::vector<core::Texture>* textures, uint64_t rev
   revision_ = revision;
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

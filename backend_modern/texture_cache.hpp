@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "backend_modern/gl_device.hpp"
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 class TextureCache {
  public:
@@ -24,4 +24,4 @@ class TextureCache {
   uint64_t revision_ = 0;
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

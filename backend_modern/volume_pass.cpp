@@ -3,9 +3,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "backend_modern/program.hpp"
-#include "core/mesh_builder.hpp"
+#include "core/base/mesh_builder.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 namespace {
 
 // Uniform locations fixed by layout(location) in volume.vert / volume.frag.
@@ -52,14 +52,14 @@ VolumePass::Proxy VolumePass::upload(const core::Mesh& mesh) {
   return p;
 }
 
-core::Result<bool> VolumePass::init() {
+core::Status VolumePass::init() {
   auto p = build_program(d_, "volume.vert", "volume.frag", "");
   if (!p) return p.error();
   program_ = *p;
   // A coarse ball (16 x 10, inscribed: scale_bias >= 1.05 covers its flats) and the unit cube.
   ball_ = upload(core::make_uv_sphere(1.0f, 16, 10));
   cube_ = upload(core::make_box(glm::vec3(2.0f)));
-  return true;
+  return {};
 }
 
 void VolumePass::ensure(int width, int height) {
@@ -67,12 +67,8 @@ void VolumePass::ensure(int width, int height) {
   auto& gl = d_.gl;
   gl.DeleteFramebuffers(1, &fbo_);
   gl.DeleteTextures(1, &keep_);
-  gl.CreateTextures(GL_TEXTURE_2D, 1, &keep_);
-  gl.TextureStorage2D(keep_, 1, GL_R32F, width, height);
-  gl.TextureParameteri(keep_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  gl.TextureParameteri(keep_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  gl.CreateFramebuffers(1, &fbo_);
-  gl.NamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0, keep_, 0);
+  keep_ = d_.create_texture({.format = GL_R32F, .width = width, .height = height});
+  fbo_ = d_.create_framebuffer(keep_, false);
   width_ = width;
   height_ = height;
 }
@@ -80,15 +76,16 @@ void VolumePass::ensure(int width, int height) {
 void VolumePass::draw(const core::FramePlan& plan, GLuint depth_texture) {
   ensure(plan.width, plan.height);
   auto& gl = d_.gl;
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  // Back faces: one fragment per pixel, camera inside or out; keep *= 1 - b.
+  d_.begin_pass({.framebuffer = fbo_,
+                 .width = plan.width,
+                 .height = plan.height,
+                 .cull = GL_FRONT,
+                 .blend = true,
+                 .blend_src = GL_ZERO,
+                 .blend_dst = GL_SRC_COLOR});
   const float one[4] = {1, 1, 1, 1};
   gl.ClearNamedFramebufferfv(fbo_, GL_COLOR, 0, one);
-  gl.Viewport(0, 0, plan.width, plan.height);
-  gl.Disable(GL_DEPTH_TEST);
-  gl.Enable(GL_CULL_FACE);
-  gl.CullFace(GL_FRONT);  // back faces: one fragment per pixel, camera inside or out
-  gl.Enable(GL_BLEND);
-  gl.BlendFunc(GL_ZERO, GL_SRC_COLOR);  // keep *= 1 - b
   gl.UseProgram(program_);
   gl.BindTextureUnit(0, depth_texture);
   gl.ProgramUniformMatrix4fv(program_, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
@@ -108,9 +105,7 @@ void VolumePass::draw(const core::FramePlan& plan, GLuint depth_texture) {
   }
   gl.BindVertexArray(0);
   gl.BindTextureUnit(0, 0);
-  gl.Disable(GL_BLEND);
-  gl.CullFace(GL_BACK);
   gl.UseProgram(0);
 }
 
-}  // namespace modern
+}  // namespace twinlight::modern

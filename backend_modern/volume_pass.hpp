@@ -5,16 +5,16 @@
 #pragma once
 
 #include "backend_modern/gl_device.hpp"
-#include "core/error.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace modern {
+namespace twinlight::modern {
 
 class VolumePass {
  public:
   explicit VolumePass(GlDevice& d) : d_(d) {}
   ~VolumePass();
-  core::Result<bool> init();
+  core::Status init();
   void draw(const core::FramePlan& plan, GLuint depth_texture);
   GLuint keep_texture() const { return keep_; }  // prod (1 - b_i): the main pass reads 1 - it
 
@@ -31,4 +31,4 @@ class VolumePass {
   Proxy ball_, cube_;
 };
 
-}  // namespace modern
+}  // namespace twinlight::modern

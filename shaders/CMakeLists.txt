@@ -8,5 +8,6 @@ add_custom_command(
   DEPENDS ${shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMENT "embedding shaders" VERBATIM)
 add_library(twinlight_shaders STATIC ${embedded})
-target_include_directories(twinlight_shaders PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(twinlight_shaders PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+set_target_properties(twinlight_shaders PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set(TWINLIGHT_SHADER_FILES ${shader_files} PARENT_SCOPE)

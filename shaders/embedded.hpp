@@ -3,9 +3,9 @@
 
 #include <string_view>
 
-namespace shaders {
+namespace twinlight::shaders {
 
 // The text of shaders/NAME ("forward.frag"), or empty when there is no such file.
 std::string_view source(std::string_view name);
 
-}  // namespace shaders
+}  // namespace twinlight::shaders

@@ -56,7 +56,7 @@ void main() {
   // core/ssao_plan.hpp: visibility = clamp(2 (1 - ao), 0, 1) scales the ambient in the colour only.
   float visibility = 1.0;
   if (u_use_ao != 0) visibility = clamp(2.0 * (1.0 - texelFetch(u_ao, ivec2(gl_FragCoord.xy), 0).r), 0.0, 1.0);
-  // The sun's shadow (1 lit, 0 shadowed; DESIGN.md: it multiplies `direct`), after the filter.
+  // The sun's shadow (1 lit, 0 shadowed; docs/aovs.md: it multiplies `direct`), after the filter.
   float shadow = 1.0;
   // The drop shadow (b) darkens the whole light by its strength, so it shows inside world shadow.
   float drop = 1.0;

@@ -24,7 +24,9 @@ layout(location = 4) uniform float u_far_split[8];
 layout(location = 12) uniform vec3 u_bias[8];  // min, max, static (the map's depth units)
 layout(location = 20) uniform mat4 u_view_to_shadow[8];
 
-layout(location = 0) out vec4 o_mask;  // written to g alone (colour mask): 1 lit, 0 shadowed
+// Written to g and a (colour mask): g 1 lit, 0 shadowed; a the linear view depth the bilateral
+// filter tests (1e30: background), as ssao.frag writes it, for frames without SSAO.
+layout(location = 0) out vec4 o_mask;
 
 void main() {
   ivec2 pix = ivec2(gl_FragCoord.xy);
@@ -76,5 +78,5 @@ void main() {
       }
     }
   }
-  o_mask = vec4(lit);
+  o_mask = vec4(lit, lit, lit, d < 1.0 ? z : 1e30);
 }

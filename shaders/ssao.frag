@@ -12,6 +12,7 @@
 #define TL_POINTS 0
 #endif
 layout(binding = 0) uniform sampler2D u_depth;  // window depth of the pre-pass
+layout(binding = 2) uniform sampler2D u_back;   // the nearest back face (core::SsaoPlan::back_faces)
 
 layout(location = 0) uniform mat4 u_projection;
 layout(location = 1) uniform float u_radius;
@@ -25,15 +26,21 @@ layout(location = 25) uniform float u_weights[17];
 layout(location = 42) uniform float u_tile[64];
 layout(location = 106) uniform vec3 u_ball[16];
 layout(location = 136) uniform float u_connect;  // core::SsaoPlan::connect (0: the plain pair rule)
+layout(location = 137) uniform int u_back_faces;  // core::SsaoPlan::back_faces
 
-layout(location = 0) out vec4 o_ao;  // r: AO; g, b: the shadow channels (1 until shadows land)
+// r: AO; g, b: 1 here (the shadow mask and drop shadow passes write them); a: the linear view
+// depth the bilateral filter tests (1e30: background).
+layout(location = 0) out vec4 o_ao;
 
-float view_depth(ivec2 p) {
-  p = clamp(p, ivec2(0), textureSize(u_depth, 0) - 1);
-  float d = texelFetch(u_depth, p, 0).r;
+float linear_depth(float d) {
   if (d >= 1.0) return 1e30;  // background: infinitely far behind
   float ndc = 2.0 * d - 1.0;  // invert the GL perspective depth
   return u_projection[3][2] / (ndc + u_projection[2][2]);
+}
+
+float view_depth(ivec2 p) {
+  p = clamp(p, ivec2(0), textureSize(u_depth, 0) - 1);
+  return linear_depth(texelFetch(u_depth, p, 0).r);
 }
 
 // The view-space point at window position `px` and view depth z (perspective, core's projection).
@@ -61,6 +68,13 @@ float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, ou
   }
   float zs = view_depth(texel);
   float d = z * (1.0 - z / zs);
+  if (u_back_faces != 0) {
+    // The occupied interval is [d, d_back]; no back face behind the front one: open, as below.
+    float zb = linear_depth(texelFetch(u_back, texel, 0).r);
+    float db = zb > zs && zb < 1e29 ? z * (1.0 - z / zb) : 1e30;
+    valid = db >= -h;
+    if (valid) return clamp((min(h, db) - max(-h, d)) / (2.0 * h), 0.0, 1.0);
+  }
   valid = d >= -h;
   if (!valid && u_connect > 0.0) {
     float dist = distance(view_point(vec2(texel) + 0.5, zs), view_point(center_px, z));
@@ -86,7 +100,7 @@ void main() {
   ivec2 pix = ivec2(gl_FragCoord.xy);
   float z = view_depth(pix);
   if (z > 1e29) {
-    o_ao = vec4(0.5, 1.0, 1.0, 1.0);
+    o_ao = vec4(0.5, 1.0, 1.0, 1e30);
     return;
   }
   float r_px = min(u_radius * u_pixels_per_unit / z, u_max_radius_px);
@@ -132,5 +146,5 @@ void main() {
     ao += pair_value(c, z, r_px, rot * u_points[1 + 2 * i], u_weights[1 + 2 * i], u_weights[2 + 2 * i]);
   }
 #endif
-  o_ao = vec4(ao, 1.0, 1.0, 1.0);
+  o_ao = vec4(ao, 1.0, 1.0, z);
 }

@@ -17,7 +17,8 @@ layout(location = 126) uniform float u_step_radii[8];
 layout(location = 134) uniform int u_slices;
 layout(location = 135) uniform int u_steps;
 
-layout(location = 0) out vec4 o_ao;  // r: AO; g, b: the shadow channels (1 until shadows land)
+// r: AO; g, b: 1 here (the shadow passes write them); a: linear view depth (ssao.frag).
+layout(location = 0) out vec4 o_ao;
 
 const float kPi = 3.14159265358979;
 
@@ -57,7 +58,7 @@ void main() {
   ivec2 size = textureSize(u_depth, 0);
   float z = view_depth(pix);
   if (z > 1e29) {
-    o_ao = vec4(0.5, 1.0, 1.0, 1.0);
+    o_ao = vec4(0.5, 1.0, 1.0, 1e30);
     return;
   }
   vec3 p = view_position(pix);
@@ -104,5 +105,5 @@ void main() {
   // estimator, 1 on any plane with any 2 slices, where the plain mean reads a 60-degree plane
   // 0.95..1.04 by slice angle.
   visibility = clamp(visibility / max(open, 1e-6), 0.0, 1.0);
-  o_ao = vec4(1.0 - 0.5 * visibility, 1.0, 1.0, 1.0);
+  o_ao = vec4(1.0 - 0.5 * visibility, 1.0, 1.0, z);
 }

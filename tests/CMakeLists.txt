@@ -2,12 +2,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(TWINLIGHT_ASSETS "${PROJECT_SOURCE_DIR}/../shared/assets" CACHE PATH "shared test assets")
+# Third-party models and malformed files, with their licences and sources (assets/MANIFEST.txt).
+set(TWINLIGHT_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 set(TWINLIGHT_TEST_SCENES "${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 
 file(GLOB core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(core_tests ${core_test_sources})
-target_link_libraries(core_tests PRIVATE twinlight_core GTest::gtest_main PkgConfig::OIIO)
+target_link_libraries(core_tests PRIVATE twinlight_core twinlight_reference GTest::gtest_main PkgConfig::OIIO)
 target_compile_definitions(core_tests PRIVATE
   TWINLIGHT_ASSETS="${TWINLIGHT_ASSETS}" TWINLIGHT_TEST_SCENES="${TWINLIGHT_TEST_SCENES}")
 gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
@@ -15,7 +16,7 @@ gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60 PROPERT
 # Google Benchmark for core; ctest runs it once, briefly, so it cannot rot (it asserts no speed).
 find_package(benchmark REQUIRED)
 add_executable(core_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/core_bench.cpp)
-target_link_libraries(core_bench PRIVATE twinlight_core benchmark::benchmark)
+target_link_libraries(core_bench PRIVATE twinlight_core twinlight_reference benchmark::benchmark)
 add_test(NAME bench.core_bench_runs COMMAND core_bench --benchmark_min_time=0.01)
 set_tests_properties(bench.core_bench_runs PROPERTIES LABELS bench)
 
@@ -25,7 +26,8 @@ if(TWINLIGHT_GL)
        ${CMAKE_CURRENT_SOURCE_DIR}/platforms/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/modern/*_test.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/legacy/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*_test.cpp)
   add_executable(gl_tests ${gl_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/gl_test_support.cpp)
-  target_link_libraries(gl_tests PRIVATE twinlight_session twinlight_modern twinlight_legacy twinlight_demo twinlight_plot GTest::gtest_main PkgConfig::OIIO)
+  target_link_libraries(gl_tests PRIVATE twinlight_platform twinlight_modern twinlight_legacy twinlight_core
+                      twinlight_reference twinlight_demo twinlight_plot GTest::gtest_main PkgConfig::OIIO)
   target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(gl_tests PRIVATE
     TWINLIGHT_ASSETS="${TWINLIGHT_ASSETS}" TWINLIGHT_TEST_SCENES="${TWINLIGHT_TEST_SCENES}"
@@ -37,7 +39,8 @@ if(TWINLIGHT_GL)
   # liblsan), so every allocation of the process, Mesa's included, is tracked; a leak at exit makes
   # the test's process fail. tests/leak/lsan.supp names what is the driver's, not ours.
   add_executable(leak_tests ${CMAKE_CURRENT_SOURCE_DIR}/leak/cycles_test.cpp)
-  target_link_libraries(leak_tests PRIVATE twinlight_session twinlight_modern twinlight_legacy GTest::gtest_main)
+  target_link_libraries(leak_tests PRIVATE twinlight_platform twinlight_modern twinlight_legacy twinlight_core
+                      GTest::gtest_main)
   target_link_options(leak_tests PRIVATE -fsanitize=leak)
   gtest_discover_tests(leak_tests TEST_PREFIX "leak." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS leak
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/leak/lsan.supp:print_suppressions=1")

@@ -3,13 +3,21 @@
 #include <array>
 #include <cstdio>
 
-#include "core/builtin_scene.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace testing_gl {
 
 platform::Session open_or_fail(const std::string& backend, const std::string& platform, int w,
                                int h) {
-  auto s = platform::open_session({backend, platform, w, h});
+  const auto b = platform::parse_backend_choice(backend);
+  const auto p = platform::parse_platform_choice(platform);
+  if (!b || !p) {
+    ADD_FAILURE() << "no such backend or platform: " << backend << " on " << platform;
+    return {};
+  }
+  auto s = platform::open_session({*b, *p, w, h});
   if (!s) {
     ADD_FAILURE() << "no " << backend << " context on " << platform << ": " << s.error().message;
     return {};
@@ -37,7 +45,14 @@ core::Frame render_or_fail(platform::Session& s, const core::FramePlan& plan,
     return {};
   }
   core::FrameRequest req;
-  req.aovs = aovs;
+  for (const std::string& name : aovs) {
+    const auto id = core::parse_aov(name);
+    if (!id) {
+      ADD_FAILURE() << "no AOV named " << name;
+      return {};
+    }
+    req.aovs.add(*id);
+  }
   auto f = s.backend->render(plan, req);
   if (!f) {
     ADD_FAILURE() << s.backend->name() << ": " << f.error().message;

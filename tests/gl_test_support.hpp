@@ -7,10 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
-#include "core/scene.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/base/scene.hpp"
 #include "platforms/context/session.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace testing_gl {
 

@@ -1,4 +1,4 @@
-#include "core/culling.hpp"
+#include "core/base/culling.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #define TL_CULL_CLONES
 #endif
 
-namespace core {
+namespace twinlight::core {
 
 void BoundsSoA::clear() {
   for (auto* v : {&cx, &cy, &cz, &radius, &min_x, &min_y, &min_z, &max_x, &max_y, &max_z})
@@ -168,4 +168,4 @@ size_t cull_small_perspective(const BoundsSoA& b, const glm::vec3& eye, float pi
   return count_kept(keep, n);
 }
 
-}  // namespace core
+}  // namespace twinlight::core

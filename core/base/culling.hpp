@@ -12,9 +12,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct BoundsSoA {
   std::vector<float> cx, cy, cz, radius;                        // bounding spheres
@@ -50,4 +50,4 @@ size_t cull_small_ortho(const BoundsSoA& b, float unit, float min_size, uint8_t*
 size_t cull_small_perspective(const BoundsSoA& b, const glm::vec3& eye, float pixels_per_unit,
                               float min_px, uint8_t* keep);
 
-}  // namespace core
+}  // namespace twinlight::core

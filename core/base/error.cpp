@@ -1,6 +1,6 @@
-#include "core/error.hpp"
+#include "core/base/error.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 std::string one_line(std::string s) {
   if (s.rfind("[json.exception.", 0) == 0 && s.find("] ") != std::string::npos)
@@ -12,4 +12,4 @@ std::string one_line(std::string s) {
   return s;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,14 +1,18 @@
-// error.hpp: input errors as values. A message names the file, the key path and the problem;
-// the command line maps an Error to exit code 2 (bad input) or 3 (no usable GL context).
+// error.hpp: errors as values. A message names the file, the key path and the problem; the kind
+// says whose fault it is. The command line maps kinds to exit codes (platforms/apps/cli).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
 
-namespace core {
+namespace twinlight::core {
 
-enum class ErrorKind { kBadInput = 2, kNoGl = 3 };
+enum class ErrorKind {
+  kBadInput,  // the user's input: a file, a flag, a value
+  kNoGl,      // no usable GL context or driver (or a GL error inside a frame)
+};
 
 struct Error {
   std::string message;
@@ -35,6 +39,21 @@ class Result {
   std::variant<T, Error> v_;
 };
 
+// Success or an Error: what a function returns that has no value to give.
+template <>
+class Result<void> {
+ public:
+  Result() = default;
+  Result(Error error) : error_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
+  bool ok() const { return !error_.has_value(); }
+  explicit operator bool() const { return ok(); }
+  const Error& error() const { return *error_; }
+
+ private:
+  std::optional<Error> error_;
+};
+using Status = Result<void>;
+
 // A message as one line: newlines become spaces, trailing spaces go, and a JSON library's
 // "[json.exception.parse_error.101] " id is dropped (tinygltf and nlohmann both emit them).
 std::string one_line(std::string s);
@@ -43,4 +62,4 @@ inline Error bad_input(std::string message) {
   return Error{std::move(message), ErrorKind::kBadInput};
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,20 +1,52 @@
-#include "core/frame.hpp"
+#include "core/base/frame.hpp"
 
-namespace core {
+#include <array>
 
-const std::vector<std::string>& all_aov_names() {
-  static const std::vector<std::string> names = {
-      "ao",     "ao_raw",  "ao_reference", "ao_truth", "shadow", "shadow_raw", "shadow_reference",
-      "volume", "ambient", "direct",       "normal",   "depth"};
-  return names;
-}
+namespace twinlight::core {
+namespace {
 
-int aov_channels(const std::string& name) {
-  if (name == "ambient" || name == "direct" || name == "normal") return 3;
-  for (const std::string& n : all_aov_names()) {
-    if (n == name) return 1;
+constexpr std::array<std::string_view, kAovCount> kAovNames = {
+    "ao",     "ao_raw",  "ao_reference", "ao_truth", "shadow", "shadow_raw", "shadow_reference",
+    "volume", "ambient", "direct",       "normal",   "depth"};
+
+constexpr std::array<std::string_view, 21> kPassNames = {
+    "depth",            "occlusion_queries", "volumes",          "ssao",
+    "bilateral",        "ssao_reference",    "shadow_cascade_1", "shadow_cascade_2",
+    "shadow_cascade_3", "shadow_cascade_4",  "shadow_cascade_5", "shadow_cascade_6",
+    "shadow_cascade_7", "shadow_cascade_8",  "shadow_mask",      "sun_map",
+    "drop_shadow",      "main",              "readback",         "aovs",
+    "depth_back"};
+static_assert(size_t(Pass::kDepthBack) + 1 == kPassNames.size());
+
+}  // namespace
+
+std::string_view aov_name(AovId id) { return kAovNames[size_t(id)]; }
+
+std::optional<AovId> parse_aov(std::string_view name) {
+  for (size_t i = 0; i < kAovNames.size(); ++i) {
+    if (kAovNames[i] == name) return AovId(i);
   }
-  return 0;
+  return std::nullopt;
 }
 
-}  // namespace core
+int aov_channels(AovId id) {
+  return id == AovId::kAmbient || id == AovId::kDirect || id == AovId::kNormal ? 3 : 1;
+}
+
+const std::vector<AovId>& all_aovs() {
+  static const std::vector<AovId> ids = [] {
+    std::vector<AovId> v;
+    for (int i = 0; i < kAovCount; ++i) v.push_back(AovId(i));
+    return v;
+  }();
+  return ids;
+}
+
+bool is_ao(AovId id) {
+  return id == AovId::kAo || id == AovId::kAoRaw || id == AovId::kAoReference ||
+         id == AovId::kAoTruth;
+}
+
+std::string_view pass_name(Pass p) { return kPassNames[size_t(p)]; }
+
+}  // namespace twinlight::core

@@ -1,5 +1,5 @@
 // frame.hpp: what a backend hands back: the tone-mapped colour and the linear float AOVs of
-// DESIGN.md ("Outputs"). Row 0 is the top of the picture in every buffer here.
+// docs/aovs.md. Row 0 is the top of the picture in every buffer here.
 #pragma once
 
 #include <cstdint>
@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
-namespace core {
+#include "core/base/aov.hpp"
+#include "core/base/pass.hpp"
+
+namespace twinlight::core {
 
 struct Aov {
   int channels = 1;
@@ -18,14 +21,10 @@ struct Frame {
   int width = 0;
   int height = 0;
   std::vector<uint8_t> color;  // RGBA8, sRGB-encoded
-  std::map<std::string, Aov> aovs;
-  std::map<std::string, double> pass_ms;  // per pass, when the request asked for timing
+  std::map<AovId, Aov> aovs;
+  std::map<Pass, double> pass_ms;  // per pass, when the request asked for timing
   // What the backend counted (draws culled by occlusion queries, ...), by name.
   std::map<std::string, double> counters;
 };
 
-// The AOVs of DESIGN.md with their channel counts.
-int aov_channels(const std::string& name);  // 0 for an unknown name
-const std::vector<std::string>& all_aov_names();
-
-}  // namespace core
+}  // namespace twinlight::core

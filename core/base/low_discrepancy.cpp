@@ -1,9 +1,9 @@
-#include "core/low_discrepancy.hpp"
+#include "core/base/low_discrepancy.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace core {
+namespace twinlight::core {
 
 float halton(uint32_t i, uint32_t base) {
   float f = 1.0f, r = 0.0f;
@@ -24,4 +24,4 @@ glm::vec3 halton_ball_point(uint32_t i) {
   return unit_ball_point({halton(i, 2), halton(i, 3), halton(i, 5)});
 }
 
-}  // namespace core
+}  // namespace twinlight::core

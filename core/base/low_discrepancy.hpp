@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-namespace core {
+namespace twinlight::core {
 
 // The radical inverse of i in `base`: the i-th Halton number in [0, 1).
 float halton(uint32_t i, uint32_t base);
@@ -16,4 +16,4 @@ glm::vec3 unit_ball_point(const glm::vec3& u);
 // The i-th Halton (2, 3, 5) point of the unit ball.
 glm::vec3 halton_ball_point(uint32_t i);
 
-}  // namespace core
+}  // namespace twinlight::core

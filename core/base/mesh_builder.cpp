@@ -1,10 +1,10 @@
-#include "core/mesh_builder.hpp"
+#include "core/base/mesh_builder.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 // The quad a b c d (counter-clockwise seen from outside; c = b + d - a), split into cells no
@@ -167,4 +167,4 @@ void append_mesh(Mesh& into, const Mesh& part, const glm::mat4& m) {
   compute_bounds(into);
 }
 
-}  // namespace core
+}  // namespace twinlight::core

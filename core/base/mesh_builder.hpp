@@ -1,14 +1,14 @@
 // mesh_builder.hpp: closed primitive meshes for scenes made in code. Every mesh is watertight
-// (later issues ray-cast inside tests against them) and wound counter-clockwise seen from outside.
+// (tests ray-cast against them) and wound counter-clockwise seen from outside.
 #pragma once
 
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 Mesh make_box(const glm::vec3& size);  // centred at the origin, flat normals
 // The same box with every face split into cells no longer than max_edge: per-vertex terms (the
@@ -24,4 +24,4 @@ Mesh make_cylinder(float radius, float height, int segments);  // base at y = 0,
 void append_mesh(Mesh& into, const Mesh& part, const glm::mat4& m);
 void compute_bounds(Mesh& mesh);
 
-}  // namespace core
+}  // namespace twinlight::core

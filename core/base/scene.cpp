@@ -1,6 +1,6 @@
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 int Scene::find_object(const std::string& name) const {
   for (size_t i = 0; i < objects.size(); ++i) {
@@ -15,4 +15,4 @@ size_t Scene::triangle_count() const {
   return n;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -12,7 +12,9 @@
 
 #include <glm/glm.hpp>
 
-namespace core {
+#include "core/base/ssao_method.hpp"
+
+namespace twinlight::core {
 
 struct Bounds {
   glm::vec3 min{0.0f};
@@ -73,13 +75,24 @@ struct DirectionalLight {
   float intensity = 1.0f;
 };
 
+// An HDR lat-long environment map as part of a rig (scene file RIG.environment,
+// core/sh/environment.hpp). The map is projected to radiance SH once, at load time.
+struct EnvironmentDesc {
+  std::string image;          // the file it was read from (resolved), for messages
+  float intensity = 1.0f;     // multiplies the map's radiance, >= 0
+  float rotation_deg = 0.0f;  // turns the map about +Y, counter-clockwise seen from above
+  std::array<glm::vec3, 9> radiance_sh{};  // the map's own radiance SH9 (R&H order), unscaled, unturned
+};
+
 // A light rig as the artists wrote it: one directional light along each axis (colour times
-// intensity, negative allowed), extra lights, or precomputed radiance SH (sh9_radiance).
+// intensity, negative allowed), extra lights, precomputed radiance SH (sh9_radiance), or an
+// HDR environment map; the parts add.
 struct RigDesc {
   enum Axis { kPosX, kNegX, kPosY, kNegY, kPosZ, kNegZ };
   std::array<glm::vec3, 6> axes{};  // radiance-weighted colour of each axis light
   std::vector<DirectionalLight> lights;
   std::optional<std::array<glm::vec3, 9>> sh9_radiance;  // Ramamoorthi-Hanrahan order
+  std::optional<EnvironmentDesc> environment;
 };
 
 // An ambient volume (the talk's artist-placed sphere or box): inside it the ambient blends from
@@ -111,8 +124,9 @@ enum class Pancake { kUnset, kDepthClamp, kVertex };
 
 struct RenderSettings {
   float exposure = 1.0f;  // linear multiplier before the tone map (core/tone_map.hpp)
-  float ssao_radius =
-      0.5f;  // world radius of the obscurance sphere (scene file settings.ssao.radius)
+  // The modern path's obscurance (settings.ssao.method; the command line's --ssao overrides it).
+  SsaoMethod ssao_method = SsaoMethod::kVolumetric;
+  float ssao_radius = 0.5f;  // world radius of the obscurance sphere (settings.ssao.radius)
   // scene file settings.shadows: 0 = unset (core/cascades.hpp resolves 3 cascades of 512)
   int shadow_cascades = 0;
   int shadow_resolution = 0;
@@ -154,4 +168,4 @@ struct Scene {
   size_t triangle_count() const;
 };
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,8 +1,8 @@
-#include "core/view.hpp"
+#include "core/base/view.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace core {
+namespace twinlight::core {
 
 glm::mat4 view_matrix(const Camera& camera) {
   return glm::lookAt(camera.position, camera.target, camera.up);
@@ -17,4 +17,4 @@ float linear_depth_from_window(float d, float near, float far) {
   return 2.0f * near * far / (far + near - ndc * (far - near));
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -4,9 +4,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 glm::mat4 view_matrix(const Camera& camera);
 // OpenGL clip conventions: z in [-1, 1] after the divide.
@@ -14,4 +14,4 @@ glm::mat4 projection_matrix(const Camera& camera, float aspect);
 // Linear view depth (metres along -Z) from a window-space depth d in [0, 1].
 float linear_depth_from_window(float d, float near, float far);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -6,18 +6,24 @@
 #include <functional>
 #include <memory>
 #include <string>
-#include <vector>
+#include <string_view>
 
-#include "core/error.hpp"
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 using GetProcAddress = std::function<void*(const char* name)>;
 
+// Which backend a Backend is (the null backend draws nothing: core/plan/null_backend.hpp).
+enum class BackendKind { kModern, kLegacy, kNull };
+std::string_view backend_name(BackendKind kind);  // "modern", "legacy", "null"
+// What to plan for a backend: only what it reads. The null backend takes any plan.
+PlanTarget plan_target(BackendKind kind);
+
 struct FrameRequest {
-  std::vector<std::string> aovs;  // names from all_aov_names(); unsupported ones are an error
+  AovSet aovs;  // unsupported ones are an error
   bool time_passes = false;       // fill Frame::pass_ms (glFinish + CPU clock around each pass)
   bool read_color = true;         // read the colour back into Frame::color
 };
@@ -25,11 +31,12 @@ struct FrameRequest {
 class Backend {
  public:
   virtual ~Backend() = default;
-  virtual std::string name() const = 0;
-  virtual std::vector<std::string> supported_aovs() const = 0;
+  virtual BackendKind kind() const = 0;
+  std::string name() const { return std::string(backend_name(kind())); }
+  virtual AovSet supported_aovs() const = 0;
   // How passes are timed here ("glFinish+cpu_clock" on llvmpipe, "GL_TIME_ELAPSED" on a GPU).
   virtual std::string timing_method() const = 0;
   virtual Result<Frame> render(const FramePlan& plan, const FrameRequest& request) = 0;
 };
 
-}  // namespace core
+}  // namespace twinlight::core

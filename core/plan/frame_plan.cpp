@@ -1,4 +1,4 @@
-#include "core/frame_plan.hpp"
+#include "core/plan/frame_plan.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,12 +6,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/culling.hpp"
-#include "core/rig.hpp"
-#include "core/view.hpp"
-#include "core/volume.hpp"
+#include "core/base/culling.hpp"
+#include "core/sh/rig.hpp"
+#include "core/base/view.hpp"
+#include "core/sh/volume.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 // The normal matrix: the inverse transpose is the cofactor matrix over the determinant, whose
@@ -219,4 +219,4 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   return p;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

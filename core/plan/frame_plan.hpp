@@ -1,6 +1,6 @@
 // frame_plan.hpp: everything a backend needs to draw one frame, computed once on the CPU.
 // Both backends take a FramePlan and nothing else that carries lighting; that is why their
-// pictures agree (DESIGN.md, "The one rule of the architecture").
+// pictures agree (docs/architecture.md, "The one rule").
 #pragma once
 
 #include <cstdint>
@@ -8,15 +8,16 @@
 
 #include <glm/glm.hpp>
 
-#include "core/drop_shadow.hpp"
-#include "core/legacy_shadow_fit.hpp"
-#include "core/scene.hpp"
-#include "core/sh.hpp"
-#include "core/shadow_plan.hpp"
-#include "core/sphere_lut.hpp"
-#include "core/ssao_plan.hpp"
+#include "core/shadows/drop_shadow.hpp"
+#include "core/shadows/legacy_shadow_fit.hpp"
+#include "core/base/draw_item.hpp"
+#include "core/base/scene.hpp"
+#include "core/sh/sh.hpp"
+#include "core/shadows/shadow_plan.hpp"
+#include "core/sh/sphere_lut.hpp"
+#include "core/ssao/ssao_plan.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // Defaults are a working set-up (sokol-style): PlanSettings{} plans a 640x480 frame.
 // Blending the light rig toward another over time (the talk's "blend in real time", and its
@@ -46,7 +47,9 @@ struct PlanSettings {
   // before the main pass; a draw no sample of whose box passed is not drawn there.
   bool occlusion_queries = true;
   // Which backend the plan is for: what only the other one reads is not planned (the legacy
-  // lookup tables, vertex blends and sun map; the modern cascades, volumes' proxies and SSAO).
+  // lookup tables, vertex blends and sun map; the modern cascades and SSAO). FramePlan::volumes is
+  // planned for both: modern draws the proxies, and legacy reads whether it is empty (no volume:
+  // no dark-rig table and no blend).
   PlanTarget target = PlanTarget::kBoth;
 };
 
@@ -56,28 +59,6 @@ struct PlannedVolume {
   glm::mat4 proxy_model_view{1.0f};  // the proxy mesh (unit ball / cube, scale_bias applied)
   glm::mat4 view_to_volume{1.0f};    // view space -> the volume's unit ball / cube
   float falloff_start = 0.0f;
-};
-
-struct DrawItem {
-  // User-provided, so that a vector of them (one per object, every frame) is not zeroed before
-  // the member initialisers run.
-  DrawItem() {}  // NOLINT(modernize-use-equals-default)
-  int object = 0;
-  int mesh = 0;
-  glm::mat4 model{1.0f};
-  glm::mat4 model_view{1.0f};
-  glm::mat3 normal_view{1.0f};  // inverse transpose of model_view's 3x3
-  glm::vec3 albedo{0.8f};
-  int texture = -1;  // base colour, index into *FramePlan::textures (multiplies albedo), or -1
-  bool shadow_cookie = false;  // baked to the near plane of every shadow map (Object)
-  // Main-camera culling (PlanSettings::main_contribution_px): false, the main view's passes skip
-  // it; shadow passes use their own lists.
-  bool main_visible = true;
-  // The occlusion query's box: the unit cube [-1, 1]^3 to view space (the world bounds, grown by
-  // 1 % and 1 cm so that the box never lies behind its own surface), and whether to query at all
-  // (not when the camera's near plane could cut the box: then it is taken as visible).
-  glm::mat4 query_box_view{1.0f};
-  bool query = false;
 };
 
 // What main-camera culling removed this frame (every object lands in one bucket).
@@ -106,8 +87,9 @@ struct FramePlan {
   glm::vec3 sun_dir_view{0.0f, 0.0f, 1.0f};
   glm::vec3 sun_radiance{0.0f};
 
-  // Ambient volumes (core/volume.hpp). The modern path draws `volumes` into a blend buffer; the
-  // legacy path takes `vertex_blend[d]`, the blend at each vertex of draw d (empty: 0 there).
+  // Ambient volumes (core/sh/volume.hpp), planned for both targets. The modern path draws
+  // `volumes` into a blend buffer; the legacy path tests `volumes.empty()` and takes
+  // `vertex_blend[d]`, the blend at each vertex of draw d (empty: 0 there).
   std::vector<PlannedVolume> volumes;
   std::vector<std::vector<float>> vertex_blend;
 
@@ -145,4 +127,4 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
 FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings,
                      ShadowCasterCache* shadow_cache);
 
-}  // namespace core
+}  // namespace twinlight::core

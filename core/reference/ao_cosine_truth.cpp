@@ -1,4 +1,4 @@
-#include "core/ao_cosine_truth.hpp"
+#include "core/reference/ao_cosine_truth.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <thread>
 #include <vector>
 
-#include "core/ao_truth.hpp"
-#include "core/low_discrepancy.hpp"
+#include "core/reference/ao_truth.hpp"
+#include "core/base/low_discrepancy.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 Aov ao_cosine_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius,
                     int samples) {
@@ -58,4 +58,4 @@ Aov ao_cosine_truth(const Scene& scene, const FramePlan& plan, const Aov& depth,
   return out;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

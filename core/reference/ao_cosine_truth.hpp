@@ -7,15 +7,15 @@
 // (a plane 0.5, fully enclosed 1). Pixels whose camera ray misses keep 0.5.
 #pragma once
 
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
-#include "core/scene.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // The cosine-weighted reference for every pixel that `depth` covers (linear view depth, 0 =
 // background).
 Aov ao_cosine_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius,
                     int samples = 128);
 
-}  // namespace core
+}  // namespace twinlight::core

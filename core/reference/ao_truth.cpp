@@ -1,6 +1,6 @@
-#include "core/ao_truth.hpp"
+#include "core/reference/ao_truth.hpp"
 
-#include "core/low_discrepancy.hpp"
+#include "core/base/low_discrepancy.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-namespace core {
+namespace twinlight::core {
 
 struct SceneRaycaster::Impl {
   RTCDevice device = nullptr;
@@ -141,4 +141,4 @@ Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float 
   return out;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,5 +1,5 @@
 // ao_truth.hpp: the scene's true volumetric obscurance, the ground truth SSAO is measured against
-// (DESIGN.md "Obscurance", ao_truth). For each pixel's surface point (from a linear-depth AOV), the
+// (docs/ssao.md, ao_truth). For each pixel's surface point (from a linear-depth AOV), the
 // share of the ball of radius R around it that lies inside closed geometry: N low-discrepancy
 // points in the ball (a Halton sequence turned per pixel), each tested for insideness by ray
 // parity with Embree. Parity is counted per object (one Embree geometry each), a point inside any
@@ -10,11 +10,11 @@
 
 #include <memory>
 
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
-#include "core/scene.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 class SceneRaycaster {
  public:
@@ -43,4 +43,4 @@ class SceneRaycaster {
 Aov ao_truth(const Scene& scene, const FramePlan& plan, const Aov& depth, float radius,
              int samples = 256);
 
-}  // namespace core
+}  // namespace twinlight::core

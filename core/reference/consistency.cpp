@@ -1,22 +1,22 @@
-#include "core/consistency.hpp"
+#include "core/reference/consistency.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-namespace core {
+namespace twinlight::core {
 
 ConsistencyReport compare_backends(const Frame& ref, const Frame& test) {
   ConsistencyReport r;
   const size_t n = static_cast<size_t>(ref.width) * ref.height;
-  const Aov& dr = ref.aovs.at("depth");
-  const Aov& dt = test.aovs.at("depth");
-  const Aov& normal = ref.aovs.at("normal");
+  const Aov& dr = ref.aovs.at(AovId::kDepth);
+  const Aov& dt = test.aovs.at(AovId::kDepth);
+  const Aov& normal = ref.aovs.at(AovId::kNormal);
   std::vector<uint8_t> front(n, 0), steep(n, 0), all(n, 0);
   for (size_t p = 0; p < n; ++p) {
     const bool a = dr.data[p] > 0.0f, b = dt.data[p] > 0.0f;
     if (!a && !b) continue;
     const float* na = &normal.data[3 * p];
-    const float* nb = &test.aovs.at("normal").data[3 * p];
+    const float* nb = &test.aovs.at(AovId::kNormal).data[3 * p];
     const float agree = na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2];
     if (a != b || std::abs(dr.data[p] - dt.data[p]) > 0.005f * dr.data[p] || agree < 0.9f) {
       ++r.coverage_mismatch;
@@ -27,10 +27,10 @@ ConsistencyReport compare_backends(const Frame& ref, const Frame& test) {
     (normal.data[3 * p + 2] >= kFrontNormalZ ? front : steep)[p] = 1;
   }
   const int w = ref.width, h = ref.height;
-  r.ambient_front = compare_masked(ref.aovs.at("ambient"), test.aovs.at("ambient"), w, h, front);
-  r.ambient_steep = compare_masked(ref.aovs.at("ambient"), test.aovs.at("ambient"), w, h, steep);
-  r.direct_front = compare_masked(ref.aovs.at("direct"), test.aovs.at("direct"), w, h, front);
-  r.direct_all = compare_masked(ref.aovs.at("direct"), test.aovs.at("direct"), w, h, all);
+  r.ambient_front = compare_masked(ref.aovs.at(AovId::kAmbient), test.aovs.at(AovId::kAmbient), w, h, front);
+  r.ambient_steep = compare_masked(ref.aovs.at(AovId::kAmbient), test.aovs.at(AovId::kAmbient), w, h, steep);
+  r.direct_front = compare_masked(ref.aovs.at(AovId::kDirect), test.aovs.at(AovId::kDirect), w, h, front);
+  r.direct_all = compare_masked(ref.aovs.at(AovId::kDirect), test.aovs.at(AovId::kDirect), w, h, all);
   return r;
 }
 
@@ -47,4 +47,4 @@ std::string ConsistencyReport::summary() const {
   return buf;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

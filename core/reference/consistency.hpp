@@ -1,4 +1,4 @@
-// consistency.hpp: DESIGN.md's "What consistent means", computed one way for tests, bench and
+// consistency.hpp: docs/consistency.md's "What consistent means", computed one way for tests, bench and
 // report. Two frames of the same plan, each with ambient, direct, normal and depth AOVs; the first
 // is the reference (modern). Pixels count where both backends saw the same surface: at the same
 // depth (within 0.5%) with normals within 25 degrees. The rasterisers agree but for rounding on
@@ -9,10 +9,10 @@
 
 #include <string>
 
-#include "core/frame.hpp"
-#include "core/image_compare.hpp"
+#include "core/base/frame.hpp"
+#include "core/reference/image_compare.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct ConsistencyReport {
   CompareStats ambient_front;
@@ -28,4 +28,4 @@ inline constexpr float kFrontNormalZ = 0.3f;
 
 ConsistencyReport compare_backends(const Frame& reference, const Frame& test);
 
-}  // namespace core
+}  // namespace twinlight::core

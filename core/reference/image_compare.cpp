@@ -1,4 +1,4 @@
-#include "core/image_compare.hpp"
+#include "core/reference/image_compare.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 OIIO::ImageBuf masked_buffer(const Aov& aov, int width, int height,
@@ -48,4 +48,4 @@ CompareStats compare_masked(const Aov& reference, const Aov& test, int width, in
   return s;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

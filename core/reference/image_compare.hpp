@@ -1,4 +1,4 @@
-// image_compare.hpp: the consistency metric of DESIGN.md. Two AOVs are compared with
+// image_compare.hpp: the consistency metric of docs/consistency.md. Two AOVs are compared with
 // OpenImageIO's ImageBufAlgo::compare over the pixels of a mask only; masked-out pixels are set
 // equal in both images, so OIIO's RMS over the whole image is rescaled by N / N_mask to the RMS
 // over the mask. PSNR = 20 log10(peak / rms) with peak = the reference's largest value over the
@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/frame.hpp"
+#include "core/base/frame.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct CompareStats {
   size_t pixels = 0;  // in the mask
@@ -24,4 +24,4 @@ struct CompareStats {
 CompareStats compare_masked(const Aov& reference, const Aov& test, int width, int height,
                             const std::vector<uint8_t>& mask);
 
-}  // namespace core
+}  // namespace twinlight::core

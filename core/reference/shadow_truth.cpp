@@ -1,13 +1,13 @@
-#include "core/shadow_truth.hpp"
+#include "core/reference/shadow_truth.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <thread>
 #include <vector>
 
-#include "core/ao_truth.hpp"
+#include "core/reference/ao_truth.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 ShadowReference shadow_reference(const Scene& scene, const FramePlan& plan) {
   const SceneRaycaster caster(scene);
@@ -100,4 +100,4 @@ ShadowAgreement shadow_agreement(const Aov& a, const Aov& depth_a, const Aov& b,
   return r;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,15 +1,15 @@
-// shadow_truth.hpp: the ground truth that shadow maps are measured against (DESIGN.md "Ground
+// shadow_truth.hpp: the ground truth that shadow maps are measured against (docs/shadows.md "Ground
 // truth", AOV shadow_reference). Per pixel, a primary ray from the camera through the pixel's
 // centre (as the rasteriser samples it) finds the visible surface; a second ray from there toward
 // the sun says whether it is lit (1) or shadowed (0). A surface facing away from the sun is 0.
 // Both rays use the Embree scene of core/ao_truth.hpp (SceneRaycaster), on the CPU.
 #pragma once
 
-#include "core/frame.hpp"
-#include "core/frame_plan.hpp"
-#include "core/scene.hpp"
+#include "core/base/frame.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct ShadowReference {
   Aov visibility;  // 1 lit, 0 shadowed; background pixels hold 1 (the sky is lit)
@@ -19,7 +19,7 @@ struct ShadowReference {
 // Rays toward `scene.sun.from`, for the camera and size of `plan`.
 ShadowReference shadow_reference(const Scene& scene, const FramePlan& plan);
 
-// Two shadow images compared as the shadow issue states it: both thresholded at 0.5, over the
+// Two shadow images compared as docs/shadows.md states it: both thresholded at 0.5, over the
 // pixels both cover (depth > 0 in both depth images) that lie more than `band_px` pixels
 // (Chebyshev) from a shadow edge of either image (a covered neighbour on the other side of 0.5).
 struct ShadowAgreement {
@@ -32,4 +32,4 @@ struct ShadowAgreement {
 ShadowAgreement shadow_agreement(const Aov& a, const Aov& depth_a, const Aov& b, const Aov& depth_b,
                                  int width, int height, int band_px = 3);
 
-}  // namespace core
+}  // namespace twinlight::core

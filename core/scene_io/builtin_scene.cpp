@@ -1,16 +1,17 @@
 // builtin:default, made in code: a corner of floor and two walls, stairs on columns, a crate, a
 // ball, the figure `Hero`, and a box room open toward the camera (the indoor area that the
-// ambient-volume issue darkens). Every part is a closed mesh so later issues can ray-cast it.
+// ambient volume darkens). Every part is a closed mesh, so the references can ray-cast it.
 // About 3k triangles: lean like a Wii level (the legacy path sets up ~1M triangles/s here).
-#include "core/builtin_scene.hpp"
+#include "core/scene_io/builtin_scene.hpp"
 
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/mesh_builder.hpp"
+#include "core/base/mesh_builder.hpp"
+#include "core/sh/rig_presets.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 glm::mat4 at(glm::vec3 p) {
@@ -65,7 +66,7 @@ Mesh hero_mesh() {
 }
 
 // Surfaces inside the indoor volume are split into cells of at most this size: the legacy path
-// blends the rigs per vertex, and the volumes issue states its accuracy at this tessellation.
+// blends the rigs per vertex, and docs/ambient-volumes.md states its accuracy at this tessellation.
 constexpr float kIndoorCell = 0.2f;
 
 Mesh room_mesh() {
@@ -144,16 +145,7 @@ Scene default_scene() {
   s.settings.exposure = 0.7f;
   s.drop_shadow = DropShadowDesc{"Hero", 0.8f, 2.0f};  // the talk's platforming cue
 
-  // The light rig: a blue sky above, warm bounce from the sides, and a NEGATIVE light from
-  // below (-y), as the talk's artists used to darken the undersides.
-  RigDesc& l = s.light_rig;
-  l.axes[RigDesc::kPosY] = {0.42f, 0.48f, 0.62f};
-  l.axes[RigDesc::kNegY] = {-0.10f, -0.09f, -0.08f};
-  l.axes[RigDesc::kPosX] = {0.22f, 0.19f, 0.16f};
-  l.axes[RigDesc::kNegX] = {0.16f, 0.16f, 0.18f};
-  l.axes[RigDesc::kPosZ] = {0.20f, 0.18f, 0.16f};
-  l.axes[RigDesc::kNegZ] = {0.14f, 0.15f, 0.18f};
-  l.lights.push_back({glm::normalize(glm::vec3(-0.5f, 0.3f, 0.8f)), {1.0f, 0.85f, 0.7f}, 0.15f});
+  s.light_rig = day_rig();  // core/sh/rig_presets
   // The dark rig (indoors): dim, evaluated from its first 4 coefficients only.
   RigDesc& d = s.dark_rig;
   d.axes[RigDesc::kPosY] = {0.05f, 0.05f, 0.08f};
@@ -217,4 +209,4 @@ Result<Scene> make_builtin_scene(const std::string& name) {
   return bad_input("builtin:" + name + ": no such builtin scene (known: " + known + ")");
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/scene.hpp"
+#include "core/base/error.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // `name` is what follows "builtin:" ("default", "town?blocks=N&seed=S", ...). Unknown names, and
 // queries that are not the scene's parameters, are an error listing what is known.
@@ -21,4 +21,4 @@ inline constexpr int kMaxTownBlocks = 100000;
 inline constexpr int kDefaultTownBlocks = 16;
 Result<Scene> make_town_scene(int blocks, uint64_t seed = 1);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -14,11 +14,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/builtin_scene.hpp"
-#include "core/mesh_builder.hpp"
-#include "core/scene_loader.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/base/mesh_builder.hpp"
+#include "core/scene_io/scene_loader.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 class Random {
@@ -245,4 +245,4 @@ Result<Scene> make_town_scene(int blocks, uint64_t seed) {
   return s;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

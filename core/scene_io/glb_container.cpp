@@ -1,10 +1,10 @@
-#include "core/glb_container.hpp"
+#include "core/scene_io/glb_container.hpp"
 
 #include <cstdint>
 #include <cstring>
 #include <string>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 constexpr uint32_t kJson = 0x4E4F534A;  // "JSON"
@@ -77,4 +77,4 @@ Result<GlbChunks> split_glb(std::string_view bytes) {
   return out;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -7,9 +7,9 @@
 #include <optional>
 #include <string_view>
 
-#include "core/error.hpp"
+#include "core/base/error.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct GlbChunks {
   std::string_view json;
@@ -20,4 +20,4 @@ bool has_glb_magic(std::string_view bytes);
 // The views point into `bytes`. Errors say what is wrong, without the file name.
 Result<GlbChunks> split_glb(std::string_view bytes);
 
-}  // namespace core
+}  // namespace twinlight::core

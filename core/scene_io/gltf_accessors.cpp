@@ -1,10 +1,10 @@
-#include "core/gltf_accessors.hpp"
+#include "core/scene_io/gltf_accessors.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 std::string str(uint64_t n) {
@@ -306,4 +306,4 @@ std::vector<uint32_t> read_index_elements(const tinygltf::Model& m, int index,
   return out;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

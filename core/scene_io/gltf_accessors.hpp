@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "core/gltf_parse.hpp"
+#include "core/scene_io/gltf_parse.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // Throws GltfError naming the first buffer view, accessor or sparse part that lies outside its
 // data, or a sparse index that is out of range or not increasing.
@@ -38,4 +38,4 @@ std::vector<uint32_t> read_index_elements(const tinygltf::Model& m, int index,
 
 const char* accessor_type_name(int type);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,5 +1,5 @@
-#include "core/gltf_loader.hpp"
-#include "core/error.hpp"
+#include "core/scene_io/gltf_loader.hpp"
+#include "core/base/error.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -14,12 +14,12 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/gltf_accessors.hpp"
-#include "core/gltf_parse.hpp"
-#include "core/scene_file.hpp"
-#include "core/texture_decode.hpp"
+#include "core/scene_io/gltf_accessors.hpp"
+#include "core/scene_io/gltf_parse.hpp"
+#include "core/scene_io/input_file.hpp"
+#include "core/scene_io/texture_decode.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 std::string str(size_t n) {
@@ -594,4 +594,4 @@ Result<Scene> load_gltf_from_memory(std::string_view bytes, const std::string& p
   }
 }
 
-}  // namespace core
+}  // namespace twinlight::core

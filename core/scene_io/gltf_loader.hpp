@@ -14,11 +14,11 @@
 #include <string>
 #include <string_view>
 
-#include "core/error.hpp"
-#include "core/scene.hpp"
-#include "core/scene_loader.hpp"
+#include "core/base/error.hpp"
+#include "core/base/scene.hpp"
+#include "core/scene_io/scene_loader.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // The main file (`.gltf` or `.glb`) is refused above this size (or the memory cap) before it is
 // read.
@@ -31,4 +31,4 @@ Result<Scene> load_gltf(const std::string& path, const LoadOptions& options);
 Result<Scene> load_gltf_from_memory(std::string_view bytes, const std::string& path,
                                     const std::string& model_dir, const LoadOptions& options);
 
-}  // namespace core
+}  // namespace twinlight::core

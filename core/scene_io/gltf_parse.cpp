@@ -1,5 +1,5 @@
-#include "core/gltf_parse.hpp"
-#include "core/error.hpp"
+#include "core/scene_io/gltf_parse.hpp"
+#include "core/base/error.hpp"
 
 #include <sys/stat.h>
 
@@ -19,11 +19,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/glb_container.hpp"
-#include "core/gltf_accessors.hpp"
-#include "core/uri_policy.hpp"
+#include "core/scene_io/glb_container.hpp"
+#include "core/scene_io/gltf_accessors.hpp"
+#include "core/scene_io/uri_policy.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 void gltf_fail(std::string problem) {
   throw GltfError{std::move(problem)};
@@ -330,4 +330,4 @@ GltfModel parse_gltf_model(std::string_view bytes, const std::string& path,
   return out;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

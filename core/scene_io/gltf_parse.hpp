@@ -23,9 +23,9 @@
 #define TINYGLTF_NO_FS
 #include <tiny_gltf.h>
 
-#include "core/scene_loader.hpp"
+#include "core/scene_io/scene_loader.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // A problem with the file, thrown inside the glTF loader only; load_gltf makes it an Error.
 struct GltfError {
@@ -52,4 +52,4 @@ struct GltfModel {
 GltfModel parse_gltf_model(std::string_view bytes, const std::string& path,
                            const std::string& model_dir, const LoadOptions& options);
 
-}  // namespace core
+}  // namespace twinlight::core

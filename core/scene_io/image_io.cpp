@@ -1,30 +1,30 @@
-#include "core/image_io.hpp"
+#include "core/scene_io/image_io.hpp"
 
 #include <OpenImageIO/imageio.h>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
-Result<bool> write_image(const std::string& path, const OIIO::ImageSpec& spec, const void* data) {
+Status write_image(const std::string& path, const OIIO::ImageSpec& spec, const void* data) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) return bad_input(path + ": cannot write: " + OIIO::geterror());
   if (!out->open(path, spec) || !out->write_image(spec.format, data)) {
     return bad_input(path + ": cannot write: " + out->geterror());
   }
   out->close();
-  return true;
+  return {};
 }
 
 }  // namespace
 
-Result<bool> write_png_rgba8(const std::string& path, int width, int height,
+Status write_png_rgba8(const std::string& path, int width, int height,
                              const std::vector<uint8_t>& rgba) {
   OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
   return write_image(path, spec, rgba.data());
 }
 
-Result<bool> write_exr(const std::string& path, int width, int height, const Aov& aov) {
+Status write_exr(const std::string& path, int width, int height, const Aov& aov) {
   OIIO::ImageSpec spec(width, height, aov.channels, OIIO::TypeDesc::FLOAT);
   if (aov.channels == 1) spec.channelnames = {"Y"};
   spec.attribute("oiio:ColorSpace", "Linear");
@@ -47,4 +47,4 @@ Result<Aov> read_image_float(const std::string& path, int* width, int* height) {
   return aov;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,4 +1,4 @@
-#include "core/legacy_texture.hpp"
+#include "core/scene_io/legacy_texture.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include "core/tone_map.hpp"
+#include "core/sh/tone_map.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 Texture legacy_texture(const Texture& srgb, int max_side) {
   const int w = srgb.width, h = srgb.height;
@@ -38,4 +38,4 @@ Texture legacy_texture(const Texture& srgb, int max_side) {
   return out;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

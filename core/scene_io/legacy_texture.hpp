@@ -5,13 +5,13 @@
 // as they are (GL_SRGB8_ALPHA8) and decodes them in the texture unit.
 #pragma once
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 inline constexpr int kLegacyMaxTextureSide = 1024;
 
 // Linear RGBA8, no side over max_side (aspect kept, each side rounded and at least 1).
 Texture legacy_texture(const Texture& srgb, int max_side = kLegacyMaxTextureSide);
 
-}  // namespace core
+}  // namespace twinlight::core

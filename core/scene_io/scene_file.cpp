@@ -1,6 +1,6 @@
-#include "core/scene_file.hpp"
-#include "core/error.hpp"
-#include "core/scene_loader.hpp"
+#include "core/scene_io/scene_file.hpp"
+#include "core/base/error.hpp"
+#include "core/scene_io/scene_loader.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -16,16 +16,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/builtin_scene.hpp"
-#include "core/gltf_loader.hpp"
-#include "core/scene_staging.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/scene_io/environment_map.hpp"
+#include "core/scene_io/gltf_loader.hpp"
+#include "core/scene_io/input_file.hpp"
+#include "core/scene_io/scene_staging.hpp"
+#include "core/scene_io/uri_policy.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 using Json = nlohmann::json;
 
-// The format in one place (DESIGN.md, "The scene file"): the keys each object may hold.
+// The format in one place (docs/scene-file.md): the keys each object may hold.
 constexpr std::string_view kTopKeys[] = {"gltf",          "transform", "floor",   "camera",
                                          "sun",           "rigs",      "volumes", "drop_shadow",
                                          "shadow_cookie", "settings"};
@@ -34,13 +37,14 @@ constexpr std::string_view kFloorKeys[] = {"y", "center", "size", "thickness", "
 constexpr std::string_view kCameraKeys[] = {"position", "target", "up", "fov_y_deg", "near", "far"};
 constexpr std::string_view kLightKeys[] = {"from", "color", "intensity"};
 constexpr std::string_view kRigsKeys[] = {"light", "dark"};
-constexpr std::string_view kRigKeys[] = {"axes", "lights", "sh9_radiance"};
+constexpr std::string_view kRigKeys[] = {"axes", "lights", "sh9_radiance", "environment"};
+constexpr std::string_view kEnvironmentKeys[] = {"image", "intensity", "rotation_deg"};
 constexpr std::string_view kAxisKeys[] = {"+x", "-x", "+y", "-y", "+z", "-z"};  // RigDesc::Axis
 constexpr std::string_view kVolumeKeys[] = {"shape",        "center",        "size",
                                             "rotation_deg", "falloff_start", "scale_bias"};
 constexpr std::string_view kDropShadowKeys[] = {"node", "width", "height"};
 constexpr std::string_view kSettingsKeys[] = {"exposure", "ssao", "shadows"};
-constexpr std::string_view kSsaoKeys[] = {"radius"};
+constexpr std::string_view kSsaoKeys[] = {"radius", "method"};
 constexpr std::string_view kShadowsKeys[] = {"cascades", "resolution", "pancake", "max_distance"};
 constexpr std::string_view kBuiltinPrefix = "builtin:";
 
@@ -316,8 +320,42 @@ std::array<glm::vec3, 9> read_sh9(const Json& j, const std::string& path) {
   return sh;
 }
 
+const std::string& read_string(const Json& j, const std::string& path);
+
+// An HDR lat-long map, resolved like a glTF URI (relative to the scene file's folder, under the
+// URI policy) and projected to radiance SH9 once (core/scene_io/environment_map.hpp).
+EnvironmentDesc read_environment(const Json& j, const std::string& path,
+                                 const std::string& base_dir, const LoadOptions& options) {
+  expect_object(j, path);
+  check_keys(j, path, kEnvironmentKeys);
+  EnvironmentDesc env;
+  if (const Json* v = find(j, "intensity"))
+    env.intensity = read_non_negative(*v, child(path, "intensity"));
+  if (const Json* v = find(j, "rotation_deg"))
+    env.rotation_deg = read_float(*v, child(path, "rotation_deg"));
+  const std::string at = child(path, "image");
+  const Json* image = find(j, "image");
+  if (!image) fail(at, "required key is missing");
+  const std::string& uri = read_string(*image, at);
+  Result<std::string> file = resolve_external_uri(uri, base_dir, options.allow_outside_files);
+  if (!file) {
+    // The policy speaks of a glTF's folder; here the folder is the scene file's.
+    std::string why = file.error().message;
+    const std::string model = "the model's folder";
+    if (size_t p = why.find(model); p != std::string::npos)
+      why.replace(p, model.size(), "the scene file's folder");
+    fail(at, "'" + uri + "': " + why);
+  }
+  Result<Sh9> sh = load_environment_sh(*file, options.memory_cap_bytes);
+  if (!sh) fail(at, sh.error().message);
+  env.image = *file;
+  env.radiance_sh = *sh;
+  return env;
+}
+
 // A rig in the file replaces the loaded scene's rig entirely: what it does not name is zero.
-RigDesc read_rig(const Json& j, const std::string& path) {
+RigDesc read_rig(const Json& j, const std::string& path, const std::string& base_dir,
+                 const LoadOptions& options) {
   expect_object(j, path);
   check_keys(j, path, kRigKeys);
   RigDesc rig;
@@ -330,14 +368,19 @@ RigDesc read_rig(const Json& j, const std::string& path) {
   }
   if (const Json* v = find(j, "sh9_radiance"))
     rig.sh9_radiance = read_sh9(*v, child(path, "sh9_radiance"));
+  if (const Json* v = find(j, "environment"))
+    rig.environment = read_environment(*v, child(path, "environment"), base_dir, options);
   return rig;
 }
 
-void read_rigs(const Json& j, const std::string& path, Scene& scene) {
+void read_rigs(const Json& j, const std::string& path, Scene& scene, const std::string& base_dir,
+               const LoadOptions& options) {
   expect_object(j, path);
   check_keys(j, path, kRigsKeys);
-  if (const Json* v = find(j, "light")) scene.light_rig = read_rig(*v, child(path, "light"));
-  if (const Json* v = find(j, "dark")) scene.dark_rig = read_rig(*v, child(path, "dark"));
+  if (const Json* v = find(j, "light"))
+    scene.light_rig = read_rig(*v, child(path, "light"), base_dir, options);
+  if (const Json* v = find(j, "dark"))
+    scene.dark_rig = read_rig(*v, child(path, "dark"), base_dir, options);
 }
 
 // An integer in [lo, hi]; 3.0 is not an integer here, as a count in a hand-written file.
@@ -447,6 +490,14 @@ void read_ssao(const Json& j, const std::string& path, RenderSettings& settings)
   check_keys(j, path, kSsaoKeys);
   if (const Json* v = find(j, "radius"))
     settings.ssao_radius = read_positive(*v, child(path, "radius"));
+  if (const Json* v = find(j, "method")) {
+    const std::string key = child(path, "method");
+    expect(*v, key, v->is_string(), "a string");
+    const std::string& name = v->get_ref<const std::string&>();
+    const auto m = parse_ssao_method(name);
+    if (!m) fail(key, "'" + name + "' is not vo, vo_plain, points, horizon or off");
+    settings.ssao_method = *m;
+  }
 }
 
 void read_shadows(const Json& j, const std::string& path, RenderSettings& settings) {
@@ -539,7 +590,7 @@ Scene read_scene(const Json& root, const std::string& file, const std::string& b
   if (const Json* v = find(root, "floor")) add_floor(scene, read_floor(*v, "floor"));
   if (const Json* v = find(root, "camera")) read_camera(*v, "camera", scene.camera);
   if (const Json* v = find(root, "sun")) read_sun(*v, "sun", scene.sun);
-  if (const Json* v = find(root, "rigs")) read_rigs(*v, "rigs", scene);
+  if (const Json* v = find(root, "rigs")) read_rigs(*v, "rigs", scene, base_dir, options);
   if (const Json* v = find(root, "volumes")) scene.volumes = read_volumes(*v, "volumes");
   if (const Json* v = find(root, "drop_shadow"))
     scene.drop_shadow = read_drop_shadow(*v, "drop_shadow", scene);
@@ -579,30 +630,4 @@ Result<Scene> load_scene_file(const std::string& path, const LoadOptions& option
   return parse_scene_json(*text, path, std::filesystem::path(path).parent_path().string(), options);
 }
 
-Result<std::string> read_input_file(const std::string& path, uint64_t max_bytes) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::file_status st = fs::status(path, ec);
-  if (st.type() == fs::file_type::not_found) return bad_input(path + ": no such file");
-  if (ec) return bad_input(path + ": cannot read: " + ec.message());
-  if (fs::is_directory(st)) return bad_input(path + ": is a directory, not a file");
-  if (!fs::is_regular_file(st)) return bad_input(path + ": is not a regular file");
-  uint64_t size = fs::file_size(path, ec);
-  if (ec) return bad_input(path + ": cannot read: " + ec.message());
-  if (size > max_bytes) {
-    const bool mib = max_bytes % (1ull << 20) == 0;
-    return bad_input(path + ": is " + std::to_string(size) + " bytes, over the limit of " +
-                     std::to_string(mib ? max_bytes >> 20 : max_bytes) + (mib ? " MiB" : " bytes"));
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return bad_input(path + ": cannot open: " + std::strerror(errno));
-  std::string data(size, '\0');
-  size_t got = std::fread(data.data(), 1, data.size(), f);
-  std::fclose(f);
-  if (got != size)
-    return bad_input(path + ": read " + std::to_string(got) + " of " + std::to_string(size) +
-                     " bytes");
-  return data;
-}
-
-}  // namespace core
+}  // namespace twinlight::core

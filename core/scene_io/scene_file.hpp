@@ -1,4 +1,4 @@
-// scene_file.hpp: reads a `*.scene.json` (DESIGN.md, "The scene file") into a Scene. The glTF or
+// scene_file.hpp: reads a `*.scene.json` (docs/scene-file.md) into a Scene. The glTF or
 // builtin scene it names is loaded first, then the file's camera, sun, rigs and settings replace
 // what that scene had. Reading is strict: an unknown key, a wrong type, a wrong array length, a
 // duplicate key, a number that is not finite or out of range is an error that names the file and
@@ -8,11 +8,11 @@
 #include <cstdint>
 #include <string>
 
-#include "core/error.hpp"
-#include "core/scene.hpp"
-#include "core/scene_loader.hpp"
+#include "core/base/error.hpp"
+#include "core/base/scene.hpp"
+#include "core/scene_io/scene_loader.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // Input files larger than this are refused before they are read.
 inline constexpr uint64_t kMaxSceneFileBytes = 64ull << 20;
@@ -27,8 +27,4 @@ Result<Scene> parse_scene_json(const std::string& text, const std::string& path_
 Result<Scene> parse_scene_json(const std::string& text, const std::string& path_for_messages,
                                const std::string& base_dir, const LoadOptions& options);
 
-// The whole of a regular file, or an error `<path>: <problem>` when it is missing, a directory,
-// unreadable or larger than `max_bytes`. Shared by the scene-file and glTF loaders.
-Result<std::string> read_input_file(const std::string& path, uint64_t max_bytes);
-
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,15 +1,15 @@
-#include "core/scene_loader.hpp"
+#include "core/scene_io/scene_loader.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
 
-#include "core/builtin_scene.hpp"
-#include "core/gltf_loader.hpp"
-#include "core/scene_file.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/scene_io/gltf_loader.hpp"
+#include "core/scene_io/scene_file.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 constexpr std::string_view kBuiltinPrefix = "builtin:";
@@ -80,4 +80,4 @@ Camera frame_bounds(const Bounds& b, float fov_y_deg) {
   return cam;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <string>
 
-#include "core/error.hpp"
-#include "core/scene.hpp"
+#include "core/base/error.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // What a loader may read. A glTF's external URIs (buffers, images) resolve only inside its own
 // folder unless `allow_outside_files` (the CLI's --allow-outside-files); the file and its buffers
@@ -29,4 +29,4 @@ Bounds scene_bounds(const Scene& scene);
 // until a scene file says otherwise.
 void apply_default_lighting(Scene& scene);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,10 +1,10 @@
-#include "core/scene_staging.hpp"
+#include "core/scene_io/scene_staging.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/mesh_builder.hpp"
+#include "core/base/mesh_builder.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 glm::mat4 ModelTransform::matrix() const {
   glm::mat4 m = glm::translate(glm::mat4(1.0f), translate);
@@ -39,4 +39,4 @@ void add_floor(Scene& scene, const FloorDesc& f) {
       {"Floor", int(scene.meshes.size() - 1), int(scene.materials.size() - 1), world});
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -9,9 +9,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct ModelTransform {
   float scale = 1.0f;
@@ -31,4 +31,4 @@ struct FloorDesc {
 void transform_scene(Scene& scene, const ModelTransform& t);
 void add_floor(Scene& scene, const FloorDesc& floor);  // an object named "Floor"
 
-}  // namespace core
+}  // namespace twinlight::core

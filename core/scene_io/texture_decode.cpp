@@ -1,12 +1,12 @@
-#include "core/texture_decode.hpp"
-#include "core/error.hpp"
+#include "core/scene_io/texture_decode.hpp"
+#include "core/base/error.hpp"
 
 #include <string_view>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 // glTF 2.0 allows PNG and JPEG; the bytes say which, whatever the mimeType claims.
@@ -96,4 +96,4 @@ Result<Texture> decode_texture(std::span<const uint8_t> encoded, const std::stri
   return t;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -8,10 +8,10 @@
 #include <span>
 #include <string>
 
-#include "core/error.hpp"
-#include "core/scene.hpp"
+#include "core/base/error.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 inline constexpr int kMaxTextureSide = 4096;
 inline constexpr uint64_t kMaxTextureBytes = 256ull << 20;  // all of a scene's textures together
@@ -20,4 +20,4 @@ inline constexpr uint64_t kMaxTextureBytes = 256ull << 20;  // all of a scene's 
 Result<Texture> decode_texture(std::span<const uint8_t> encoded, const std::string& name,
                                int max_side, uint64_t* budget_bytes);
 
-}  // namespace core
+}  // namespace twinlight::core

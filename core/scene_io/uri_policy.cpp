@@ -1,10 +1,10 @@
-#include "core/uri_policy.hpp"
+#include "core/scene_io/uri_policy.hpp"
 
 #include <cctype>
 #include <filesystem>
 #include <string_view>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -184,4 +184,4 @@ Result<std::vector<uint8_t>> decode_data_uri(const std::string& uri, std::string
   return out;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
+#include "core/base/error.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 bool is_data_uri(const std::string& uri);
 
@@ -26,4 +26,4 @@ Result<uint64_t> data_uri_size(const std::string& uri);
 // Decodes a base64 data URI strictly (no stray characters); `mime` gets its media type.
 Result<std::vector<uint8_t>> decode_data_uri(const std::string& uri, std::string* mime);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,9 +1,9 @@
-#include "core/normal_cube.hpp"
+#include "core/sh/normal_cube.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace core {
+namespace twinlight::core {
 
 glm::vec3 cube_face_direction(int face, float s, float t) {
   const float sc = 2.0f * s - 1.0f, tc = 2.0f * t - 1.0f;
@@ -41,4 +41,4 @@ std::array<std::vector<uint8_t>, 6> bake_normal_cube(int size) {
   return faces;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

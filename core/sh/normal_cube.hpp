@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-namespace core {
+namespace twinlight::core {
 
 // The direction of texel coordinate (s, t) in [0, 1] on cube face `face` (0..5 = +X, -X, +Y,
 // -Y, +Z, -Z), per the cube-map face selection table of the OpenGL specification.
@@ -17,4 +17,4 @@ glm::vec3 cube_face_direction(int face, float s, float t);
 // Six faces of size x size RGB8 texels, row 0 = t = 0.
 std::array<std::vector<uint8_t>, 6> bake_normal_cube(int size);
 
-}  // namespace core
+}  // namespace twinlight::core

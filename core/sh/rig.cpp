@@ -1,8 +1,10 @@
-#include "core/rig.hpp"
+#include "core/sh/rig.hpp"
 
 #include <algorithm>
 
-namespace core {
+#include "core/sh/environment.hpp"
+
+namespace twinlight::core {
 
 glm::vec3 rig_axis_direction(int axis) {
   static const std::array<glm::vec3, 6> kDirs = {glm::vec3(1, 0, 0), glm::vec3(-1, 0, 0),
@@ -19,6 +21,7 @@ glm::vec3 rig_exact_ambient(const RigDesc& rig, const glm::vec3& n) {
     sum += l.color * l.intensity * std::max(0.0f, glm::dot(n, l.from));
   }
   if (rig.sh9_radiance) sum += sh_eval(sh_from_radiance(*rig.sh9_radiance), n);
+  if (rig.environment) sum += sh_eval(environment_to_sh(*rig.environment), n);
   return sum;
 }
 
@@ -35,6 +38,7 @@ Sh9 rig_to_sh(const RigDesc& rig, const glm::mat3& rotation) {
   if (rig.sh9_radiance) {
     sum = sh_add(sum, sh_rotate(sh_from_radiance(*rig.sh9_radiance), rotation));
   }
+  if (rig.environment) sum = sh_add(sum, environment_to_sh(*rig.environment, rotation));
   return sum;
 }
 
@@ -45,4 +49,4 @@ glm::vec3 rig_truncation_bound(const RigDesc& rig) {
   return total * kClampedCosineMaxError;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

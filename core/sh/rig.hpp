@@ -7,10 +7,10 @@
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
-#include "core/sh.hpp"
+#include "core/base/scene.hpp"
+#include "core/sh/sh.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // The unit direction of axis light `axis` (RigDesc::kPosX ...).
 glm::vec3 rig_axis_direction(int axis);
@@ -26,4 +26,4 @@ Sh9 rig_to_sh(const RigDesc& rig, const glm::mat3& rotation = glm::mat3(1.0f));
 // kClampedCosineMaxError times the sum of |radiance| over the rig's lights (triangle inequality).
 glm::vec3 rig_truncation_bound(const RigDesc& rig);
 
-}  // namespace core
+}  // namespace twinlight::core

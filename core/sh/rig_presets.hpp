@@ -6,16 +6,20 @@
 #include <string>
 #include <vector>
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct RigPreset {
   std::string name;  // "day", "dusk", "night", "overcast"
   RigDesc rig;
 };
 
+// The day rig, builtin:default's light rig: a blue sky above, warm bounce from the sides, and a
+// NEGATIVE light from below (-y), as the talk's artists used to darken the undersides.
+RigDesc day_rig();
+
 const std::vector<RigPreset>& rig_presets();
 const RigDesc* find_rig_preset(const std::string& name);  // nullptr when unknown
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,9 +1,9 @@
-#include "core/sh.hpp"
+#include "core/sh/sh.hpp"
 
 #include <cmath>
 #include <numbers>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 constexpr float kY00 = 0.282094792f;  // 1 / (2 sqrt(pi))
@@ -73,12 +73,6 @@ Sh9 sh_add(const Sh9& a, const Sh9& b) {
   return c;
 }
 
-Sh9 sh_scale(const Sh9& a, float s) {
-  Sh9 c{};
-  for (int i = 0; i < 9; ++i) c[i] = a[i] * s;
-  return c;
-}
-
 Sh9 sh_blend(const Sh9& a, const Sh9& b, float t) {
   Sh9 c{};
   for (int i = 0; i < 9; ++i) c[i] = a[i] * (1.0f - t) + b[i] * t;
@@ -128,4 +122,4 @@ Sh4 sh_polynomial(const Sh4& c) {
   return p;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

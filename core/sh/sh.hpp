@@ -9,7 +9,7 @@
 //
 // NORMALISATION (the one place it is chosen): an `Sh9` holds the coefficients of the *ambient*
 // function itself, `ambient(n) = sum_i c_i Y_i(n)`, where the exact ambient of a rig is
-// `sum_k I_k c_k max(0, n . l_k)` (DESIGN.md). The coefficients are the exact (least-squares)
+// `sum_k I_k c_k max(0, n . l_k)` (docs/sh-and-rigs.md). The coefficients are the exact (least-squares)
 // projection of that function onto bands 0..2. A directional light is a delta of radiance
 // I c, so c_lm = A_l I c Y_lm(l) with the clamped-cosine convolution A = {pi, 2pi/3, pi/4}; a rig
 // given as radiance coefficients L_lm (sh9_radiance) is E / pi: c_lm = A_l / pi L_lm. A unit light
@@ -22,14 +22,14 @@
 
 #include <glm/glm.hpp>
 
-namespace core {
+namespace twinlight::core {
 
 using Sh9 = std::array<glm::vec3, 9>;  // RGB per coefficient
 using Sh4 = std::array<glm::vec3, 4>;  // bands 0 and 1 only: the dark rig
 
 // A_l for l = 0, 1, 2: the clamped cosine's zonal convolution (radiance SH -> irradiance SH).
 inline constexpr std::array<float, 3> kCosineLobe = {3.14159265f, 2.09439510f, 0.78539816f};
-// A_l / pi: radiance SH -> irradiance / pi, DESIGN.md's reading of sh9_radiance.
+// A_l / pi: radiance SH -> irradiance / pi, docs/scene-file.md's reading of sh9_radiance.
 inline constexpr std::array<float, 3> kCosineLobeOverPi = {1.0f, 2.0f / 3.0f, 0.25f};
 // max over n of |order-2 projection of max(0, n.l) - max(0, n.l)|, for a unit light. It is 3/32,
 // at n.l = 0: 1/4 + (5/32)(3*0 - 1) = 3/32 where the exact value is 0.
@@ -47,7 +47,6 @@ glm::vec3 sh_eval(const Sh9& c, const glm::vec3& n);
 glm::vec3 sh_eval(const Sh4& c, const glm::vec3& n);
 
 Sh9 sh_add(const Sh9& a, const Sh9& b);
-Sh9 sh_scale(const Sh9& a, float s);
 // (1 - t) a + t b, coefficient by coefficient: the ambient blends the same way (SH is linear).
 Sh9 sh_blend(const Sh9& a, const Sh9& b, float t);
 Sh4 sh_truncate4(const Sh9& c);
@@ -63,4 +62,4 @@ Sh9 sh_rotate(const Sh9& c, const glm::mat3& rotation);
 Sh9 sh_polynomial(const Sh9& c);
 Sh4 sh_polynomial(const Sh4& c);
 
-}  // namespace core
+}  // namespace twinlight::core

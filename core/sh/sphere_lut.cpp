@@ -1,10 +1,10 @@
-#include "core/sphere_lut.hpp"
+#include "core/sh/sphere_lut.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 std::vector<glm::vec3> eval_texels(const Sh9& sh, int size) {
@@ -90,10 +90,6 @@ std::pair<SphereLut, SphereLut> encode_pair(const std::vector<glm::vec3>& va,
 
 }  // namespace
 
-std::pair<SphereLut, SphereLut> bake_sphere_lut_range_pair(const Sh9& a, const Sh9& b, int size) {
-  return encode_pair(eval_texels(a, size), eval_texels(b, size), size);
-}
-
 SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, float gain) {
   const std::vector<glm::vec3> vl = eval_texels(light, size), vd = eval_texels(dark, size);
   SphereLutSet s;
@@ -103,8 +99,4 @@ SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, fl
   return s;
 }
 
-SphereLut bake_sphere_lut_gain(const Sh9& view_sh, int size, float gain) {
-  return encode(eval_texels(view_sh, size), size, glm::vec3(0.0f), glm::vec3(1.0f / gain));
-}
-
-}  // namespace core
+}  // namespace twinlight::core

@@ -25,9 +25,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/sh.hpp"
+#include "core/sh/sh.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct SphereLut {
   int size = 0;
@@ -46,10 +46,6 @@ glm::vec2 sphere_lut_coord(const glm::vec3& n);  // view-space normal -> texture
 // Column-major 4x4 texture matrix taking (n.x, n.y, n.z, 1) to (s q, t q, 0, q), q = 1 + n.z.
 std::array<float, 16> sphere_lut_texture_matrix();
 SphereLut bake_sphere_lut_range(const Sh9& view_sh, int size);
-// Two tables over the union of their ranges: one encoding, so that a combiner may interpolate
-// them and the result decodes with either's lo and scale.
-std::pair<SphereLut, SphereLut> bake_sphere_lut_range_pair(const Sh9& a, const Sh9& b, int size);
-SphereLut bake_sphere_lut_gain(const Sh9& view_sh, int size, float gain);
 
 // The four tables of a legacy frame at once, each rig evaluated once: the light and dark rigs'
 // shared-range pair (the AOV encoding) and both with `gain` (the colour encoding).
@@ -58,4 +54,4 @@ struct SphereLutSet {
 };
 SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, float gain);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,9 +1,9 @@
-#include "core/tone_map.hpp"
+#include "core/sh/tone_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace core {
+namespace twinlight::core {
 
 float srgb_oetf(float x) {
   x = std::clamp(x, 0.0f, 1.0f);
@@ -29,9 +29,9 @@ const std::array<uint8_t, 256>& linear8_to_srgb8_table() {
   return table;
 }
 
-}  // namespace core
+}  // namespace twinlight::core
 
-namespace core {
+namespace twinlight::core {
 
 glm::vec3 shade_color(const glm::vec3& albedo, const glm::vec3& ambient, const glm::vec3& direct,
                       float exposure, const glm::vec3& texel) {
@@ -40,4 +40,4 @@ glm::vec3 shade_color(const glm::vec3& albedo, const glm::vec3& ambient, const g
   return texel * glm::clamp(a + d, 0.0f, 1.0f);
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -11,7 +11,7 @@
 #include <array>
 #include <cstdint>
 
-namespace core {
+namespace twinlight::core {
 
 float srgb_oetf(float linear01);
 float srgb_eotf(float encoded01);
@@ -19,11 +19,11 @@ uint8_t tone_map_to_srgb8(float linear, float exposure);
 // linear 8-bit value (already exposed and clipped) -> sRGB 8-bit
 const std::array<uint8_t, 256>& linear8_to_srgb8_table();
 
-}  // namespace core
+}  // namespace twinlight::core
 
 #include <glm/glm.hpp>
 
-namespace core {
+namespace twinlight::core {
 
 // The colour equation both backends implement (forward.frag; the legacy combiner chain): the
 // ambient term held within [0, 2] and the sun term within [0, 1] after exposure, which is what
@@ -33,4 +33,4 @@ namespace core {
 glm::vec3 shade_color(const glm::vec3& albedo, const glm::vec3& ambient, const glm::vec3& direct,
                       float exposure, const glm::vec3& texel = glm::vec3(1.0f));
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,11 +1,11 @@
-#include "core/volume.hpp"
+#include "core/sh/volume.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 glm::mat4 rotation(const glm::vec3& deg) {
@@ -58,4 +58,4 @@ float volumes_blend(const std::vector<Volume>& volumes, const glm::vec3& p_world
   return 1.0f - keep;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

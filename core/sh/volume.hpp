@@ -17,9 +17,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // Volume space -> world: the unit ball / unit cube [-1, 1]^3 to the placed volume (size / 2).
 glm::mat4 volume_to_world(const Volume& v);
@@ -34,4 +34,4 @@ float volume_falloff(float radius, float falloff_start);
 float volume_blend(const Volume& v, const glm::vec3& p_world);
 float volumes_blend(const std::vector<Volume>& volumes, const glm::vec3& p_world);
 
-}  // namespace core
+}  // namespace twinlight::core

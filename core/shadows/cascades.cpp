@@ -1,13 +1,13 @@
-#include "core/cascades.hpp"
+#include "core/shadows/cascades.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/view.hpp"
+#include "core/base/view.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 ShadowSettings resolve_shadow_settings(const ShadowSettings& s, const RenderSettings& scene) {
   ShadowSettings r = s;
@@ -79,4 +79,4 @@ CascadeFit fit_cascade(const Camera& camera, float aspect, const glm::vec3& sun_
   return c;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

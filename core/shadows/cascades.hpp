@@ -1,4 +1,4 @@
-// cascades.hpp: the sun's cascaded shadow maps, fitted in core (DESIGN.md, "The one rule").
+// cascades.hpp: the sun's cascaded shadow maps, fitted in core (docs/architecture.md, "The one rule").
 // Splits: the practical scheme, a lerp by `split_lambda` between the logarithmic split (even
 // texel density over depth, lambda 1) and the uniform split (lambda 0); 0.75 leans logarithmic
 // as most engines do, so the first cascade stays a few metres deep.
@@ -23,9 +23,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 inline constexpr int kMaxCascades = 8;
 
@@ -88,4 +88,4 @@ glm::vec2 slice_sphere(float fov_y_rad, float aspect, float near_split, float fa
 CascadeFit fit_cascade(const Camera& camera, float aspect, const glm::vec3& sun_from,
                        float near_split, float far_split, int resolution);
 
-}  // namespace core
+}  // namespace twinlight::core

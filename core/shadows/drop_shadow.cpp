@@ -1,11 +1,11 @@
-#include "core/drop_shadow.hpp"
+#include "core/shadows/drop_shadow.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 constexpr float kStartAbove = 0.1f;  // metres above the node's lowest point the ray starts
@@ -117,4 +117,4 @@ DropShadowPlan plan_drop_shadow(const Scene& scene, const glm::mat4& view) {
   return p;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -3,7 +3,7 @@
 // width x height on that point, and project the node's depth straight down inside it. Receivers
 // outside the box's thickness (its height, plus the slack a sloped ground needs under the
 // footprint) are rejected, so a pit below or a wall the box clips is not painted. The box's
-// numbers live here, on the CPU; backends only draw them (DESIGN.md, "The one rule").
+// numbers live here, on the CPU; backends only draw them (docs/architecture.md, "The one rule").
 #pragma once
 
 #include <array>
@@ -12,9 +12,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct GroundHit {
   glm::vec3 point{0.0f};
@@ -67,4 +67,4 @@ std::array<glm::vec4, 4> matrix_rows(const glm::mat4& m);
 // The [-1, 1] -> [0, 1] bias of a projective texture lookup.
 glm::mat4 texture_bias();
 
-}  // namespace core
+}  // namespace twinlight::core

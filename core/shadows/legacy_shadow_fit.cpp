@@ -1,13 +1,13 @@
-#include "core/legacy_shadow_fit.hpp"
+#include "core/shadows/legacy_shadow_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/drop_shadow.hpp"
+#include "core/shadows/drop_shadow.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 struct Box3 {
@@ -78,4 +78,4 @@ LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, flo
   return p;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -12,9 +12,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/scene.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 struct LegacyShadowSettings {
   bool enabled = true;
@@ -39,4 +39,4 @@ struct LegacyShadowPlan {
 LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, float aspect,
                                    const glm::mat4& view, const LegacyShadowSettings& settings);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,8 +1,8 @@
-#include "core/shadow_caster_cache.hpp"
+#include "core/shadows/shadow_caster_cache.hpp"
 
 #include <glm/geometric.hpp>
 
-namespace core {
+namespace twinlight::core {
 
 ObjectHandle ObjectTable::create(int scene_object) {
   uint32_t i;
@@ -109,4 +109,4 @@ void ShadowCasterCache::end_frame() {
   ++frame_;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

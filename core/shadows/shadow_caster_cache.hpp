@@ -15,7 +15,7 @@
 
 #include <glm/glm.hpp>
 
-namespace core {
+namespace twinlight::core {
 
 struct ObjectHandle {
   uint32_t index = 0;
@@ -85,4 +85,4 @@ class ShadowCasterCache {
   Refresh reason_ = Refresh::kFirstFrame;
 };
 
-}  // namespace core
+}  // namespace twinlight::core

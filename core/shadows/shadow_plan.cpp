@@ -1,15 +1,15 @@
-#include "core/shadow_plan.hpp"
+#include "core/shadows/shadow_plan.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
 
-#include "core/culling.hpp"
-#include "core/frame_plan.hpp"
-#include "core/shadow_caster_cache.hpp"
+#include "core/base/culling.hpp"
+#include "core/base/draw_item.hpp"
+#include "core/shadows/shadow_caster_cache.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 std::array<float, 4> gaussian_pcf_weights(float sigma) {
@@ -162,4 +162,4 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
   return plan;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -17,13 +17,13 @@
 
 #include <glm/glm.hpp>
 
-#include "core/cascades.hpp"
-#include "core/scene.hpp"
+#include "core/base/draw_item.hpp"
+#include "core/shadows/cascades.hpp"
+#include "core/base/scene.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 class ShadowCasterCache;
-struct DrawItem;
 
 struct ShadowCascadePlan {
   glm::mat4 view_projection{1.0f};  // world -> cascade clip space (GL ortho)
@@ -61,4 +61,4 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
                         const std::vector<DrawItem>& draws, const BoundsSoA& bounds,
                         ShadowCasterCache* cache);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,4 +1,4 @@
-#include "core/ssao_pattern.hpp"
+#include "core/ssao/ssao_pattern.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,8 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/image_io.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 constexpr int kSearchRaster = 128;
@@ -292,7 +291,7 @@ std::vector<float> ssao_rotation_tile(int size, float jitter, uint32_t seed) {
   return tile;
 }
 
-Result<bool> write_pattern_png(const SsaoPattern& pattern, const std::string& path, int size) {
+Result<std::vector<uint8_t>> pattern_picture(const SsaoPattern& pattern, int size) {
   if (size < 16 || size > 8192)
     return bad_input("pattern: picture size " + std::to_string(size) + ": expected 16..8192");
   if (pattern.points.empty()) return bad_input("pattern: no samples to draw");
@@ -313,7 +312,7 @@ Result<bool> write_pattern_png(const SsaoPattern& pattern, const std::string& pa
       for (int ch = 0; ch < 3; ++ch) px[ch] = uint8_t(std::lround(255.0f * c[ch]));
     }
   }
-  return write_png_rgba8(path, size, size, rgba);
+  return rgba;
 }
 
 std::string pattern_json(const SsaoPattern& pattern) {
@@ -327,4 +326,4 @@ std::string pattern_json(const SsaoPattern& pattern) {
   return j.dump(2);
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,4 +1,4 @@
-// ssao_pattern.hpp: the 2D sample pattern of line-integral SSAO (issue 4, items 1 and 2) and its
+// ssao_pattern.hpp: the 2D sample pattern of line-integral SSAO (docs/ssao.md) and its
 // per-pixel rotation tile. Computed on the CPU, once, so the shader's pattern, the tests and
 // `twinlight pattern` all read the same numbers (the talk's "Orion" pattern: a centre sample plus
 // N pairs mirrored through the centre, each sample weighted by the share of the unit sphere's
@@ -11,9 +11,9 @@
 
 #include <glm/vec2.hpp>
 
-#include "core/error.hpp"
+#include "core/base/error.hpp"
 
-namespace core {
+namespace twinlight::core {
 
 // 2*pairs + 1 samples in the unit disk. points[0] is the centre (0,0); for pair i, points[1+2i]
 // is p_i and points[2+2i] is exactly -p_i (stored once and negated, so the mirror is bitwise).
@@ -66,9 +66,10 @@ std::vector<float> ssao_rotation_tile(int size = 4, float jitter = 0.15f, uint32
 // A picture of the cells like the talk's: size x size RGBA8, each disk pixel coloured by its
 // nearest sample (a distinct hue per sample, darker where the sphere's chord is shorter), the
 // samples as white dots ringed in black, black outside the disk. Row 0 is the top (+y up).
-Result<bool> write_pattern_png(const SsaoPattern& pattern, const std::string& path, int size = 512);
+// The command line writes it (`twinlight pattern --png`); core does no file I/O here.
+Result<std::vector<uint8_t>> pattern_picture(const SsaoPattern& pattern, int size = 512);
 
 // {"pairs", "raster", "points": [[x, y], ...], "volume": [...], "spread"}.
 std::string pattern_json(const SsaoPattern& pattern);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,13 +1,13 @@
-#include "core/ssao_plan.hpp"
+#include "core/ssao/ssao_plan.hpp"
 
-#include "core/low_discrepancy.hpp"
-#include "core/ssao_pattern.hpp"
+#include "core/base/low_discrepancy.hpp"
+#include "core/ssao/ssao_pattern.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace core {
+namespace twinlight::core {
 
 SsaoPlan plan_ssao(SsaoMethod method, bool reference, float radius, const glm::mat4& projection,
                    int height) {
@@ -36,10 +36,11 @@ SsaoPlan plan_ssao(SsaoMethod method, bool reference, float radius, const glm::m
     for (int j = 0; j < kSteps; ++j) s.step_radii.push_back((float(j) + 0.5f) / kSteps);
     return s;
   }
+  s.back_faces = method == SsaoMethod::kVolumetric;
   const SsaoPattern& pattern = default_ssao_pattern();
   s.points = pattern.points;
   s.weights = pattern.volume;
   return s;
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -3,13 +3,13 @@
 // (core/ssao_pattern.hpp, the `twinlight pattern` tool's output), the rotation tile, the dense
 // reference grid, and the cross-bilateral filter's depth threshold.
 //
-// The estimator (the talk's line integrals, DESIGN.md "Obscurance"): for a pixel at view depth z
+// The estimator (the talk's line integrals, docs/ssao.md): for a pixel at view depth z
 // with sphere radius R, a sample at unit-disk offset p stands for the line through the sphere at
 // p, of half-length h = R sqrt(1 - |p|^2), parallel to the view axis. The depth z_s read at the
 // sample's texel lies on the view ray through it, not on the line: taking the surface planar from
 // the centre to that point, it crosses the line d = z (1 - z / z_s) behind the centre (similar
 // triangles). Plain z_s - z makes the pairs on a tilted plane asymmetric under perspective
-// (measured at 60 degrees: mean 0.4933, 99th-percentile error 0.038, against the 0.03 the issue
+// (measured at 60 degrees: mean 0.4933, 99th-percentile error 0.038, against a 0.03 goal
 // allows; see tests/modern/ssao_test.cpp). A sample off the screen is invalid too. The line's
 // occupied share is clamp((h - d) / (2h), 0, 1). A sample entirely in front of the sphere (d < -h:
 // a foreground occluder) is invalid and takes 1 minus its mirrored partner's value; both invalid
@@ -25,12 +25,10 @@
 
 #include <glm/glm.hpp>
 
-namespace core {
+#include "core/base/ssao_method.hpp"
 
-// kVolumetric: the talk's line integrals (--ssao vo). kPoints: the classic rival it is compared
-// against, 16 points in the sphere each fully occluded or not (--ssao points). kHorizon: a rival in
-// the style of GTAO (Jimenez et al. 2016), --ssao horizon, below.
-enum class SsaoMethod { kOff, kVolumetric, kPoints, kHorizon };
+namespace twinlight::core {
+
 
 struct SsaoPlan {
   SsaoMethod method = SsaoMethod::kOff;
@@ -53,6 +51,15 @@ struct SsaoPlan {
   // a plane an in-front sample's surface is always farther than R (s^2 > (rR)^2 + h^2 = R^2), and
   // an occluder floating more than connect R in front leaves no halo. 0 turns it off.
   float connect = 0.0f;
+  // kVolumetric: a second depth layer, the nearest back face (front faces culled), bounds each
+  // line's occupied interval: [front, back] instead of [front, infinity). A sample whose front
+  // surface lies in front of the sphere is then measured, not guessed, wherever that object
+  // reaches into the sphere (back >= -h): at a concave corner the adjoining wall's line is solid
+  // through the sphere (share 1, where the pair rule read 1 minus the partner), and a thin wall
+  // is known to be thin. An object wholly in front (back < -h) stays invalid: the pair rule, so a
+  // floating occluder leaves no halo. Where no back face lies behind the front one (open meshes,
+  // the background) the interval is open as before.
+  bool back_faces = false;
   // kPoints: 16 points of the unit ball (8 Halton 2, 3, 5 and their mirrors, so that a plane reads
   // 0.5: the rival at its best), turned per pixel about the view axis by
   // the same tile; a point is occluded when the depth buffer's surface there is in front of it.
@@ -81,4 +88,4 @@ inline constexpr float kBilateralWeights[5] = {0.05449f, 0.24420f, 0.40262f, 0.2
 SsaoPlan plan_ssao(SsaoMethod method, bool reference, float radius, const glm::mat4& projection,
                    int height);
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -12,7 +12,7 @@
 
 #include "platforms/context/gl_context.hpp"
 
-namespace platform {
+namespace twinlight::platform {
 namespace {
 
 struct EglApi {
@@ -88,13 +88,13 @@ class EglContext final : public GlContext {
     // reason, and because Mesa's drivers register exit handlers that dlclose would orphan.
   }
 
-  core::Result<bool> init() {
+  core::Status init() {
     const char* client = api_.QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     std::string why;
     if (api_.GetPlatformDisplayEXT && has_extension(client, "EGL_MESA_platform_surfaceless")) {
       display_ =
           api_.GetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-      if (try_display("surfaceless", &why)) return true;
+      if (try_display("surfaceless", &why)) return {};
     }
     if (api_.GetPlatformDisplayEXT && api_.QueryDevicesEXT &&
         has_extension(client, "EGL_EXT_platform_device")) {
@@ -103,7 +103,7 @@ class EglContext final : public GlContext {
       if (api_.QueryDevicesEXT(8, devices, &count)) {
         for (EGLint i = 0; i < count; ++i) {
           display_ = api_.GetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-          if (try_display("device " + std::to_string(i), &why)) return true;
+          if (try_display("device " + std::to_string(i), &why)) return {};
         }
       }
     }
@@ -209,4 +209,4 @@ core::Result<std::unique_ptr<GlContext>> create_egl_context(const ContextDesc& d
   return std::unique_ptr<GlContext>(std::move(ctx));
 }
 
-}  // namespace platform
+}  // namespace twinlight::platform

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <cstring>
 
-namespace platform {
+namespace twinlight::platform {
 
 bool egl_disabled_by_environment() {
   const char* v = std::getenv("TWINLIGHT_DISABLE_EGL");
@@ -22,4 +22,4 @@ core::Result<std::unique_ptr<GlContext>> create_context(const ContextDesc& desc)
                                              : create_osmesa_context(desc);
 }
 
-}  // namespace platform
+}  // namespace twinlight::platform

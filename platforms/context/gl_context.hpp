@@ -8,10 +8,10 @@
 #include <memory>
 #include <string>
 
-#include "core/backend.hpp"
-#include "core/error.hpp"
+#include "core/plan/backend.hpp"
+#include "core/base/error.hpp"
 
-namespace platform {
+namespace twinlight::platform {
 
 enum class PlatformKind { kEgl, kOsmesa };
 enum class Profile { kCore45, kCompatibility };
@@ -48,4 +48,4 @@ bool egl_disabled_by_environment();
 const char* to_string(PlatformKind k);
 const char* to_string(Profile p);
 
-}  // namespace platform
+}  // namespace twinlight::platform

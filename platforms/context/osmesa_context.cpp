@@ -10,7 +10,7 @@
 
 #include "platforms/context/gl_context.hpp"
 
-namespace platform {
+namespace twinlight::platform {
 namespace {
 
 using CreateAttribsFn = OSMesaContext (*)(const int*, OSMesaContext);
@@ -61,7 +61,7 @@ class OsmesaContext final : public GlContext {
     if (ctx_) g_api->DestroyContext(ctx_);
   }
 
-  core::Result<bool> init() {
+  core::Status init() {
     const int profile =
         desc_.profile == Profile::kCore45 ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE;
     std::vector<int> attribs = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
@@ -81,7 +81,7 @@ class OsmesaContext final : public GlContext {
     if (!make_current()) {
       return core::Error{"OSMesa: cannot make the context current", core::ErrorKind::kNoGl};
     }
-    return true;
+    return {};
   }
 
   core::GetProcAddress get_proc_address() const override {
@@ -113,4 +113,4 @@ core::Result<std::unique_ptr<GlContext>> create_osmesa_context(const ContextDesc
   return std::unique_ptr<GlContext>(std::move(ctx));
 }
 
-}  // namespace platform
+}  // namespace twinlight::platform

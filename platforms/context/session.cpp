@@ -4,8 +4,9 @@
 
 #include "backend_legacy/legacy_backend.hpp"
 #include "backend_modern/modern_backend.hpp"
+#include "core/plan/null_backend.hpp"
 
-namespace platform {
+namespace twinlight::platform {
 namespace {
 
 using Attempt = core::Result<Session>;
@@ -29,15 +30,14 @@ Attempt try_pair(bool modern, PlatformKind kind, const SessionDesc& d) {
 }
 
 // The platforms to try for a backend, in order, under a platform choice.
-std::vector<PlatformKind> platforms_for(bool modern, const std::string& platform) {
-  if (platform == "egl") return {PlatformKind::kEgl};
-  if (platform == "osmesa") return {PlatformKind::kOsmesa};
+std::vector<PlatformKind> platforms_for(bool modern, PlatformChoice platform) {
+  if (platform == PlatformChoice::kEgl) return {PlatformKind::kEgl};
+  if (platform == PlatformChoice::kOsmesa) return {PlatformKind::kOsmesa};
   if (modern) return {PlatformKind::kEgl, PlatformKind::kOsmesa};
   return {PlatformKind::kOsmesa, PlatformKind::kEgl};
 }
 
-Attempt open_backend(bool modern, const std::string& platform, const SessionDesc& d,
-                     std::string* why) {
+Attempt open_backend(bool modern, PlatformChoice platform, const SessionDesc& d, std::string* why) {
   for (PlatformKind k : platforms_for(modern, platform)) {
     Attempt a = try_pair(modern, k, d);
     if (a) return a;
@@ -48,32 +48,72 @@ Attempt open_backend(bool modern, const std::string& platform, const SessionDesc
 
 }  // namespace
 
-core::Result<Session> open_session(const SessionDesc& desc) {
-  std::string platform = desc.platform;
-  const char* env = std::getenv("TWINLIGHT_PLATFORM");
-  if (platform == "auto" && env && *env) platform = env;
-  if (platform != "auto" && platform != "egl" && platform != "osmesa") {
-    return core::bad_input("--platform/TWINLIGHT_PLATFORM: '" + platform +
-                           "' is not auto, egl or osmesa");
+std::optional<BackendChoice> parse_backend_choice(std::string_view text) {
+  for (BackendChoice c : {BackendChoice::kAuto, BackendChoice::kModern, BackendChoice::kLegacy,
+                          BackendChoice::kNull}) {
+    if (to_string(c) == text) return c;
   }
-  if (desc.backend != "auto" && desc.backend != "modern" && desc.backend != "legacy") {
-    return core::bad_input("--backend: '" + desc.backend + "' is not auto, modern or legacy");
+  return std::nullopt;
+}
+
+std::optional<PlatformChoice> parse_platform_choice(std::string_view text) {
+  for (PlatformChoice c : {PlatformChoice::kAuto, PlatformChoice::kEgl, PlatformChoice::kOsmesa}) {
+    if (to_string(c) == text) return c;
+  }
+  return std::nullopt;
+}
+
+std::string_view to_string(BackendChoice c) {
+  switch (c) {
+    case BackendChoice::kModern: return "modern";
+    case BackendChoice::kLegacy: return "legacy";
+    case BackendChoice::kNull: return "null";
+    case BackendChoice::kAuto: break;
+  }
+  return "auto";
+}
+
+std::string_view to_string(PlatformChoice c) {
+  switch (c) {
+    case PlatformChoice::kEgl: return "egl";
+    case PlatformChoice::kOsmesa: return "osmesa";
+    case PlatformChoice::kAuto: break;
+  }
+  return "auto";
+}
+
+core::Result<Session> open_session(const SessionDesc& desc) {
+  PlatformChoice platform = desc.platform;
+  const char* env = std::getenv("TWINLIGHT_PLATFORM");
+  if (platform == PlatformChoice::kAuto && env && *env) {
+    auto parsed = parse_platform_choice(env);
+    if (!parsed)
+      return core::bad_input(std::string("TWINLIGHT_PLATFORM: '") + env +
+                             "' is not auto, egl or osmesa");
+    platform = *parsed;
+  }
+  if (desc.backend == BackendChoice::kNull) {
+    Session s;
+    s.backend = core::create_null_backend();
+    s.reason = "null, no GL context (asked for null: it records what it would draw)";
+    return s;
   }
   std::string why;
-  if (desc.backend == "modern" || desc.backend == "legacy") {
-    Attempt a = open_backend(desc.backend == "modern", platform, desc, &why);
-    if (a) a->reason += " (asked for " + desc.backend + ")";
+  if (desc.backend != BackendChoice::kAuto) {
+    const bool modern = desc.backend == BackendChoice::kModern;
+    Attempt a = open_backend(modern, platform, desc, &why);
+    if (a) a->reason += " (asked for " + std::string(to_string(desc.backend)) + ")";
     return a;
   }
   // auto: modern only where a 4.5 core context is made on the first platform choice for it.
-  const PlatformKind first = platform == "osmesa" ? PlatformKind::kOsmesa : PlatformKind::kEgl;
+  const PlatformKind first =
+      platform == PlatformChoice::kOsmesa ? PlatformKind::kOsmesa : PlatformKind::kEgl;
   Attempt m = try_pair(true, first, desc);
   if (m) {
     m->reason += " (auto: a 4.5 core context was available)";
     return m;
   }
-  const std::string fallback_platform = platform == "auto" ? "auto" : platform;
-  Attempt l = open_backend(false, fallback_platform, desc, &why);
+  Attempt l = open_backend(false, platform, desc, &why);
   if (l)
     l->reason += " (auto: no 4.5 core context: " + m.error().message + ")";
   else
@@ -82,4 +122,4 @@ core::Result<Session> open_session(const SessionDesc& desc) {
   return l;
 }
 
-}  // namespace platform
+}  // namespace twinlight::platform

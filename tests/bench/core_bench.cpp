@@ -2,10 +2,12 @@
 // adds up). Speed is measured here, never asserted in a test. Run: build/default/tests/core_bench
 #include <benchmark/benchmark.h>
 
-#include "core/builtin_scene.hpp"
-#include "core/frame_plan.hpp"
-#include "core/rig.hpp"
-#include "core/sphere_lut.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/sh/rig.hpp"
+#include "core/sh/sphere_lut.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -39,7 +41,7 @@ void BM_plan_frame_default(benchmark::State& state) {
 }
 BENCHMARK(BM_plan_frame_default);
 
-// --- culling (core/culling.hpp) and shadow planning: issue 5's throughput figures -----------
+// --- culling (core/culling.hpp) and shadow planning: the throughput figures of docs/performance.md -----------
 // items_per_second is sphere-frustum (box-frustum) tests per second on one core: objects times
 // the 6 planes of a frustum count as one test per object. Bounds: builtin:town for 10k objects,
 // synthetic (uniform in a 2 km square) for 1M.
@@ -47,8 +49,8 @@ BENCHMARK(BM_plan_frame_default);
 
 #include <random>
 
-#include "core/culling.hpp"
-#include "core/shadow_caster_cache.hpp"
+#include "core/base/culling.hpp"
+#include "core/shadows/shadow_caster_cache.hpp"
 
 namespace {
 

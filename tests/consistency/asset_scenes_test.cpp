@@ -1,14 +1,16 @@
-// Every model of ../shared/assets/models renders on both backends from its scene file in
+// Every model of tests/assets/models renders on both backends from its scene file in
 // tests/scenes/assets/: the model fills a real share of the picture, the two backends' lighting
-// AOVs agree to DESIGN.md's 40 dB, and their colours (base-colour textures included) agree too.
+// AOVs agree to docs/consistency.md's 40 dB, and their colours (base-colour textures included) agree too.
 // Shadows are planned off here: each backend's shadow has its own test and tolerance.
 #include <cmath>
 #include <cstdio>
 
-#include "core/consistency.hpp"
-#include "core/image_compare.hpp"
-#include "core/scene_loader.hpp"
+#include "core/reference/consistency.hpp"
+#include "core/reference/image_compare.hpp"
+#include "core/scene_io/scene_loader.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -62,8 +64,8 @@ core::Aov color_aov(const core::Frame& f) {
 
 // Pixels both backends saw at the same depth (0.5%): where the colour comparison is meaningful.
 std::vector<uint8_t> covered_mask(const core::Frame& a, const core::Frame& b) {
-  const auto& da = a.aovs.at("depth").data;
-  const auto& db = b.aovs.at("depth").data;
+  const auto& da = a.aovs.at(core::AovId::kDepth).data;
+  const auto& db = b.aovs.at(core::AovId::kDepth).data;
   std::vector<uint8_t> mask(da.size(), 0);
   for (size_t i = 0; i < da.size(); ++i) {
     mask[i] = da[i] > 0.0f && db[i] > 0.0f && std::abs(da[i] - db[i]) <= 0.005f * da[i];

@@ -1,9 +1,11 @@
-// The two backends light builtin:default the same way: DESIGN.md's consistency figures.
+// The two backends light builtin:default the same way: docs/consistency.md's figures.
 #include <cstdio>
 
-#include "core/consistency.hpp"
-#include "core/scene_loader.hpp"
+#include "core/reference/consistency.hpp"
+#include "core/scene_io/scene_loader.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -34,7 +36,7 @@ TEST(Consistency, default_scene_ambient_and_direct_agree_to_40_db_at_640x480) {
   const core::ConsistencyReport r = compare_at(640, 480, "egl", "osmesa");
   EXPECT_GT(r.ambient_front.pixels, 40000u);  // a real share of the picture, not a corner
   EXPECT_GE(r.ambient_front.psnr_db, 40.0);
-  // Not required by DESIGN.md, but held: the stereographic table keeps the steep band (the floor
+  // Not required by docs/consistency.md, but held: the stereographic table keeps the steep band (the floor
   // at a grazing angle) above 40 dB too; the orthographic sphere map measured 35.4 dB there.
   EXPECT_GE(r.ambient_steep.psnr_db, 40.0);
   EXPECT_GE(r.direct_front.psnr_db, 40.0);

@@ -3,9 +3,11 @@
 // darkens downward faces (and only them, but for its lobe's small tail).
 #include <cstdio>
 
-#include "core/builtin_scene.hpp"
-#include "core/rig.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/sh/rig.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -26,8 +28,8 @@ TEST_P(Structure, faces_toward_the_sun_are_brighter_than_faces_away) {
   double lit = 0, unlit = 0;
   int n_lit = 0, n_unlit = 0;
   for (size_t p = 0; p < size_t(kW) * kH; ++p) {
-    if (f.aovs.at("depth").data[p] <= 0.0f) continue;
-    const glm::vec3 n = to_world * rgb_at(f.aovs.at("normal"), kW, int(p % kW), int(p / kW));
+    if (f.aovs.at(core::AovId::kDepth).data[p] <= 0.0f) continue;
+    const glm::vec3 n = to_world * rgb_at(f.aovs.at(core::AovId::kNormal), kW, int(p % kW), int(p / kW));
     if (n.y > 0.95f) lit += luminance(f, p), ++n_lit;       // the floor and tops: n.l = 0.81
     if (n.x < -0.95f) unlit += luminance(f, p), ++n_unlit;  // -x faces: n.l = -0.46, no sun
   }
@@ -51,9 +53,9 @@ TEST_P(Structure, negative_down_light_darkens_downward_faces_only) {
   double down = 0, up = 0;
   int n_down = 0, n_up = 0;
   for (size_t p = 0; p < size_t(kW) * kH; ++p) {
-    if (a.aovs.at("depth").data[p] <= 0.0f) continue;
-    const glm::vec3 n = to_world * rgb_at(a.aovs.at("normal"), kW, int(p % kW), int(p / kW));
-    const float d = a.aovs.at("ambient").data[3 * p] - b.aovs.at("ambient").data[3 * p];
+    if (a.aovs.at(core::AovId::kDepth).data[p] <= 0.0f) continue;
+    const glm::vec3 n = to_world * rgb_at(a.aovs.at(core::AovId::kNormal), kW, int(p % kW), int(p / kW));
+    const float d = a.aovs.at(core::AovId::kAmbient).data[3 * p] - b.aovs.at(core::AovId::kAmbient).data[3 * p];
     if (n.y < -0.3f) down += d, ++n_down;
     if (n.y > 0.95f) up += d, ++n_up;
   }

@@ -3,9 +3,11 @@
 // preset is a blend at t = 1.
 #include <cstdio>
 
-#include "core/rig.hpp"
-#include "core/rig_presets.hpp"
+#include "core/sh/rig.hpp"
+#include "core/sh/rig_presets.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -33,9 +35,9 @@ TEST_P(RigBlend, ambient_at_t_is_the_lerp_of_the_two_rigs) {
   for (float t : {0.25f, 0.5f, 0.75f}) {
     const core::Frame m = frame_at(t);
     double worst = 0;
-    for (size_t i = 0; i < m.aovs.at("ambient").data.size(); ++i) {
-      const float lerp = (1 - t) * a.aovs.at("ambient").data[i] + t * b.aovs.at("ambient").data[i];
-      worst = std::max(worst, double(std::abs(m.aovs.at("ambient").data[i] - lerp)));
+    for (size_t i = 0; i < m.aovs.at(core::AovId::kAmbient).data.size(); ++i) {
+      const float lerp = (1 - t) * a.aovs.at(core::AovId::kAmbient).data[i] + t * b.aovs.at(core::AovId::kAmbient).data[i];
+      worst = std::max(worst, double(std::abs(m.aovs.at(core::AovId::kAmbient).data[i] - lerp)));
     }
     std::printf("%s: blend day -> night at t = %.2f: max |ambient - lerp| %.5f\n", GetParam(), t,
                 worst);

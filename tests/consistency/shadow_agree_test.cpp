@@ -1,12 +1,14 @@
 // The two backends' `shadow` AOVs (modern: cascades, 4x4 PCF, bilateral filter, drop shadow;
 // legacy: one fixed-function map, hardware compare, projected drop shadow) agree on builtin:default
-// away from shadow edges, both thresholded at 0.5 (the shadow issue's figure); each is also
+// away from shadow edges, both thresholded at 0.5 (docs/shadows.md's figure); each is also
 // measured against the ray-cast shadow_reference (which has no drop shadow: compared with the
 // drop shadow off).
 #include <cstdio>
 
-#include "core/shadow_truth.hpp"
+#include "core/reference/shadow_truth.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -34,19 +36,19 @@ Shadows render(const std::string& backend, const std::string& platform) {
 }
 
 core::ShadowAgreement agree(const core::Frame& a, const core::Frame& b) {
-  return core::shadow_agreement(a.aovs.at("shadow"), a.aovs.at("depth"), b.aovs.at("shadow"),
-                                b.aovs.at("depth"), kW, kH, 3);
+  return core::shadow_agreement(a.aovs.at(core::AovId::kShadow), a.aovs.at(core::AovId::kDepth), b.aovs.at(core::AovId::kShadow),
+                                b.aovs.at(core::AovId::kDepth), kW, kH, 3);
 }
 
 TEST(ShadowAgree, legacy_and_modern_shadow_agree_on_95_percent_away_from_edges) {
   const Shadows m = render("modern", "egl");
   const Shadows l = render("legacy", "osmesa");
-  ASSERT_EQ(m.with_drop.aovs.count("shadow"), 1u);
-  ASSERT_EQ(l.with_drop.aovs.count("shadow"), 1u);
+  ASSERT_EQ(m.with_drop.aovs.count(core::AovId::kShadow), 1u);
+  ASSERT_EQ(l.with_drop.aovs.count(core::AovId::kShadow), 1u);
   const core::ShadowAgreement both = agree(m.with_drop, l.with_drop);
   const core::ShadowAgreement world = agree(m.world_only, l.world_only);
   const core::ShadowReference ref = core::shadow_reference(default_scene(), plan_with(false));
-  const core::Frame truth{kW, kH, {}, {{"shadow", ref.visibility}, {"depth", ref.depth}}, {}, {}};
+  const core::Frame truth{kW, kH, {}, {{core::AovId::kShadow, ref.visibility}, {core::AovId::kDepth, ref.depth}}, {}, {}};
   const core::ShadowAgreement mr = agree(m.world_only, truth);
   const core::ShadowAgreement lr = agree(l.world_only, truth);
   std::printf(

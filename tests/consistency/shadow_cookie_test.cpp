@@ -1,4 +1,4 @@
-// The shadow cookie (issue 5) on tests/scenes/sliver.scene.json, the scene built to show the
+// The shadow cookie on tests/scenes/sliver.scene.json, the scene built to show the
 // talk's sliver: a 50 m wall running toward a low sun, so each cascade's pulled-in near plane
 // cuts through it. Pancaked per vertex (settings.shadows.pancake "vertex", the talk's console
 // line), the wall's far vertices bend its depth back and light leaks onto the floor along its
@@ -8,9 +8,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/scene_loader.hpp"
-#include "core/shadow_truth.hpp"
+#include "core/scene_io/scene_loader.hpp"
+#include "core/reference/shadow_truth.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -61,7 +63,7 @@ Measured measure(const core::Scene& s, const core::FramePlan& p, const char* wha
   m.frame = render_or_fail(session, p, {"shadow", "depth"});
   const core::ShadowReference ref = core::shadow_reference(s, p);
   m.vs_truth =
-      core::shadow_agreement(m.frame.aovs.at("shadow"), floor_only(p, m.frame.aovs.at("depth")),
+      core::shadow_agreement(m.frame.aovs.at(core::AovId::kShadow), floor_only(p, m.frame.aovs.at(core::AovId::kDepth)),
                              ref.visibility, floor_only(p, ref.depth), kW, kH, 3);
   std::printf("  %-36s floor px wrong %6zu of %6zu = %6.2f %% (%zu in shadow)\n", what,
               m.vs_truth.pixels - m.vs_truth.agree, m.vs_truth.pixels,
@@ -95,8 +97,8 @@ TEST(ShadowCookie, the_cookie_removes_the_sliver_that_vertex_pancaking_shows) {
   platform::Session legacy = open_or_fail("legacy", "osmesa", kW, kH);
   const core::Frame l = render_or_fail(legacy, plan(with), {"shadow", "depth"});
   const core::ShadowAgreement a =
-      core::shadow_agreement(cookie.frame.aovs.at("shadow"), cookie.frame.aovs.at("depth"),
-                             l.aovs.at("shadow"), l.aovs.at("depth"), kW, kH, 3);
+      core::shadow_agreement(cookie.frame.aovs.at(core::AovId::kShadow), cookie.frame.aovs.at(core::AovId::kDepth),
+                             l.aovs.at(core::AovId::kShadow), l.aovs.at(core::AovId::kDepth), kW, kH, 3);
   std::printf("  legacy vs modern, cookie: %.3f %% of %zu px agree\n", 100.0 * a.share(), a.pixels);
   EXPECT_GE(a.share(), 0.95);
 }

@@ -3,14 +3,16 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/builtin_scene.hpp"
-#include "core/consistency.hpp"
-#include "core/mesh_builder.hpp"
-#include "core/rig.hpp"
-#include "core/volume.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/reference/consistency.hpp"
+#include "core/base/mesh_builder.hpp"
+#include "core/sh/rig.hpp"
+#include "core/sh/volume.hpp"
 #include "gl_test_support.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -133,9 +135,9 @@ TEST(Volumes, volume_aov_matches_the_closed_form_on_both_backends) {
   for (const Case& c : cases()) {
     const core::Scene s = volume_scene(0.2f, c.volumes);
     const Rendered r = render_both(s);
-    const std::vector<float> truth = closed_form(s, r.plan, r.modern.aovs.at("depth"));
-    const Errors em = error_of(r.modern.aovs.at("volume"), truth);
-    const Errors el = error_of(r.legacy.aovs.at("volume"), truth);
+    const std::vector<float> truth = closed_form(s, r.plan, r.modern.aovs.at(core::AovId::kDepth));
+    const Errors em = error_of(r.modern.aovs.at(core::AovId::kVolume), truth);
+    const Errors el = error_of(r.legacy.aovs.at(core::AovId::kVolume), truth);
     std::printf(
         "[volume %-24s] modern mean %.5f max %.4f | legacy (0.2 m cells) mean %.5f max %.4f | %zu "
         "px\n",
@@ -149,9 +151,9 @@ TEST(Volumes, volume_aov_matches_the_closed_form_on_both_backends) {
 TEST(Volumes, default_scene_indoor_volume_matches_the_closed_form) {
   const core::Scene& s = default_scene();
   const Rendered r = render_both(s);
-  const std::vector<float> truth = closed_form(s, r.plan, r.modern.aovs.at("depth"));
-  const Errors em = error_of(r.modern.aovs.at("volume"), truth);
-  const Errors el = error_of(r.legacy.aovs.at("volume"), truth);
+  const std::vector<float> truth = closed_form(s, r.plan, r.modern.aovs.at(core::AovId::kDepth));
+  const Errors em = error_of(r.modern.aovs.at(core::AovId::kVolume), truth);
+  const Errors el = error_of(r.legacy.aovs.at(core::AovId::kVolume), truth);
   std::printf(
       "[volume builtin:default] modern mean %.5f max %.4f | legacy mean %.5f max %.4f | %zu px\n",
       em.mean, em.max, el.mean, el.max, em.n);
@@ -181,13 +183,13 @@ TEST(Volumes, dark_rig_is_evaluated_from_exactly_its_first_four_coefficients) {
   size_t n = 0;
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
-      if (r.modern.aovs.at("depth").data[y * kW + x] <= 0) continue;
-      const glm::vec3 nrm = rgb_at(r.modern.aovs.at("normal"), kW, x, y);
+      if (r.modern.aovs.at(core::AovId::kDepth).data[y * kW + x] <= 0) continue;
+      const glm::vec3 nrm = rgb_at(r.modern.aovs.at(core::AovId::kNormal), kW, x, y);
       const glm::vec3 expect = core::sh_eval(dark4, nrm);
       worst_m = std::max(
-          worst_m, double(glm::length(rgb_at(r.modern.aovs.at("ambient"), kW, x, y) - expect)));
+          worst_m, double(glm::length(rgb_at(r.modern.aovs.at(core::AovId::kAmbient), kW, x, y) - expect)));
       worst_l = std::max(
-          worst_l, double(glm::length(rgb_at(r.legacy.aovs.at("ambient"), kW, x, y) - expect)));
+          worst_l, double(glm::length(rgb_at(r.legacy.aovs.at(core::AovId::kAmbient), kW, x, y) - expect)));
       band2_effect =
           std::max(band2_effect, double(glm::length(core::sh_eval(dark9, nrm) - expect)));
       ++n;
@@ -208,9 +210,9 @@ TEST(Volumes, legacy_error_falls_with_tessellation) {
   for (float cell : {1.6f, 0.8f, 0.4f, 0.2f, 0.1f}) {
     const core::Scene s = volume_scene(cell, v);
     const Rendered r = render_both(s);
-    const std::vector<float> truth = closed_form(s, r.plan, r.modern.aovs.at("depth"));
-    const Errors el = error_of(r.legacy.aovs.at("volume"), truth);
-    const Errors em = error_of(r.modern.aovs.at("volume"), truth);
+    const std::vector<float> truth = closed_form(s, r.plan, r.modern.aovs.at(core::AovId::kDepth));
+    const Errors el = error_of(r.legacy.aovs.at(core::AovId::kVolume), truth);
+    const Errors em = error_of(r.modern.aovs.at(core::AovId::kVolume), truth);
     const core::ConsistencyReport c = core::compare_backends(r.modern, r.legacy);
     std::printf(
         "[tessellation %.1f m, %zu triangles] legacy volume error mean %.4f max %.3f (modern "

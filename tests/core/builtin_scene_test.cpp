@@ -1,14 +1,14 @@
-// builtin:default has what later issues need: named parts, closed meshes, a Wii-level budget.
+// builtin:default has what the techniques need: named parts, closed meshes, a Wii-level budget.
 #include <cstdio>
 #include <map>
 #include <tuple>
 
 #include <gtest/gtest.h>
 
-#include "core/builtin_scene.hpp"
-#include "core/rig.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/sh/rig.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 // Every edge of a closed, consistently wound mesh appears once in each direction. Vertices are
@@ -35,7 +35,7 @@ size_t open_edges(const Mesh& m) {
   return open;
 }
 
-TEST(BuiltinScene, default_has_the_parts_later_issues_name) {
+TEST(BuiltinScene, default_has_the_parts_the_techniques_name) {
   const Scene s = make_builtin_scene("default").value();
   for (const char* name :
        {"Floor", "Wall_North", "Wall_West", "Stairs", "Columns", "Crate", "Ball", "Hero", "Room"}) {
@@ -43,7 +43,7 @@ TEST(BuiltinScene, default_has_the_parts_later_issues_name) {
   }
   std::printf("builtin:default: %zu objects, %zu triangles\n", s.objects.size(),
               s.triangle_count());
-  EXPECT_LT(s.triangle_count(), 15000u);  // the Wii-level budget of the spine issue
+  EXPECT_LT(s.triangle_count(), 15000u);  // a Wii-level triangle budget
 }
 
 TEST(BuiltinScene, every_mesh_is_closed_and_consistently_wound) {
@@ -73,4 +73,4 @@ TEST(BuiltinScene, unknown_builtin_is_an_error_listing_the_known) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/builtin_scene.hpp"
-#include "core/scene_loader.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/scene_io/scene_loader.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 

@@ -8,12 +8,12 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/builtin_scene.hpp"
-#include "core/cascades.hpp"
-#include "core/culling.hpp"
-#include "core/frame_plan.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/shadows/cascades.hpp"
+#include "core/base/culling.hpp"
+#include "core/plan/frame_plan.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 Camera test_camera() {
@@ -246,4 +246,4 @@ TEST(ShadowPlan, cascades_split_from_the_nearest_visible_object_to_max_distance)
   EXPECT_FLOAT_EQ(q.shadows.cascades[2].far_split, std::min(80.0f, def.camera.far));
 }
 
-}  // namespace core
+}  // namespace twinlight::core

@@ -6,13 +6,13 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/builtin_scene.hpp"
-#include "core/drop_shadow.hpp"
-#include "core/frame_plan.hpp"
-#include "core/mesh_builder.hpp"
-#include "core/scene_file.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/shadows/drop_shadow.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/base/mesh_builder.hpp"
+#include "core/scene_io/scene_file.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 glm::vec3 to_box(const DropShadowBox& b, const glm::vec3& p) {
@@ -106,4 +106,4 @@ TEST(DropShadow, scene_file_drop_shadow_is_read_into_the_scene_and_planned) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

@@ -7,13 +7,13 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/builtin_scene.hpp"
-#include "core/frame_plan.hpp"
-#include "core/rig.hpp"
-#include "core/sphere_lut.hpp"
-#include "core/view.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/sh/rig.hpp"
+#include "core/sh/sphere_lut.hpp"
+#include "core/base/view.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 Scene default_scene() {
@@ -109,4 +109,4 @@ TEST(SphereLut, texture_matrix_with_projective_divide_gives_the_coordinate) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

@@ -9,12 +9,14 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/quaternion.hpp>
 
-#include "core/gltf_loader.hpp"
-#include "core/image_io.hpp"
-#include "core/scene_loader.hpp"
-#include "core/texture_decode.hpp"
-#include "core/uri_policy.hpp"
+#include "core/scene_io/gltf_loader.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/scene_io/scene_loader.hpp"
+#include "core/scene_io/texture_decode.hpp"
+#include "core/scene_io/uri_policy.hpp"
 #include "gltf_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 

@@ -1,7 +1,7 @@
 // Tests of the glTF loader (core/gltf_loader.hpp) and of load_scene / frame_bounds / scene_bounds
 // (core/scene_loader.hpp): real models checked against numbers read from their own JSON, small
 // glTFs written here, and broken files that must give one-line errors and never crash.
-#include "core/gltf_loader.hpp"
+#include "core/scene_io/gltf_loader.hpp"
 
 #include <unistd.h>
 
@@ -17,8 +17,10 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/scene_loader.hpp"
+#include "core/scene_io/scene_loader.hpp"
 #include "gltf_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 

@@ -16,7 +16,9 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/gltf_loader.hpp"
+#include "core/scene_io/gltf_loader.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace gltf_test {
 

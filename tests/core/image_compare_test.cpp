@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/image_compare.hpp"
+#include "core/reference/image_compare.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 TEST(ImageCompare, masked_rms_counts_only_masked_pixels) {
@@ -29,4 +29,4 @@ TEST(ImageCompare, identical_images_have_infinite_psnr) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

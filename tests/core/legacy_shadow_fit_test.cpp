@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/builtin_scene.hpp"
-#include "core/legacy_shadow_fit.hpp"
-#include "core/view.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/shadows/legacy_shadow_fit.hpp"
+#include "core/base/view.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 TEST(LegacyShadowFit, covers_the_view_and_moves_by_whole_texels) {
@@ -54,4 +54,4 @@ TEST(LegacyShadowFit, covers_the_view_and_moves_by_whole_texels) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

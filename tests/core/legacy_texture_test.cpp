@@ -1,13 +1,15 @@
 // core::legacy_texture: the Wii-class path's base-colour texels are linear 8-bit (GL 1.4 has no
 // sRGB format) and no side exceeds 1024; a reduction keeps the image's mean in linear light.
-#include "core/legacy_texture.hpp"
+#include "core/scene_io/legacy_texture.hpp"
 
 #include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
-#include "core/tone_map.hpp"
+#include "core/sh/tone_map.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 

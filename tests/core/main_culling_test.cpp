@@ -1,4 +1,4 @@
-// Main-camera culling in plan_frame (issue 5): a draw outside the view frustum, or whose bounding
+// Main-camera culling in plan_frame: a draw outside the view frustum, or whose bounding
 // sphere spans under PlanSettings::main_contribution_px (1 px), leaves the main view and keeps
 // casting; the plan for one backend leaves out what only the other reads.
 #include <cstdio>
@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/builtin_scene.hpp"
-#include "core/frame_plan.hpp"
-#include "core/mesh_builder.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/base/mesh_builder.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 // A camera at the origin looking down -Z (60 degrees, 480 px high: 415.7 px per unit of tan) and
@@ -95,4 +95,4 @@ TEST(PlanTarget, a_plan_for_one_backend_leaves_out_what_only_the_other_reads) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,6 +1,6 @@
 // Tests of the scene-file reader (core/scene_file.hpp): every supported key read with its values,
 // and every class of bad input an error naming the file and the key path.
-#include "core/scene_file.hpp"
+#include "core/scene_io/scene_file.hpp"
 
 #include <unistd.h>
 
@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/builtin_scene.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace fs = std::filesystem;
 
@@ -416,7 +418,10 @@ TEST(SceneFile, not_yet_supported_keys_are_type_checked_first) {
       {R"("shadow_cookie": [""]})", "shadow_cookie[0]: must not be empty"},
       {R"("settings": {"ssao": {"radius": -0.5}}})", "settings.ssao.radius: must be > 0, got -0.5"},
       {R"("settings": {"ssao": {"radius": 0.5, "taps": 6}}})",
-       "settings.ssao.taps: unknown key (expected one of: radius)"},
+       "settings.ssao.taps: unknown key (expected one of: radius, method)"},
+      {R"("settings": {"ssao": {"method": "hbao"}}})",
+       "settings.ssao.method: 'hbao' is not vo, vo_plain, points, horizon or off"},
+      {R"("settings": {"ssao": {"method": 1}}})", "settings.ssao.method: expected a string, got number"},
       {R"("settings": {"ssao": 1}})", "settings.ssao: expected an object, got number"},
       {R"("settings": {"shadows": {"cascades": 2.5}}})",
        "settings.shadows.cascades: expected an integer, got number"},

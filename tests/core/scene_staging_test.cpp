@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/scene_file.hpp"
-#include "core/scene_loader.hpp"
+#include "core/scene_io/scene_file.hpp"
+#include "core/scene_io/scene_loader.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 

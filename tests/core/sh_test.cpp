@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/rig.hpp"
-#include "core/sh.hpp"
+#include "core/sh/rig.hpp"
+#include "core/sh/sh.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 glm::vec3 random_unit(std::mt19937& rng) {
@@ -178,4 +178,4 @@ TEST(Sh, polynomial_form_evaluates_like_the_basis) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/builtin_scene.hpp"
-#include "core/frame_plan.hpp"
-#include "core/shadow_caster_cache.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/shadows/shadow_caster_cache.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 TEST(ShadowCasterCache, an_object_deleted_while_cached_is_never_drawn) {
@@ -126,4 +126,4 @@ TEST(ShadowCasterCache, a_level_change_refreshes_every_cascade_in_plan_frame) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

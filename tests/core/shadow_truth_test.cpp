@@ -9,11 +9,11 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/frame_plan.hpp"
-#include "core/mesh_builder.hpp"
-#include "core/shadow_truth.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/base/mesh_builder.hpp"
+#include "core/reference/shadow_truth.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 Scene box_on_floor(const glm::vec3& sun_from) {
@@ -149,9 +149,9 @@ TEST(ShadowReference, background_pixels_are_marked_by_zero_depth_and_read_lit) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 TEST(ShadowAgreement, counts_disagreement_away_from_edges_and_leaves_the_band_out) {
@@ -170,4 +170,4 @@ TEST(ShadowAgreement, counts_disagreement_away_from_edges_and_leaves_the_band_ou
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

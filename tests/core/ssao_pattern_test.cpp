@@ -13,10 +13,10 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/image_io.hpp"
-#include "core/ssao_pattern.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/ssao/ssao_pattern.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 constexpr double kSphere = 4.0 * std::numbers::pi / 3.0;
@@ -110,7 +110,7 @@ TEST(SsaoPattern, default_spread_is_what_it_reports_and_at_most_1_01) {
   const auto [lo, hi] = std::minmax_element(p.volume.begin(), p.volume.end());
   EXPECT_FLOAT_EQ(p.spread, *hi / *lo);
   for (float s : p.volume) EXPECT_NEAR(s * 7.0f, 1.0f, 0.01f);
-  // The issue asks for <= 1.10; the search reaches about 1.001 (raster noise at 512), so a
+  // The goal is <= 1.10; the search reaches about 1.001 (raster noise at 512), so a
   // tighter bound guards against a regression of the search.
   EXPECT_LE(p.spread, 1.01f);
 }
@@ -171,7 +171,9 @@ TEST(SsaoPattern, json_holds_pairs_points_volume_spread_and_raster) {
 TEST(SsaoPattern, picture_has_its_size_black_corners_and_one_colour_per_cell) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "twinlight_ssao_pattern_test.png").string();
-  ASSERT_TRUE(write_pattern_png(default_ssao_pattern(), path, 256).ok());
+  auto rgba = pattern_picture(default_ssao_pattern(), 256);
+  ASSERT_TRUE(rgba.ok());
+  ASSERT_TRUE(write_png_rgba8(path, 256, 256, *rgba).ok());
   int w = 0, h = 0;
   auto img = read_image_float(path, &w, &h);
   ASSERT_TRUE(img.ok()) << img.error().message;
@@ -265,4 +267,4 @@ TEST(SsaoRotation, tile_is_deterministic_and_the_seed_moves_the_jitter) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

@@ -1,14 +1,14 @@
-// Ambient-volume blend against its definition (DESIGN.md, Lighting conventions).
+// Ambient-volume blend against its definition (docs/ambient-volumes.md).
 #include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
-#include "core/builtin_scene.hpp"
-#include "core/frame_plan.hpp"
-#include "core/volume.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/sh/volume.hpp"
 
-namespace core {
+namespace twinlight::core {
 namespace {
 
 Volume sphere(glm::vec3 c, float radius, float falloff = 0.0f) {
@@ -113,4 +113,4 @@ TEST(Volume, light_and_dark_tables_share_one_encoding) {
 }
 
 }  // namespace
-}  // namespace core
+}  // namespace twinlight::core

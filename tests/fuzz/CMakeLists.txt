@@ -1,7 +1,7 @@
 # libFuzzer targets (TWINLIGHT_FUZZ, clang only): the glTF loader and the scene-file parser.
 # Everything in the build is compiled with -fsanitize=fuzzer-no-link,address,undefined (see the
 # top-level CMakeLists.txt); these two link libFuzzer's main. Seed corpora come from
-# TWINLIGHT_ASSETS at run time (run_tests.sh).
+# tests/assets at run time (tests/fuzz/run.sh).
 foreach(target gltf_fuzz scene_file_fuzz)
   add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}.cpp)
   target_link_libraries(${target} PRIVATE twinlight_core)

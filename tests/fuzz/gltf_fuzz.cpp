@@ -8,7 +8,9 @@
 #include <string>
 #include <string_view>
 
-#include "core/gltf_loader.hpp"
+#include "core/scene_io/gltf_loader.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 std::string g_model_dir;

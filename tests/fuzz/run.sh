@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 name=$1
 shift
-assets=${TWINLIGHT_ASSETS:-$PWD/../shared/assets}
+assets=${TWINLIGHT_ASSETS:-$PWD/tests/assets}
 corpus=build/fuzz/corpus/$name
 mkdir -p "$corpus" build/fuzz/artifacts
 if [ "$name" = gltf ]; then

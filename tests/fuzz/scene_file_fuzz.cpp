@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/scene_file.hpp"
+#include "core/scene_io/scene_file.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 std::string g_base_dir;

@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/builtin_scene.hpp"
-#include "core/frame_plan.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/plan/frame_plan.hpp"
 #include "platforms/context/session.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -25,10 +27,11 @@ void cycles(const std::string& backend, const std::string& platform) {
   ps.ssao = backend == "modern" ? core::SsaoMethod::kVolumetric : core::SsaoMethod::kOff;
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
   core::FrameRequest req;
-  req.aovs = {"ambient", "depth"};
+  req.aovs = {core::AovId::kAmbient, core::AovId::kDepth};
   size_t pixels = 0;
   for (int i = 0; i < kCycles; ++i) {
-    auto session = platform::open_session({backend, platform, kW, kH});
+    auto session = platform::open_session({*platform::parse_backend_choice(backend),
+                                           *platform::parse_platform_choice(platform), kW, kH});
     ASSERT_TRUE(session.ok()) << session.error().message;
     auto frame = session->backend->render(plan, req);
     ASSERT_TRUE(frame.ok()) << "cycle " << i << ": " << frame.error().message;

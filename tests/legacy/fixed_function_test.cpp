@@ -4,8 +4,10 @@
 #include <cstdio>
 
 #include "backend_legacy/legacy_backend.hpp"
-#include "core/sh.hpp"
+#include "core/sh/sh.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -31,14 +33,14 @@ TEST(Legacy, floor_ambient_and_direct_match_the_closed_form_within_their_8_bit_s
   int n = 0;
   for (int y = kH - 40; y < kH; ++y) {  // the bottom rows are floor only
     for (int x = 0; x < kW; ++x) {
-      const glm::vec3 a = rgb_at(f.aovs.at("ambient"), kW, x, y),
-                      d = rgb_at(f.aovs.at("direct"), kW, x, y);
+      const glm::vec3 a = rgb_at(f.aovs.at(core::AovId::kAmbient), kW, x, y),
+                      d = rgb_at(f.aovs.at(core::AovId::kDirect), kW, x, y);
       amb_worst =
           std::max(amb_worst, std::max({std::abs(a.r - ambient.r), std::abs(a.g - ambient.g),
                                         std::abs(a.b - ambient.b)}));
       dir_worst = std::max(dir_worst, std::max({std::abs(d.r - direct.r), std::abs(d.g - direct.g),
                                                 std::abs(d.b - direct.b)}));
-      nrm_worst = std::max(nrm_worst, glm::length(rgb_at(f.aovs.at("normal"), kW, x, y) - up_view));
+      nrm_worst = std::max(nrm_worst, glm::length(rgb_at(f.aovs.at(core::AovId::kNormal), kW, x, y) - up_view));
       ++n;
     }
   }

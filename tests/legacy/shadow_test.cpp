@@ -9,10 +9,12 @@
 
 #include <filesystem>
 
-#include "core/image_io.hpp"
-#include "core/mesh_builder.hpp"
-#include "core/shadow_truth.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/base/mesh_builder.hpp"
+#include "core/reference/shadow_truth.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -85,7 +87,7 @@ TEST(LegacyShadow, default_scene_agrees_with_the_ray_cast_reference_away_from_ed
   const core::FramePlan plan = plan_for(default_scene(), 640, 480);
   platform::Session s = open_or_fail("legacy", "osmesa", 640, 480);
   const core::Frame f = render_or_fail(s, plan, {"shadow", "depth"});
-  ASSERT_EQ(f.aovs.count("shadow"), 1u);
+  ASSERT_EQ(f.aovs.count(core::AovId::kShadow), 1u);
   // The reference has no drop shadow: compare the legacy world shadow alone too.
   const core::Frame w = render_or_fail(s,
                                        core::plan_frame(default_scene(), default_scene().camera,
@@ -98,9 +100,9 @@ TEST(LegacyShadow, default_scene_agrees_with_the_ray_cast_reference_away_from_ed
                                                         }()),
                                        {"shadow", "depth"});
   const core::ShadowReference ref = core::shadow_reference(default_scene(), plan);
-  const core::ShadowAgreement a = core::shadow_agreement(w.aovs.at("shadow"), w.aovs.at("depth"),
+  const core::ShadowAgreement a = core::shadow_agreement(w.aovs.at(core::AovId::kShadow), w.aovs.at(core::AovId::kDepth),
                                                          ref.visibility, ref.depth, 640, 480, 3);
-  const core::ShadowAgreement d = core::shadow_agreement(f.aovs.at("shadow"), f.aovs.at("depth"),
+  const core::ShadowAgreement d = core::shadow_agreement(f.aovs.at(core::AovId::kShadow), f.aovs.at(core::AovId::kDepth),
                                                          ref.visibility, ref.depth, 640, 480, 3);
   std::printf(
       "legacy shadow vs shadow_reference, builtin:default 640x480, > 3 px from an edge: "
@@ -135,7 +137,7 @@ TEST(LegacyShadow, box_on_a_floor_under_three_sun_angles_is_wrong_on_at_most_2_p
     const std::vector<glm::vec4> wp = world_positions(plan, ref.depth);
     for (size_t i = 0; i < wp.size(); ++i)
       if (wp[i].w == 0 || std::abs(wp[i].y) > 1e-3f) depth_floor.data[i] = 0;
-    const core::ShadowAgreement a = core::shadow_agreement(f.aovs.at("shadow"), f.aovs.at("depth"),
+    const core::ShadowAgreement a = core::shadow_agreement(f.aovs.at(core::AovId::kShadow), f.aovs.at(core::AovId::kDepth),
                                                            ref.visibility, depth_floor, kW, kH, 3);
     std::printf(
         "sun (%.2f %.2f %.2f): floor %zu px, %.3f %% wrong (%zu near an edge), map texel "
@@ -174,7 +176,7 @@ TEST_P(DropShadow, lies_straight_down_under_hero_and_not_beyond_the_box_thicknes
   const DropRun r = render_drop(scene, {"shadow", "depth"}, GetParam());
   ASSERT_TRUE(r.with.drop_shadow.enabled);
   const core::DropShadowBox& box = r.with.drop_shadow.box;
-  const std::vector<glm::vec4> wp = world_positions(r.with, r.on.aovs.at("depth"));
+  const std::vector<glm::vec4> wp = world_positions(r.with, r.on.aovs.at(core::AovId::kDepth));
   const float slack = 0.03f;  // texels of the 128-texel map (6 mm) and pixel footprints
   int dropped = 0, outside_torso = 0, beyond_thickness = 0, overhang_visible = 0;
   for (size_t i = 0; i < wp.size(); ++i) {
@@ -183,7 +185,7 @@ TEST_P(DropShadow, lies_straight_down_under_hero_and_not_beyond_the_box_thicknes
     const bool under_torso = std::abs(p.x) < 0.3f - slack && std::abs(p.z) < 0.2f - slack;
     if (under_torso && p.y < box.bottom_y - slack) ++overhang_visible;  // floor below, or the wall
     const bool drop =
-        r.on.aovs.at("shadow").data[i] < 0.5f && r.off.aovs.at("shadow").data[i] >= 0.5f;
+        r.on.aovs.at(core::AovId::kShadow).data[i] < 0.5f && r.off.aovs.at(core::AovId::kShadow).data[i] >= 0.5f;
     if (!drop) continue;
     ++dropped;
     outside_torso += std::abs(p.x) > 0.3f + slack || std::abs(p.z) > 0.2f + slack;
@@ -205,13 +207,13 @@ TEST_P(DropShadow, lies_straight_down_under_hero_and_not_beyond_the_box_thicknes
 TEST_P(DropShadow, shows_inside_world_shadow) {
   const core::Scene scene = overhang_scene(true);
   const DropRun r = render_drop(scene, {"shadow", "depth"}, GetParam());
-  const std::vector<glm::vec4> wp = world_positions(r.with, r.on.aovs.at("depth"));
+  const std::vector<glm::vec4> wp = world_positions(r.with, r.on.aovs.at(core::AovId::kDepth));
   double on = 0, off = 0;
   int in_world_shadow = 0, under = 0, changed_outside = 0;
   for (size_t i = 0; i < wp.size(); ++i) {
     if (wp[i].w == 0) continue;
     const glm::vec3 p(wp[i]);
-    const bool world_shadow = r.off.aovs.at("shadow").data[i] < 0.5f;
+    const bool world_shadow = r.off.aovs.at(core::AovId::kShadow).data[i] < 0.5f;
     in_world_shadow += world_shadow;
     const uint8_t* a = &r.on.color[4 * i];
     const uint8_t* b = &r.off.color[4 * i];

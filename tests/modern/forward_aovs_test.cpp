@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/sh.hpp"
-#include "core/view.hpp"
+#include "core/sh/sh.hpp"
+#include "core/base/view.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -32,10 +34,10 @@ TEST_F(ModernAovs, ambient_is_the_view_space_sh_at_the_pixel_normal) {
   size_t n = 0;
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
-      if (frame_.aovs["depth"].data[y * kW + x] <= 0.0f) continue;
-      const glm::vec3 nrm = rgb_at(frame_.aovs["normal"], kW, x, y);
+      if (frame_.aovs[core::AovId::kDepth].data[y * kW + x] <= 0.0f) continue;
+      const glm::vec3 nrm = rgb_at(frame_.aovs[core::AovId::kNormal], kW, x, y);
       const glm::vec3 expect = core::sh_eval(plan_.light_sh_view, nrm);
-      worst = std::max(worst, glm::length(rgb_at(frame_.aovs["ambient"], kW, x, y) - expect));
+      worst = std::max(worst, glm::length(rgb_at(frame_.aovs[core::AovId::kAmbient], kW, x, y) - expect));
       ++n;
     }
   }
@@ -48,11 +50,11 @@ TEST_F(ModernAovs, direct_is_lambert_of_the_sun_at_the_pixel_normal) {
   float worst = 0.0f;
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
-      if (frame_.aovs["depth"].data[y * kW + x] <= 0.0f) continue;
-      const glm::vec3 nrm = rgb_at(frame_.aovs["normal"], kW, x, y);
+      if (frame_.aovs[core::AovId::kDepth].data[y * kW + x] <= 0.0f) continue;
+      const glm::vec3 nrm = rgb_at(frame_.aovs[core::AovId::kNormal], kW, x, y);
       const glm::vec3 expect =
           plan_.sun_radiance * std::max(0.0f, glm::dot(nrm, plan_.sun_dir_view));
-      worst = std::max(worst, glm::length(rgb_at(frame_.aovs["direct"], kW, x, y) - expect));
+      worst = std::max(worst, glm::length(rgb_at(frame_.aovs[core::AovId::kDirect], kW, x, y) - expect));
     }
   }
   std::printf("direct vs I c max(0, n.l): max error %.2e\n", worst);
@@ -62,7 +64,7 @@ TEST_F(ModernAovs, direct_is_lambert_of_the_sun_at_the_pixel_normal) {
 TEST_F(ModernAovs, floor_pixel_has_the_analytic_normal_and_linear_depth) {
   const int x = kW / 2, y = kH - 8;  // bottom centre of the frame: the floor
   const glm::vec3 up_view = glm::mat3(plan_.view) * glm::vec3(0, 1, 0);
-  const glm::vec3 nrm = rgb_at(frame_.aovs["normal"], kW, x, y);
+  const glm::vec3 nrm = rgb_at(frame_.aovs[core::AovId::kNormal], kW, x, y);
   EXPECT_LT(glm::length(nrm - up_view), 1e-4f);
   // The pixel centre's ray in view space, intersected with the floor plane y = 0.
   const float ndc_x = (x + 0.5f) / kW * 2 - 1, ndc_y = 1 - (y + 0.5f) / kH * 2;
@@ -71,7 +73,7 @@ TEST_F(ModernAovs, floor_pixel_has_the_analytic_normal_and_linear_depth) {
   const glm::vec3 origin_view = glm::vec3(plan_.view * glm::vec4(0, 0, 0, 1));  // world origin
   const float t = glm::dot(origin_view, up_view) / glm::dot(dir, up_view);  // plane through origin
   const float expect = -(t * dir).z;
-  const float got = frame_.aovs["depth"].data[y * kW + x];
+  const float got = frame_.aovs[core::AovId::kDepth].data[y * kW + x];
   std::printf("floor depth: rendered %.5f m, analytic %.5f m\n", got, expect);
   EXPECT_NEAR(got, expect, 1e-3f * expect);
 }

@@ -1,12 +1,14 @@
-// Occlusion queries (issue 5): issued after the depth pre-pass, read before the main pass. A box
+// Occlusion queries: issued after the depth pre-pass, read before the main pass. A box
 // hidden behind a wall is not drawn in the main pass, and the frame is the same, byte for byte,
 // as the one drawn without queries; on builtin:default too.
 #include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/mesh_builder.hpp"
+#include "core/base/mesh_builder.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -55,8 +57,8 @@ Pair render_both(const core::Scene& s) {
 void expect_same(const Pair& p) {
   EXPECT_EQ(p.with.color, p.without.color);
   for (const auto& [name, aov] : p.without.aovs) {
-    ASSERT_EQ(p.with.aovs.count(name), 1u) << name;
-    EXPECT_EQ(p.with.aovs.at(name).data, aov.data) << name;
+    ASSERT_EQ(p.with.aovs.count(name), 1u) << core::aov_name(name);
+    EXPECT_EQ(p.with.aovs.at(name).data, aov.data) << core::aov_name(name);
   }
 }
 

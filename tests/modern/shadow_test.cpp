@@ -1,4 +1,4 @@
-// The modern sun shadow (issue 5): cascades, 4x4 PCF with receiver-plane bias, through the 5x5
+// The modern sun shadow: cascades, 4x4 PCF with receiver-plane bias, through the 5x5
 // bilateral filter. Against the analytic shadow of a box on a floor: the mask's error outside a
 // 3 px band around the exact edge, acne on a plane at 75 degrees to the sun, and contact at the
 // box's foot (no peter-panning). Every figure is printed.
@@ -10,9 +10,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/image_io.hpp"
-#include "core/mesh_builder.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/base/mesh_builder.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -119,10 +121,10 @@ core::Frame render(const core::Scene& s, core::FramePlan* plan_out, const char* 
   *plan_out = core::plan_frame(s, s.camera, ps);
   platform::Session session = open_or_fail("modern", "egl", kW, kH);
   core::Frame f = render_or_fail(session, *plan_out, {"shadow", "depth"});
-  if (f.aovs.count("shadow")) {  // the mask, for a reader of a failure: TWINLIGHT_OUT/NAME.exr
+  if (f.aovs.count(core::AovId::kShadow)) {  // the mask, for a reader of a failure: TWINLIGHT_OUT/NAME.exr
     std::filesystem::create_directories(TWINLIGHT_OUT);
     (void)core::write_exr(std::string(TWINLIGHT_OUT) + "/" + name + ".exr", kW, kH,
-                          f.aovs.at("shadow"));
+                          f.aovs.at(core::AovId::kShadow));
   }
   return f;
 }
@@ -133,9 +135,9 @@ TEST(ModernShadow, box_on_a_floor_matches_the_exact_shadow_outside_a_3px_band) {
     const core::Scene s = floor_scene(true, sun_from(sun.x, sun.y));
     core::FramePlan plan;
     const core::Frame f = render(s, &plan, ("shadow_box_" + std::to_string(int(sun.x))).c_str());
-    ASSERT_EQ(f.aovs.count("shadow"), 1u);
-    const std::vector<float>& mask = f.aovs.at("shadow").data;
-    const FloorPixels fp = classify(s, plan, f.aovs.at("depth"), true);
+    ASSERT_EQ(f.aovs.count(core::AovId::kShadow), 1u);
+    const std::vector<float>& mask = f.aovs.at(core::AovId::kShadow).data;
+    const FloorPixels fp = classify(s, plan, f.aovs.at(core::AovId::kDepth), true);
     int counted = 0, wrong = 0, shadowed = 0, band = 0;
     for (int y = 0; y < kH; ++y) {
       for (int x = 0; x < kW; ++x) {
@@ -167,8 +169,8 @@ TEST(ModernShadow, a_plane_at_75_degrees_to_the_sun_shows_no_acne) {
     const core::Scene s = floor_scene(false, sun_from(15.0f, azimuth));
     core::FramePlan plan;
     const core::Frame f = render(s, &plan, ("shadow_acne_" + std::to_string(int(azimuth))).c_str());
-    const std::vector<float>& mask = f.aovs.at("shadow").data;
-    const FloorPixels fp = classify(s, plan, f.aovs.at("depth"), false);
+    const std::vector<float>& mask = f.aovs.at(core::AovId::kShadow).data;
+    const FloorPixels fp = classify(s, plan, f.aovs.at(core::AovId::kDepth), false);
     int n = 0, lit = 0;
     float lowest = 1.0f;
     for (int i = 0; i < kW * kH; ++i) {
@@ -193,8 +195,8 @@ TEST(ModernShadow, the_shadow_meets_the_box_foot_within_2px) {
     const core::Scene s = floor_scene(true, sun_from(sun.x, sun.y));
     core::FramePlan plan;
     const core::Frame f = render(s, &plan, ("shadow_foot_" + std::to_string(int(sun.x))).c_str());
-    const std::vector<float>& mask = f.aovs.at("shadow").data;
-    const FloorPixels fp = classify(s, plan, f.aovs.at("depth"), true);
+    const std::vector<float>& mask = f.aovs.at(core::AovId::kShadow).data;
+    const FloorPixels fp = classify(s, plan, f.aovs.at(core::AovId::kDepth), true);
     // Foot pixels: floor within 2 cm of the box's footprint, exactly shadowed, and not within
     // 3 px of the shadow's exact side edges (there the mask is 0.5 by design, not detached).
     int feet = 0, worst = 0;

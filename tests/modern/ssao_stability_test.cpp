@@ -1,4 +1,4 @@
-// Temporal stability (issue 4, item 8): a slow camera turn, 30 frames 0.5 degrees apart; the mean
+// Temporal stability: a slow camera turn, 30 frames 0.5 degrees apart; the mean
 // absolute frame-to-frame change of `ao` on static geometry, each pixel reprojected into the
 // previous frame through its world position. The talk claims line integrals change smoothly where
 // binary point samples pop; this prints both and checks the claim's direction.
@@ -8,6 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -35,7 +37,7 @@ double mean_change(core::SsaoMethod method) {
       const glm::mat4 inv_view = glm::inverse(plan.view);
       for (int y = 0; y < kH; ++y) {
         for (int x = 0; x < kW; ++x) {
-          const float z = f.aovs.at("depth").data[y * kW + x];
+          const float z = f.aovs.at(core::AovId::kDepth).data[y * kW + x];
           if (z <= 0) continue;
           const glm::vec4 v = plan.inverse_projection *
                               glm::vec4((x + 0.5f) / kW * 2 - 1, 1 - (y + 0.5f) / kH * 2, 1, 1);
@@ -46,10 +48,10 @@ double mean_change(core::SsaoMethod method) {
                       py = (0.5f - clip.y / clip.w * 0.5f) * kH;
           const int ix = int(px), iy = int(py);
           if (ix < 0 || iy < 0 || ix >= kW || iy >= kH) continue;
-          const float z_prev = prev.aovs.at("depth").data[iy * kW + ix];
+          const float z_prev = prev.aovs.at(core::AovId::kDepth).data[iy * kW + ix];
           const float z_expect = -(prev_plan.view * world).z;
           if (std::abs(z_prev - z_expect) > 0.01f * z_expect) continue;  // disoccluded
-          sum += std::abs(f.aovs.at("ao").data[y * kW + x] - prev.aovs.at("ao").data[iy * kW + ix]);
+          sum += std::abs(f.aovs.at(core::AovId::kAo).data[y * kW + x] - prev.aovs.at(core::AovId::kAo).data[iy * kW + ix]);
           ++n;
         }
       }

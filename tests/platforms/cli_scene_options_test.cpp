@@ -8,6 +8,8 @@
 
 #include "gl_test_support.hpp"
 
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
+
 namespace {
 
 namespace fs = std::filesystem;

@@ -16,21 +16,23 @@
 #include <iterator>
 #include <regex>
 
-#include "core/image_io.hpp"
-#include "core/rig_presets.hpp"
-#include "core/sh.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/sh/rig_presets.hpp"
+#include "core/sh/sh.hpp"
 #include "gl_test_support.hpp"
-#include "platforms/demo/demo_script.hpp"
-#include "platforms/demo/demo_state.hpp"
-#include "platforms/demo/scene_watch.hpp"
+#include "platforms/apps/demo/demo_script.hpp"
+#include "platforms/apps/demo/demo_state.hpp"
+#include "platforms/apps/demo/scene_watch.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace testing_gl;
-using platform::demo::AxisEdit;
-using platform::demo::DemoState;
-using platform::demo::RigSide;
+using demo::AxisEdit;
+using demo::DemoState;
+using demo::RigSide;
 
 // An Xvfb on a display it picks itself (-displayfd), killed by its pid in the destructor.
 class Xvfb {
@@ -263,13 +265,13 @@ TEST(Demo, StateEditsReachThePlan) {
   EXPECT_FALSE(state.set_toggle("no_such_technique", true));
   // The swing starts at the scene camera and keeps its distance to the target.
   const core::Camera c = state.camera();
-  const core::Camera o = platform::demo::orbit_camera(c, 3, 12);
-  EXPECT_EQ(platform::demo::orbit_camera(c, 0, 12).position, c.position);
+  const core::Camera o = demo::orbit_camera(c, 3, 12);
+  EXPECT_EQ(demo::orbit_camera(c, 0, 12).position, c.position);
   EXPECT_NEAR(glm::length(o.position - o.target), glm::length(c.position - c.target), 1e-4f);
   // A bad script is an error before any window opens.
-  EXPECT_FALSE(platform::demo::parse_script("wait x").ok());
-  EXPECT_FALSE(platform::demo::parse_script("axis light +w 1 1 1 1").ok());
-  EXPECT_EQ(platform::demo::parse_script("wait 2; shot a.png\nquit")->size(), 3u);
+  EXPECT_FALSE(demo::parse_script("wait x").ok());
+  EXPECT_FALSE(demo::parse_script("axis light +w 1 1 1 1").ok());
+  EXPECT_EQ(demo::parse_script("wait 2; shot a.png\nquit")->size(), 3u);
 }
 
 TEST(Demo, SceneFileIsReloadedWhenItChanges) {
@@ -279,7 +281,7 @@ TEST(Demo, SceneFileIsReloadedWhenItChanges) {
   fs::copy_file(fs::path(TWINLIGHT_TEST_SCENES) / "dusk.scene.json", file,
                 fs::copy_options::overwrite_existing);
   const std::string original = read_bytes(file.string());
-  platform::demo::SceneWatch watch(file.string(), 0.0);
+  demo::SceneWatch watch(file.string(), 0.0);
   ASSERT_TRUE(watch.watching());
   EXPECT_FALSE(watch.poll(1.0).has_value());
   // A changed exposure (same key, new value; the size changes too, so no mtime granularity issue).

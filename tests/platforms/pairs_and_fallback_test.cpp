@@ -5,6 +5,8 @@
 
 #include "gl_test_support.hpp"
 
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
+
 namespace {
 
 using namespace testing_gl;
@@ -31,7 +33,7 @@ TEST_P(AllPairs, renders_default_scene_with_every_aov_and_no_gl_error) {
     lit += f.color[i] + f.color[i + 1] + f.color[i + 2] > 60;
   std::printf("%s/%s: %zu of %d pixels lit\n", p.backend, p.platform, lit, 160 * 120);
   EXPECT_GT(lit, 160u * 120u / 2);  // the scene fills most of the frame below the horizon
-  for (const char* a : {"ambient", "direct", "normal", "depth"}) EXPECT_TRUE(f.aovs.count(a)) << a;
+  for (const char* a : {"ambient", "direct", "normal", "depth"}) EXPECT_TRUE(f.aovs.count(*core::parse_aov(a))) << a;
 }
 
 INSTANTIATE_TEST_SUITE_P(Platforms, AllPairs,
@@ -50,7 +52,7 @@ TEST(Auto, takes_modern_on_egl_when_a_core_context_exists) {
 
 TEST(Auto, falls_back_to_legacy_on_osmesa_when_egl_is_unavailable_and_says_why) {
   setenv("TWINLIGHT_DISABLE_EGL", "1", 1);
-  auto s = platform::open_session({"auto", "auto", 64, 64});
+  auto s = platform::open_session({platform::BackendChoice::kAuto, platform::PlatformChoice::kAuto, 64, 64});
   unsetenv("TWINLIGHT_DISABLE_EGL");
   ASSERT_TRUE(s.ok()) << s.error().message;
   EXPECT_EQ(s->backend->name(), "legacy");
@@ -61,7 +63,7 @@ TEST(Auto, falls_back_to_legacy_on_osmesa_when_egl_is_unavailable_and_says_why) 
 
 TEST(Auto, modern_without_egl_runs_on_osmesa_core) {
   setenv("TWINLIGHT_DISABLE_EGL", "1", 1);
-  auto s = platform::open_session({"modern", "auto", 64, 64});
+  auto s = platform::open_session({platform::BackendChoice::kModern, platform::PlatformChoice::kAuto, 64, 64});
   unsetenv("TWINLIGHT_DISABLE_EGL");
   ASSERT_TRUE(s.ok()) << s.error().message;
   EXPECT_NE(s->reason.find("OSMesa, 4.5 core"), std::string::npos) << s->reason;
@@ -69,7 +71,7 @@ TEST(Auto, modern_without_egl_runs_on_osmesa_core) {
 
 TEST(Auto, platform_comes_from_the_environment_variable) {
   setenv("TWINLIGHT_PLATFORM", "osmesa", 1);
-  auto s = platform::open_session({"modern", "auto", 64, 64});
+  auto s = platform::open_session({platform::BackendChoice::kModern, platform::PlatformChoice::kAuto, 64, 64});
   unsetenv("TWINLIGHT_PLATFORM");
   ASSERT_TRUE(s.ok()) << s.error().message;
   EXPECT_NE(s->reason.find("OSMesa"), std::string::npos) << s->reason;
@@ -77,7 +79,7 @@ TEST(Auto, platform_comes_from_the_environment_variable) {
 
 TEST(Auto, egl_forced_but_disabled_is_exit_3_no_gl) {
   setenv("TWINLIGHT_DISABLE_EGL", "1", 1);
-  auto s = platform::open_session({"modern", "egl", 64, 64});
+  auto s = platform::open_session({platform::BackendChoice::kModern, platform::PlatformChoice::kEgl, 64, 64});
   unsetenv("TWINLIGHT_DISABLE_EGL");
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().kind, core::ErrorKind::kNoGl);
@@ -133,7 +135,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"render --aov sparkle", 2, "sparkle"},
         BadInput{"render --backend vulkan", 2, "vulkan"},
         BadInput{"render --platform wayland", 2, "wayland"},
-        BadInput{"render --ssao sideways", 2, "expected vo, points, horizon or off"},
+        BadInput{"render --ssao sideways", 2, "expected vo, vo_plain, points, horizon or off"},
         BadInput{"render --frobnicate", 2, "frobnicate"},
         BadInput{"sh --normal 0,0,0", 2, "--normal"},
         BadInput{"sh --normal 1,nan,0", 2, "--normal"},

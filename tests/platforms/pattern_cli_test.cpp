@@ -6,9 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/image_io.hpp"
-#include "core/ssao_pattern.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/ssao/ssao_pattern.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 

@@ -8,8 +8,10 @@
 #include <cstdio>
 #include <fstream>
 
-#include "core/rig_presets.hpp"
+#include "core/sh/rig_presets.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 

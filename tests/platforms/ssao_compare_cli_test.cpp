@@ -9,8 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/image_io.hpp"
+#include "core/scene_io/image_io.hpp"
 #include "gl_test_support.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 namespace {
 
@@ -32,29 +34,38 @@ TEST(SsaoCompareCli, prints_the_table_and_writes_json_and_plot_for_every_method)
       << out;
   std::printf("%s", out.c_str());
   EXPECT_NE(out.find("RMSE ao"), std::string::npos) << out;
+  EXPECT_NE(out.find("error in v (the picture's visibility)"), std::string::npos) << out;
 
   std::ifstream in(json);
   std::stringstream text;
   text << in.rdbuf();
   const nlohmann::json j = nlohmann::json::parse(text.str());
-  ASSERT_EQ(j.at("methods").size(), 4u);
+  ASSERT_EQ(j.at("methods").size(), 5u);
   std::vector<std::string> names;
   for (const auto& m : j.at("methods")) {
     const std::string name = m.at("method").get<std::string>();
     names.push_back(name);
     EXPECT_TRUE(m.at("frame_ms").is_number()) << name;
     if (name == "off") continue;
-    for (const char* key : {"ssao_ms", "bilateral_ms", "rmse_raw", "rmse"}) {
+    for (const char* key : {"ssao_ms", "bilateral_ms", "rmse_raw", "rmse", "rmse_v"}) {
       ASSERT_TRUE(m.at(key).is_number()) << name << " " << key;
       const double v = m.at(key).get<double>();
       EXPECT_TRUE(std::isfinite(v) && v >= 0) << name << " " << key << " " << v;
     }
     // Every error is an error of a few hundredths, not a broken pass (a flat 0 or 1 gives ~0.5).
     EXPECT_LT(m.at("rmse").get<double>(), 0.3) << name;
+    // The split: sampling and bias, each in ao and in the picture's visibility v.
+    for (const char* part : {"sampling", "bias"}) {
+      for (const char* q : {"ao", "v"}) {
+        ASSERT_TRUE(m.at(part).at(q).is_number()) << name << " " << part << " " << q;
+        EXPECT_LT(m.at(part).at(q).get<double>(), 0.3) << name << " " << part << " " << q;
+      }
+    }
+    EXPECT_FALSE(m.at("dense_limit").get<std::string>().empty()) << name;
     EXPECT_EQ(m.at("against").get<std::string>(),
               name == "horizon" ? "ao_cosine_truth" : "ao_truth");
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"off", "vo", "points", "horizon"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"off", "vo", "vo_plain", "points", "horizon"}));
 
   ASSERT_TRUE(fs::exists(png));
   EXPECT_GT(fs::file_size(png), 2000u);

@@ -18,7 +18,7 @@ nodes = [
 ]
 out = dict(src)
 out["asset"] = {"version": "2.0",
-                "generator": "twinlight tests/scenes/make_sliver.py: Box.gltf (shared/assets/models/Box) instanced"}
+                "generator": "twinlight tests/scenes/make_sliver.py: Box.gltf (tests/assets/models/Box) instanced"}
 out["nodes"] = nodes
 out["scenes"] = [{"nodes": list(range(len(nodes)))}]
 json.dump(out, open("tests/scenes/sliver.gltf", "w"), indent=1)

@@ -10,18 +10,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/ao_truth.hpp"
-#include "core/frame_plan.hpp"
-#include "core/scene_loader.hpp"
-#include "core/shadow_caster_cache.hpp"
-#include "platforms/cli/bench_session.hpp"
-#include "platforms/cli/commands.hpp"
-#include "platforms/cli/common.hpp"
-#include "platforms/cli/shadow_compare.hpp"
-#include "platforms/cli/ssao_compare.hpp"
+#include "core/reference/ao_truth.hpp"
+#include "core/reference/ssao_error.hpp"
+#include "core/reference/stats.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/scene_io/scene_loader.hpp"
+#include "core/shadows/shadow_caster_cache.hpp"
+#include "platforms/apps/cli/bench_session.hpp"
+#include "platforms/apps/cli/commands.hpp"
+#include "platforms/apps/cli/common.hpp"
+#include "platforms/apps/cli/shadow_compare.hpp"
+#include "platforms/apps/cli/ssao_compare.hpp"
 #include "platforms/context/session.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 namespace {
 
 struct BenchOptions : SessionOptions {
@@ -42,8 +44,8 @@ struct Stats {
 
 Stats stats_of(std::vector<double> v) {
   if (v.empty()) return {};
-  std::sort(v.begin(), v.end());
-  return {v[v.size() / 2], v.front(), v.back()};
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return {core::median(v), *lo, *hi};
 }
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
@@ -63,14 +65,15 @@ int run_bench(const BenchOptions& o) {
   ps.height = size->second;
   ps.ssao = *ssao;
   ps.shadows.resolution = o.shadow_resolution;
-  ps.target = plan_target(session->backend->name());
+  ps.target = core::plan_target(session->backend->kind());
   ps.occlusion_queries = !o.no_occlusion_queries;
   core::ShadowCasterCache shadow_cache;  // the cascades' alternation, as a running game has it
   std::vector<std::map<std::string, std::vector<double>>> cascade_counts;
   core::FrameRequest req;
   req.time_passes = true;
   std::vector<double> frame_ms, plan_ms;
-  std::map<std::string, std::vector<double>> pass_ms, counters;
+  std::map<core::Pass, std::vector<double>> pass_ms;
+  std::map<std::string, std::vector<double>> counters;
   const int warmup = 3;
   for (int i = 0; i < warmup + o.frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -110,33 +113,37 @@ int run_bench(const BenchOptions& o) {
   j["fps_median"] = fs.median > 0 ? 1000.0 / fs.median : 0.0;
   j["plan_ms"] = stats_of(plan_ms).median;
   j["timing"] = session->backend->timing_method();
-  if (*ssao != core::SsaoMethod::kOff) {
-    // Error beside cost: one more frame's ao_raw and ao against the ray-cast truth.
+  const core::FramePlan error_plan = core::plan_frame(*scene, scene->camera, ps);
+  if (error_plan.ssao.method != core::SsaoMethod::kOff) {  // the legacy path plans none
+    // Error beside cost: one more frame's ao_raw and ao against the ray-cast truth, in ao and in
+    // the visibility v = clamp(2 (1 - ao), 0, 1) the final colour uses.
     core::FrameRequest aov_req;
-    aov_req.aovs = {"ao_raw", "ao", "depth"};
-    const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
+    aov_req.aovs = {core::AovId::kAoRaw, core::AovId::kAo, core::AovId::kDepth};
+    const core::FramePlan& plan = error_plan;
     auto frame = session->backend->render(plan, aov_req);
     if (!frame) return report(frame.error());
     constexpr int kTruthSamples = 64;
-    const core::Aov truth = core::ao_truth(*scene, plan, frame->aovs.at("depth"),
+    const core::Aov truth = core::ao_truth(*scene, plan, frame->aovs.at(core::AovId::kDepth),
                                            scene->settings.ssao_radius, kTruthSamples);
-    auto rmse = [&](const core::Aov& a) {
-      double sum = 0;
-      size_t n = 0;
-      for (size_t p = 0; p < truth.data.size(); ++p) {
-        if (frame->aovs.at("depth").data[p] <= 0.0f) continue;
-        sum += std::pow(a.data[p] - truth.data[p], 2);
-        ++n;
-      }
-      return n ? std::sqrt(sum / n) : 0.0;
+    const core::Aov& depth = frame->aovs.at(core::AovId::kDepth);
+    // NaN (no covered pixel) goes out as JSON null.
+    const auto rmse = [&](const core::Aov& a) {
+      const double v = core::rmse_covered(a, truth, depth);
+      return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
     };
-    j["ssao"] = {{"method", o.ssao},
-                 {"rmse_raw", rmse(frame->aovs.at("ao_raw"))},
-                 {"rmse", rmse(frame->aovs.at("ao"))},
+    const auto visible = [&](const core::Aov& a) {
+      const double v = core::ssao_error(a, truth, depth).rmse_v;
+      return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+    };
+    j["ssao"] = {{"method", std::string(core::ssao_method_name(*ssao))},
+                 {"rmse_raw", rmse(frame->aovs.at(core::AovId::kAoRaw))},
+                 {"rmse", rmse(frame->aovs.at(core::AovId::kAo))},
+                 {"rmse_v_raw", visible(frame->aovs.at(core::AovId::kAoRaw))},
+                 {"rmse_v", visible(frame->aovs.at(core::AovId::kAo))},
                  {"truth", "ao_truth, Embree ray parity, " + std::to_string(kTruthSamples) +
                                " Halton points a pixel"}};
   }
-  for (const auto& [name, v] : pass_ms) j["passes"][name] = stats_of(v).median;
+  for (const auto& [pass, v] : pass_ms) j["passes"][std::string(core::pass_name(pass))] = stats_of(v).median;
   // Main-camera culling (core) and the occlusion queries (modern), medians over the frames.
   for (const auto& [name, v] : counters) j["culling"][name] = stats_of(v).median;
   // Per cascade: generation time and casters, mean over the frames (alternation makes cascades
@@ -146,7 +153,7 @@ int run_bench(const BenchOptions& o) {
     sj["resolution"] = core::plan_frame(*scene, scene->camera, ps).shadows.resolution;
     for (size_t c = 0; c < cascade_counts.size(); ++c) {
       nlohmann::json cj;
-      const std::string pass = "shadow_cascade_" + std::to_string(c + 1);
+      const core::Pass pass = core::shadow_cascade_pass(int(c));
       if (pass_ms.count(pass)) cj["ms"] = stats_of(pass_ms[pass]).median;
       for (const auto& [name, v] : cascade_counts[c]) {
         double sum = 0;
@@ -155,7 +162,7 @@ int run_bench(const BenchOptions& o) {
       }
       sj["cascades"].push_back(cj);
     }
-    if (pass_ms.count("shadow_mask")) sj["mask_ms"] = stats_of(pass_ms["shadow_mask"]).median;
+    if (pass_ms.count(core::Pass::kShadowMask)) sj["mask_ms"] = stats_of(pass_ms[core::Pass::kShadowMask]).median;
     j["shadows"] = sj;
   }
   const std::string text = j.dump(2);
@@ -209,4 +216,4 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   });
 }
 
-}  // namespace cli
+}  // namespace twinlight::cli

@@ -5,13 +5,13 @@
 
 #include <utility>
 
-#include "core/error.hpp"
-#include "core/scene.hpp"
-#include "core/ssao_plan.hpp"
-#include "platforms/cli/common.hpp"
+#include "core/base/error.hpp"
+#include "core/base/scene.hpp"
+#include "core/ssao/ssao_plan.hpp"
+#include "platforms/apps/cli/common.hpp"
 #include "platforms/context/session.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 
 struct BenchSession {
   std::pair<int, int> size;
@@ -24,4 +24,4 @@ struct BenchSession {
 core::Result<BenchSession> open_bench_session(const SessionOptions& o, int frames,
                                               const char* modern_only = nullptr);
 
-}  // namespace cli
+}  // namespace twinlight::cli

@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-namespace cli {
+namespace twinlight::cli {
 
 void add_render_command(CLI::App& app, int* exit_code);
 void add_sh_command(CLI::App& app, int* exit_code);
@@ -14,4 +14,4 @@ void add_pattern_command(CLI::App& app, int* exit_code);
 void add_demo_command(CLI::App& app, int* exit_code);
 void add_report_command(CLI::App& app, int* exit_code);
 
-}  // namespace cli
+}  // namespace twinlight::cli

@@ -1,27 +1,29 @@
-#include "platforms/cli/common.hpp"
+#include "platforms/apps/cli/common.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "core/frame.hpp"
+#include "core/base/frame.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 
 void add_session_options(CLI::App* cmd, SessionOptions& o) {
   cmd->add_option("--scene", o.scene, "builtin:NAME, FILE.scene.json, FILE.gltf or FILE.glb")
       ->capture_default_str();
-  cmd->add_option("--backend", o.backend, "auto|modern|legacy")->capture_default_str();
+  cmd->add_option("--backend", o.backend, "auto|modern|legacy|null")->capture_default_str();
   cmd->add_option("--platform", o.platform,
                   "auto|egl|osmesa (default: TWINLIGHT_PLATFORM, else auto)")
       ->capture_default_str();
   cmd->add_option("--size", o.size, "WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--ssao", o.ssao, "vo|points|horizon|off")->capture_default_str();
+  cmd->add_option("--ssao", o.ssao,
+                  "vo|vo_plain|points|horizon|off (default: the scene's settings.ssao.method, else vo)");
   add_allow_outside_files(cmd, o.allow_outside_files);
 }
 
 void add_allow_outside_files(CLI::App* cmd, bool& allow) {
   cmd->add_flag("--allow-outside-files", allow,
-                "let a glTF's buffers and images come from outside its own folder");
+                "let a scene's files (a glTF's buffers and images, an environment map) come "
+                "from outside their own folder");
 }
 
 int report(const core::Error& e) {
@@ -30,7 +32,15 @@ int report(const core::Error& e) {
     if (c == '\n' || c == '\r') c = ' ';
   }
   std::fprintf(stderr, "twinlight: %s\n", line.c_str());
-  return static_cast<int>(e.kind);
+  return exit_code(e.kind);
+}
+
+int exit_code(core::ErrorKind kind) {
+  switch (kind) {
+    case core::ErrorKind::kBadInput: return 2;
+    case core::ErrorKind::kNoGl: return 3;
+  }
+  return 1;
 }
 
 core::Result<std::pair<int, int>> parse_size(const std::string& text) {
@@ -47,30 +57,45 @@ core::Result<std::pair<int, int>> parse_size(const std::string& text) {
   return std::make_pair(w, h);
 }
 
-core::Result<std::vector<std::string>> parse_aovs(const std::string& text) {
-  std::vector<std::string> names;
+core::Result<core::AovSet> parse_aovs(const std::string& text) {
+  core::AovSet set;
   std::stringstream ss(text);
   for (std::string item; std::getline(ss, item, ',');) {
     if (item.empty()) continue;
-    if (core::aov_channels(item) == 0)
-      return core::bad_input("--aov: '" + item + "' is not an AOV name");
-    names.push_back(item);
+    const auto id = core::parse_aov(item);
+    if (!id) return core::bad_input("--aov: '" + item + "' is not an AOV name");
+    set.add(*id);
   }
-  return names;
+  return set;
+}
+
+core::Result<platform::SessionDesc> parse_session(const SessionOptions& o) {
+  platform::SessionDesc d;
+  const auto backend = platform::parse_backend_choice(o.backend);
+  if (!backend)
+    return core::bad_input("--backend: '" + o.backend + "' is not auto, modern, legacy or null");
+  const auto plat = platform::parse_platform_choice(o.platform);
+  if (!plat)
+    return core::bad_input("--platform/TWINLIGHT_PLATFORM: '" + o.platform +
+                           "' is not auto, egl or osmesa");
+  auto size = parse_size(o.size);
+  if (!size) return size.error();
+  d.backend = *backend;
+  d.platform = *plat;
+  d.width = size->first;
+  d.height = size->second;
+  return d;
 }
 
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode) {
-  if (mode == "off") return core::SsaoMethod::kOff;
-  if (mode == "vo") return core::SsaoMethod::kVolumetric;
-  if (mode == "points") return core::SsaoMethod::kPoints;
-  if (mode == "horizon") return core::SsaoMethod::kHorizon;
-  return core::bad_input("--ssao '" + mode + "': expected vo, points, horizon or off");
+  if (const auto m = core::parse_ssao_method(mode)) return *m;
+  return core::bad_input("--ssao '" + mode + "': expected vo, vo_plain, points, horizon or off");
 }
 
-core::PlanTarget plan_target(const std::string& backend_name) {
-  if (backend_name == "modern") return core::PlanTarget::kModern;
-  if (backend_name == "legacy") return core::PlanTarget::kLegacy;
-  return core::PlanTarget::kBoth;
+core::Result<core::SsaoMethod> parse_ssao(const std::string& mode, core::SsaoMethod fallback) {
+  if (mode.empty()) return fallback;
+  if (const auto m = core::parse_ssao_method(mode)) return *m;
+  return core::bad_input("--ssao '" + mode + "': expected vo, vo_plain, points, horizon or off");
 }
 
-}  // namespace cli
+}  // namespace twinlight::cli

@@ -7,35 +7,42 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/error.hpp"
-#include "core/frame_plan.hpp"
-#include "core/ssao_plan.hpp"
+#include "core/base/error.hpp"
+#include "core/base/aov.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/ssao/ssao_plan.hpp"
+#include "platforms/context/session.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 
 // The flags every GL subcommand shares: what to draw, on what, at what size.
 struct SessionOptions {
   std::string scene = "builtin:default";
-  std::string backend = "auto";
+  std::string backend = "auto";  // parsed once by parse_session
   std::string platform = "auto";
   std::string size = "640x480";
-  std::string ssao = "off";
+  std::string ssao;  // empty: the scene's settings.ssao.method (vo unless it says otherwise)
   bool allow_outside_files = false;  // a glTF's URIs may leave its folder (core::LoadOptions)
 };
 void add_session_options(CLI::App* cmd, SessionOptions& o);
 // --allow-outside-files, shared by every command that loads a scene.
 void add_allow_outside_files(CLI::App* cmd, bool& allow);
 
+// The exit codes: 0 done, 2 bad input, 3 no usable GL context.
+int exit_code(core::ErrorKind kind);
 // Prints "twinlight: MESSAGE" on stderr and returns the exit code of the error's kind.
 int report(const core::Error& e);
 // "WxH" with each side in [1, 16384] and at most 64 Mpixels; anything else is an error.
 core::Result<std::pair<int, int>> parse_size(const std::string& text);
-// A comma-separated list of DESIGN.md AOV names.
-core::Result<std::vector<std::string>> parse_aovs(const std::string& text);
+// A comma-separated list of AOV names (docs/aovs.md).
+core::Result<core::AovSet> parse_aovs(const std::string& text);
+// --backend, --platform and --size into what open_session takes.
+core::Result<platform::SessionDesc> parse_session(const SessionOptions& o);
 // --ssao: vo (the talk's line integrals), its rivals points and horizon (core::SsaoMethod), or
 // off.
+// Empty (the flag not given): `fallback`, the scene's settings.ssao.method.
+core::Result<core::SsaoMethod> parse_ssao(const std::string& mode, core::SsaoMethod fallback);
+// A method that must be named: vo, vo_plain, points, horizon or off.
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode);
-// What to plan for a backend by its name: only what it reads (core::PlanTarget).
-core::PlanTarget plan_target(const std::string& backend_name);
 
-}  // namespace cli
+}  // namespace twinlight::cli

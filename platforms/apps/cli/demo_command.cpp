@@ -3,12 +3,12 @@
 // (platforms/demo/headless).
 #include <cstdio>
 
-#include "platforms/cli/commands.hpp"
-#include "platforms/cli/common.hpp"
-#include "platforms/demo/demo_window.hpp"
-#include "platforms/demo/headless.hpp"
+#include "platforms/apps/cli/commands.hpp"
+#include "platforms/apps/cli/common.hpp"
+#include "platforms/apps/demo/demo_window.hpp"
+#include "platforms/apps/demo/headless.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 namespace {
 
 struct DemoOptions : SessionOptions {
@@ -19,24 +19,27 @@ struct DemoOptions : SessionOptions {
 };
 
 int run_demo(const DemoOptions& o) {
-  auto size = parse_size(o.size);
-  if (!size) return report(size.error());
-  auto ssao = parse_ssao(o.ssao);
+  auto desc = parse_session(o);
+  if (!desc) return report(desc.error());
+  if (desc->backend == platform::BackendChoice::kNull)
+    return report(core::bad_input("--backend null: the demo shows pictures; use modern or legacy"));
+  const auto size = std::make_pair(desc->width, desc->height);
+  auto ssao = parse_ssao(o.ssao, core::SsaoMethod::kVolumetric);
   if (!ssao) return report(ssao.error());
   if (*ssao != core::SsaoMethod::kOff && *ssao != core::SsaoMethod::kVolumetric)
     return report(core::bad_input("--ssao: the demo's toggle is the talk's vo (or off)"));
   if (o.headless) {
-    platform::demo::HeadlessDesc d;
+    demo::HeadlessDesc d;
     d.scene = o.scene;
-    d.backend = o.backend;
-    d.platform = o.platform;
-    d.width = size->first;
-    d.height = size->second;
+    d.backend = desc->backend;
+    d.platform = desc->platform;
+    d.width = size.first;
+    d.height = size.second;
     d.frames = o.frames;
     d.out_dir = o.out_dir;
     d.allow_outside_files = o.allow_outside_files;
     d.ssao = *ssao == core::SsaoMethod::kVolumetric;
-    auto r = platform::demo::run_headless(d);
+    auto r = demo::run_headless(d);
     if (!r) return report(r.error());
     std::printf("twinlight: backend %s\n", r->reason.c_str());
     std::printf("twinlight: demo wrote %zu frames and %s; median frame %.1f ms (plan %.2f ms)\n",
@@ -44,16 +47,16 @@ int run_demo(const DemoOptions& o) {
                 r->median_plan_ms);
     return 0;
   }
-  platform::demo::WindowDesc d;
+  demo::WindowDesc d;
   d.scene = o.scene;
-  d.backend = o.backend;
-  d.platform = o.platform;
-  d.width = size->first;
-  d.height = size->second;
+  d.backend = desc->backend;
+  d.platform = desc->platform;
+  d.width = size.first;
+  d.height = size.second;
   d.script = o.script;
   d.allow_outside_files = o.allow_outside_files;
   d.ssao = *ssao == core::SsaoMethod::kVolumetric;
-  auto r = platform::demo::run_window(d);
+  auto r = demo::run_window(d);
   if (!r) return report(r.error());
   return 0;
 }
@@ -74,4 +77,4 @@ void add_demo_command(CLI::App& app, int* exit_code) {
   cmd->callback([o, exit_code] { *exit_code = run_demo(*o); });
 }
 
-}  // namespace cli
+}  // namespace twinlight::cli

@@ -3,11 +3,11 @@
 // chosen for a model made elsewhere.
 #include <cstdio>
 
-#include "core/scene_loader.hpp"
-#include "platforms/cli/commands.hpp"
-#include "platforms/cli/common.hpp"
+#include "core/scene_io/scene_loader.hpp"
+#include "platforms/apps/cli/commands.hpp"
+#include "platforms/apps/cli/common.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 namespace {
 
 struct InfoOptions {
@@ -46,4 +46,4 @@ void add_info_command(CLI::App& app, int* exit_code) {
   cmd->callback([o, exit_code] { *exit_code = run_info(*o); });
 }
 
-}  // namespace cli
+}  // namespace twinlight::cli

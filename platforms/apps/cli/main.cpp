@@ -4,7 +4,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "platforms/cli/commands.hpp"
+#include "platforms/apps/cli/commands.hpp"
+
+using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
 
 int main(int argc, char** argv) {
   CLI::App app{"twinlight: Toy Story 3 lighting on a modern and a fixed-function backend"};

@@ -6,11 +6,12 @@
 #include <fstream>
 #include <memory>
 
-#include "core/ssao_pattern.hpp"
-#include "platforms/cli/commands.hpp"
-#include "platforms/cli/common.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/ssao/ssao_pattern.hpp"
+#include "platforms/apps/cli/commands.hpp"
+#include "platforms/apps/cli/common.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 namespace {
 
 struct PatternOptions {
@@ -21,11 +22,11 @@ struct PatternOptions {
   std::string png;
 };
 
-core::Result<bool> write_text(const std::string& path, const std::string& text) {
+core::Status write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path);
   out << text << "\n";
   if (!out) return core::bad_input(path + ": cannot write");
-  return true;
+  return {};
 }
 
 void print_table(const core::SsaoPattern& p) {
@@ -42,7 +43,9 @@ int run_pattern(const PatternOptions& o) {
   auto p = core::make_ssao_pattern(o.pairs, o.raster);
   if (!p) return report(p.error());
   if (!o.png.empty()) {
-    auto w = core::write_pattern_png(*p, o.png, o.png_size);
+    auto rgba = core::pattern_picture(*p, o.png_size);
+    if (!rgba) return report(rgba.error());
+    auto w = core::write_png_rgba8(o.png, o.png_size, o.png_size, *rgba);
     if (!w) return report(w.error());
   }
   if (!o.json.empty()) {
@@ -70,4 +73,4 @@ void add_pattern_command(CLI::App& app, int* exit_code) {
   cmd->callback([o, exit_code] { *exit_code = run_pattern(*o); });
 }
 
-}  // namespace cli
+}  // namespace twinlight::cli

@@ -3,16 +3,16 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/ao_truth.hpp"
-#include "core/frame_plan.hpp"
-#include "core/image_io.hpp"
-#include "core/scene_loader.hpp"
-#include "core/shadow_truth.hpp"
-#include "platforms/cli/commands.hpp"
-#include "platforms/cli/common.hpp"
+#include "core/reference/ao_truth.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/scene_io/scene_loader.hpp"
+#include "core/reference/shadow_truth.hpp"
+#include "platforms/apps/cli/commands.hpp"
+#include "platforms/apps/cli/common.hpp"
 #include "platforms/context/session.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 namespace {
 
 struct RenderOptions : SessionOptions {
@@ -22,12 +22,12 @@ struct RenderOptions : SessionOptions {
   std::string camera;
 };
 
-core::Result<bool> ensure_parent(const std::string& path) {
+core::Status ensure_parent(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ec;
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
   if (ec) return core::bad_input(path + ": cannot create its folder: " + ec.message());
-  return true;
+  return {};
 }
 
 // --camera NAME: the scene's glTF camera of that name (the first, if several share it).
@@ -43,54 +43,51 @@ core::Result<core::Camera> pick_camera(const core::Scene& scene, const std::stri
 }
 
 int run_render(const RenderOptions& o) {
-  auto size = parse_size(o.size);
-  if (!size) return report(size.error());
+  auto desc = parse_session(o);
+  if (!desc) return report(desc.error());
   auto aovs = parse_aovs(o.aovs);
   if (!aovs) return report(aovs.error());
-  auto ssao = parse_ssao(o.ssao);
-  if (!ssao) return report(ssao.error());
   auto scene = core::load_scene(o.scene, core::LoadOptions{o.allow_outside_files});
   if (!scene) return report(scene.error());
+  auto ssao = parse_ssao(o.ssao, scene->settings.ssao_method);
+  if (!ssao) return report(ssao.error());
   if (!o.camera.empty()) {
     auto cam = pick_camera(*scene, o.camera);
     if (!cam) return report(cam.error());
     scene->camera = *cam;
   }
-  auto session = platform::open_session({o.backend, o.platform, size->first, size->second});
+  auto session = platform::open_session(*desc);
   if (!session) return report(session.error());
   std::printf("twinlight: backend %s\n", session->reason.c_str());
 
   core::PlanSettings ps;
-  ps.width = size->first;
-  ps.height = size->second;
+  ps.width = desc->width;
+  ps.height = desc->height;
   ps.ssao = *ssao;
-  ps.ssao_reference = std::find(aovs->begin(), aovs->end(), "ao_reference") != aovs->end();
-  ps.target = plan_target(session->backend->name());
+  ps.ssao_reference = aovs->has(core::AovId::kAoReference);
+  ps.target = core::plan_target(session->backend->kind());
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
   // ao_truth is no backend's: it is ray-cast on the CPU (core/ao_truth.hpp) over the depth AOV.
-  const bool truth = std::find(aovs->begin(), aovs->end(), "ao_truth") != aovs->end();
+  const bool truth = aovs->has(core::AovId::kAoTruth);
   // shadow_reference is no backend's either: rays toward the sun on the CPU (core/shadow_truth).
-  const bool shadow_truth =
-      std::find(aovs->begin(), aovs->end(), "shadow_reference") != aovs->end();
+  const bool shadow_truth = aovs->has(core::AovId::kShadowReference);
   core::FrameRequest req;
-  for (const std::string& a : *aovs) {
-    if (a != "ao_truth" && a != "shadow_reference") req.aovs.push_back(a);
-  }
-  if (truth && std::find(req.aovs.begin(), req.aovs.end(), "depth") == req.aovs.end())
-    req.aovs.push_back("depth");
+  req.aovs = *aovs - core::AovSet{core::AovId::kAoTruth, core::AovId::kShadowReference};
+  if (truth) req.aovs.add(core::AovId::kDepth);
   auto frame = session->backend->render(plan, req);
   if (!frame) return report(frame.error());
   if (truth)
-    frame->aovs["ao_truth"] =
-        core::ao_truth(*scene, plan, frame->aovs.at("depth"), scene->settings.ssao_radius);
+    frame->aovs[core::AovId::kAoTruth] = core::ao_truth(
+        *scene, plan, frame->aovs.at(core::AovId::kDepth), scene->settings.ssao_radius);
   if (shadow_truth)
-    frame->aovs["shadow_reference"] = core::shadow_reference(*scene, plan).visibility;
+    frame->aovs[core::AovId::kShadowReference] = core::shadow_reference(*scene, plan).visibility;
 
   if (auto r = ensure_parent(o.out); !r) return report(r.error());
   if (auto r = core::write_png_rgba8(o.out, frame->width, frame->height, frame->color); !r)
     return report(r.error());
   std::printf("twinlight: wrote %s (%dx%d)\n", o.out.c_str(), frame->width, frame->height);
-  for (const auto& [name, aov] : frame->aovs) {
+  for (const auto& [id, aov] : frame->aovs) {
+    const std::string name(core::aov_name(id));
     const std::string path = (std::filesystem::path(o.aov_dir) / (name + ".exr")).string();
     if (auto r = ensure_parent(path); !r) return report(r.error());
     if (auto r = core::write_exr(path, frame->width, frame->height, aov); !r)
@@ -113,4 +110,4 @@ void add_render_command(CLI::App& app, int* exit_code) {
   cmd->callback([o, exit_code] { *exit_code = run_render(*o); });
 }
 
-}  // namespace cli
+}  // namespace twinlight::cli

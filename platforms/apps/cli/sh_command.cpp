@@ -1,12 +1,12 @@
 // twinlight sh: a rig's ambient for given world-space normals, one line "x y z r g b" each.
 #include <cstdio>
 
-#include "core/rig.hpp"
-#include "core/scene_loader.hpp"
-#include "platforms/cli/commands.hpp"
-#include "platforms/cli/common.hpp"
+#include "core/sh/rig.hpp"
+#include "core/scene_io/scene_loader.hpp"
+#include "platforms/apps/cli/commands.hpp"
+#include "platforms/apps/cli/common.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 namespace {
 
 struct ShOptions {
@@ -60,4 +60,4 @@ void add_sh_command(CLI::App& app, int* exit_code) {
   cmd->callback([o, exit_code] { *exit_code = run_sh(*o); });
 }
 
-}  // namespace cli
+}  // namespace twinlight::cli

@@ -1,5 +1,5 @@
-#include "platforms/cli/shadow_compare.hpp"
-#include "platforms/cli/bench_session.hpp"
+#include "platforms/apps/cli/shadow_compare.hpp"
+#include "platforms/apps/cli/bench_session.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,31 +9,27 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/frame_plan.hpp"
-#include "core/scene_loader.hpp"
-#include "core/shadow_caster_cache.hpp"
-#include "core/shadow_truth.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/scene_io/scene_loader.hpp"
+#include "core/shadows/shadow_caster_cache.hpp"
+#include "core/reference/shadow_truth.hpp"
+#include "core/reference/stats.hpp"
 #include "platforms/context/session.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 namespace {
 
 struct Run {
   int resolution = 0;
   core::ShadowCasterCache cache;
-  std::map<std::string, std::vector<double>> pass_ms;
+  std::map<core::Pass, std::vector<double>> pass_ms;
   double cost_ms = 0, mean_abs_pct = NAN, wrong_pct = NAN;
   size_t pixels = 0;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-bool is_shadow_pass(const std::string& name) {
-  return name == "shadow_mask" || name.rfind("shadow_cascade_", 0) == 0;
+bool is_shadow_pass(core::Pass p) {
+  return p == core::Pass::kShadowMask ||
+         (p >= core::Pass::kShadowCascade1 && p <= core::Pass::kShadowCascade8);
 }
 
 }  // namespace
@@ -78,17 +74,17 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
   j["truth"] = "shadow_reference: Embree rays toward the sun, one a pixel";
   for (Run& r : runs) {
     for (const auto& [name, v] : r.pass_ms) {
-      if (is_shadow_pass(name)) r.cost_ms += median(v);
+      if (is_shadow_pass(name)) r.cost_ms += core::median(v);
     }
     ps.shadows.resolution = r.resolution;
     const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
     core::FrameRequest aov_req;
-    aov_req.aovs = {"shadow", "depth"};
+    aov_req.aovs = {core::AovId::kShadow, core::AovId::kDepth};
     aov_req.read_color = false;
     auto frame = session->backend->render(plan, aov_req);
     if (!frame) return report(frame.error());
-    const core::Aov& s = frame->aovs.at("shadow");
-    const core::Aov& d = frame->aovs.at("depth");
+    const core::Aov& s = frame->aovs.at(core::AovId::kShadow);
+    const core::Aov& d = frame->aovs.at(core::AovId::kDepth);
     double abs_sum = 0;
     size_t wrong = 0;
     for (size_t q = 0; q < d.data.size(); ++q) {
@@ -106,7 +102,7 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
     nlohmann::json rj;
     rj["cost_ms"] = r.cost_ms;
     for (const auto& [name, v] : r.pass_ms) {
-      if (is_shadow_pass(name)) rj["passes"][name] = median(v);
+      if (is_shadow_pass(name)) rj["passes"][std::string(core::pass_name(name))] = core::median(v);
     }
     rj["mean_abs_error_pct"] = r.mean_abs_pct;
     rj["wrong_pct"] = r.wrong_pct;
@@ -138,4 +134,4 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
   return 0;
 }
 
-}  // namespace cli
+}  // namespace twinlight::cli

@@ -1,4 +1,4 @@
-// shadow_compare.hpp: `twinlight bench --shadow-compare`: issue 5's headline in one process.
+// shadow_compare.hpp: `twinlight bench --shadow-compare`: 512 against 2048 against the reference, in one process.
 // The sun's cascades at 512x512 (the talk's low resolution) and at 2048x2048 on the same scene,
 // their timed frames interleaved round-robin so that the machine's load falls on both alike; the
 // cost is the sum of the shadow passes' medians (shadow_cascade_N + shadow_mask). Then one frame
@@ -9,9 +9,9 @@
 
 #include <string>
 
-#include "platforms/cli/common.hpp"
+#include "platforms/apps/cli/common.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 
 struct ShadowCompareOptions {
   int frames = 30;  // timed frames per resolution, after 3 warm-up frames each
@@ -20,4 +20,4 @@ struct ShadowCompareOptions {
 
 int run_shadow_compare(const SessionOptions& session, const ShadowCompareOptions& o);
 
-}  // namespace cli
+}  // namespace twinlight::cli

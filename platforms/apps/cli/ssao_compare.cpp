@@ -1,5 +1,5 @@
-#include "platforms/cli/ssao_compare.hpp"
-#include "platforms/cli/bench_session.hpp"
+#include "platforms/apps/cli/ssao_compare.hpp"
+#include "platforms/apps/cli/bench_session.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,14 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/ao_cosine_truth.hpp"
-#include "core/ao_truth.hpp"
-#include "core/frame_plan.hpp"
-#include "core/scene_loader.hpp"
-#include "platforms/cli/plot_png.hpp"
+#include "core/reference/ao_cosine_truth.hpp"
+#include "core/reference/ao_truth.hpp"
+#include "core/reference/ssao_error.hpp"
+#include "core/reference/stats.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/scene_io/scene_loader.hpp"
+#include "platforms/apps/plot/plot_png.hpp"
 #include "platforms/context/session.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 namespace {
 
 struct Method {
@@ -27,26 +29,39 @@ struct Method {
   core::SsaoMethod method;
   std::array<float, 3> color;
   std::vector<double> frame_ms;
-  std::map<std::string, std::vector<double>> pass_ms;
+  std::map<core::Pass, std::vector<double>> pass_ms;
   double rmse_raw = NAN, rmse = NAN;
-  std::string against;
+  core::SsaoErrorSplit split{};  // filtered ao: total, sampling (vs its dense limit), bias
+  std::string against, dense;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double rmse(const core::Aov& a, const core::Aov& truth, const core::Aov& depth) {
-  double sum = 0;
-  size_t n = 0;
-  for (size_t p = 0; p < truth.data.size(); ++p) {
-    if (depth.data[p] <= 0.0f) continue;
-    sum += std::pow(double(a.data[p]) - truth.data[p], 2);
-    ++n;
+// The method's dense limit over the same depth buffer: the in-shader ao_reference for the line
+// integrals; for the rivals, which have none, the mean of their raw estimate over 16 turns of the
+// rotation tile (what rotating the samples converges to).
+core::Result<core::Aov> dense_limit(core::Backend& b, core::FramePlan plan, std::string* label) {
+  core::FrameRequest req;
+  if (plan.ssao.reference) {
+    req.aovs = {core::AovId::kAoReference};
+    auto f = b.render(plan, req);
+    if (!f) return f.error();
+    *label = "ao_reference (" + std::to_string(plan.ssao.reference_grid) + "^2 lines)";
+    return f->aovs.at(core::AovId::kAoReference);
   }
-  return n ? std::sqrt(sum / double(n)) : NAN;
+  constexpr int kTurns = 16;
+  req.aovs = {core::AovId::kAoRaw};
+  const std::vector<float> tile = plan.ssao.tile_angles;
+  core::Aov mean;
+  for (int k = 0; k < kTurns; ++k) {
+    for (size_t i = 0; i < tile.size(); ++i)
+      plan.ssao.tile_angles[i] = std::fmod(tile[i] + float(k) * float(M_PI) / kTurns, float(M_PI));
+    auto f = b.render(plan, req);
+    if (!f) return f.error();
+    const core::Aov& a = f->aovs.at(core::AovId::kAoRaw);
+    if (k == 0) mean = core::Aov{a.channels, std::vector<float>(a.data.size(), 0.0f)};
+    for (size_t i = 0; i < a.data.size(); ++i) mean.data[i] += a.data[i] / kTurns;
+  }
+  *label = "mean of ao_raw over 16 tile turns";
+  return mean;
 }
 
 nlohmann::json number(double v) {
@@ -65,6 +80,7 @@ int run_ssao_compare(const SessionOptions& so, const SsaoCompareOptions& o) {
 
   std::vector<Method> methods = {{"off", core::SsaoMethod::kOff, {0.5f, 0.5f, 0.5f}},
                                  {"vo", core::SsaoMethod::kVolumetric, {0.85f, 0.2f, 0.15f}},
+                                 {"vo_plain", core::SsaoMethod::kVolumetricPlain, {0.9f, 0.6f, 0.1f}},
                                  {"points", core::SsaoMethod::kPoints, {0.2f, 0.4f, 0.85f}},
                                  {"horizon", core::SsaoMethod::kHorizon, {0.15f, 0.6f, 0.2f}}};
   core::PlanSettings ps;
@@ -94,14 +110,16 @@ int run_ssao_compare(const SessionOptions& so, const SsaoCompareOptions& o) {
   for (Method& m : methods) {
     if (m.method == core::SsaoMethod::kOff) continue;
     ps.ssao = m.method;
+    ps.ssao_reference = m.method == core::SsaoMethod::kVolumetric ||
+                        m.method == core::SsaoMethod::kVolumetricPlain;
     core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
     plan.ssao.connect = o.connect;
     core::FrameRequest req;
-    req.aovs = {"ao_raw", "ao", "depth"};
+    req.aovs = {core::AovId::kAoRaw, core::AovId::kAo, core::AovId::kDepth};
     auto frame = session->backend->render(plan, req);
     if (!frame) return report(frame.error());
     if (depth.data.empty()) {
-      depth = frame->aovs.at("depth");
+      depth = frame->aovs.at(core::AovId::kDepth);
       const auto t0 = std::chrono::steady_clock::now();
       truth = core::ao_truth(*scene, plan, depth, radius, o.truth_samples);
       cosine_truth = core::ao_cosine_truth(*scene, plan, depth, radius, o.truth_samples);
@@ -110,9 +128,13 @@ int run_ssao_compare(const SessionOptions& so, const SsaoCompareOptions& o) {
     }
     const core::Aov& ref = m.method == core::SsaoMethod::kHorizon ? cosine_truth : truth;
     m.against = m.method == core::SsaoMethod::kHorizon ? "ao_cosine_truth" : "ao_truth";
-    m.rmse_raw = rmse(frame->aovs.at("ao_raw"), ref, depth);
-    m.rmse = rmse(frame->aovs.at("ao"), ref, depth);
+    m.rmse_raw = core::rmse_covered(frame->aovs.at(core::AovId::kAoRaw), ref, depth);
+    m.rmse = core::rmse_covered(frame->aovs.at(core::AovId::kAo), ref, depth);
+    auto dense = dense_limit(*session->backend, plan, &m.dense);
+    if (!dense) return report(dense.error());
+    m.split = core::ssao_error_split(frame->aovs.at(core::AovId::kAo), *dense, ref, depth);
   }
+  ps.ssao_reference = false;
 
   std::printf("\nscene %s, %dx%d, %d frames a method (medians; timing %s)\n", so.scene.c_str(),
               size->first, size->second, o.frames, session->backend->timing_method().c_str());
@@ -121,10 +143,10 @@ int run_ssao_compare(const SessionOptions& so, const SsaoCompareOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   for (const Method& m : methods) {
     const double ssao =
-                     median(m.pass_ms.count("ssao") ? m.pass_ms.at("ssao") : std::vector<double>{}),
-                 bil = median(m.pass_ms.count("bilateral") ? m.pass_ms.at("bilateral")
+                     core::median(m.pass_ms.count(core::Pass::kSsao) ? m.pass_ms.at(core::Pass::kSsao) : std::vector<double>{}),
+                 bil = core::median(m.pass_ms.count(core::Pass::kBilateral) ? m.pass_ms.at(core::Pass::kBilateral)
                                                            : std::vector<double>{}),
-                 frame = median(m.frame_ms);
+                 frame = core::median(m.frame_ms);
     if (m.method == core::SsaoMethod::kOff) {
       std::printf("%-8s %8s %13s %9.2f %10s %10s  %s\n", m.name, "-", "-", frame, "-", "-",
                   "(baseline)");
@@ -134,20 +156,42 @@ int run_ssao_compare(const SessionOptions& so, const SsaoCompareOptions& o) {
           m.rmse, m.against.c_str(),
           m.method == core::SsaoMethod::kHorizon ? " (cosine-weighted, its own quantity)" : "");
     }
+    const auto split_json = [](const core::SsaoError& e) {
+      return nlohmann::json{{"ao", number(e.rmse_ao)}, {"v", number(e.rmse_v)}};
+    };
     rows.push_back({{"method", m.name},
                     {"ssao_ms", number(ssao)},
                     {"bilateral_ms", number(bil)},
                     {"frame_ms", number(frame)},
                     {"rmse_raw", number(m.rmse_raw)},
                     {"rmse", number(m.rmse)},
+                    {"rmse_v", number(m.split.total.rmse_v)},
+                    {"sampling", split_json(m.split.sampling)},
+                    {"bias", split_json(m.split.bias)},
+                    {"dense_limit", m.dense},
                     {"against", m.against}});
   }
+  // Where the error reaches the picture: visibility v = clamp(2 (1 - ao), 0, 1) of the filtered
+  // ao against v of the truth, and its split into sampling and bias.
+  std::printf("\nerror in v (the picture's visibility) and in ao, filtered, against the truth:\n");
+  std::printf("%-8s %9s %9s %11s %11s %9s %9s  %s\n", "method", "RMSE v", "RMSE ao", "sampling v",
+              "sampling ao", "bias v", "bias ao", "dense limit");
+  for (const Method& m : methods) {
+    if (m.method == core::SsaoMethod::kOff) continue;
+    const core::SsaoErrorSplit& s = m.split;
+    std::printf("%-8s %9.4f %9.4f %11.4f %11.4f %9.4f %9.4f  %s\n", m.name, s.total.rmse_v,
+                s.total.rmse_ao, s.sampling.rmse_v, s.sampling.rmse_ao, s.bias.rmse_v, s.bias.rmse_ao,
+                m.dense.c_str());
+  }
   const auto& vo = rows[1];
-  const auto& pts = rows[2];
+  const auto& pts = rows[3];
   const double time_ratio = vo["ssao_ms"].get<double>() / pts["ssao_ms"].get<double>(),
-               error_ratio = vo["rmse"].get<double>() / pts["rmse"].get<double>();
-  std::printf("vo / points: ssao pass %.2fx (target <= 0.6x), RMSE ao %.2fx (target <= 0.5x)\n",
-              time_ratio, error_ratio);
+               error_ratio = vo["rmse"].get<double>() / pts["rmse"].get<double>(),
+               error_ratio_v = vo["rmse_v"].get<double>() / pts["rmse_v"].get<double>();
+  std::printf(
+      "vo / points: ssao pass %.2fx (target <= 0.6x), RMSE v %.2fx and RMSE ao %.2fx (target <= "
+      "0.5x)\n",
+      time_ratio, error_ratio_v, error_ratio);
 
   nlohmann::json j;
   j["backend"] = session->backend->name();
@@ -166,27 +210,28 @@ int run_ssao_compare(const SessionOptions& so, const SsaoCompareOptions& o) {
        "1 - v/2, v the share of " + std::to_string(o.truth_samples) +
            " cosine-weighted rays from the camera ray's hit unblocked within R"}};
   j["methods"] = rows;
-  j["vo_over_points"] = {{"ssao_ms", number(time_ratio)}, {"rmse", number(error_ratio)}};
+  j["vo_over_points"] = {
+      {"ssao_ms", number(time_ratio)}, {"rmse", number(error_ratio)}, {"rmse_v", number(error_ratio_v)}};
   if (!o.json.empty()) {
     std::ofstream f(o.json);
     if (!(f << j.dump(2) << "\n")) return report(core::bad_input(o.json + ": cannot write"));
   }
   if (!o.plot.empty()) {
-    platform::plot::ScatterDesc plot;
+    plot::ScatterDesc plot;
     plot.title = "SSAO on " + so.scene + " (" + so.size + "): error against time";
     plot.x_label = "pass ms (raw: ssao; filtered: ssao + bilateral)";
     plot.y_label = "RMSE (raw, then filtered)";
     for (const Method& m : methods) {
       if (m.method == core::SsaoMethod::kOff) continue;
-      const double ssao = median(m.pass_ms.at("ssao")), bil = median(m.pass_ms.at("bilateral"));
+      const double ssao = core::median(m.pass_ms.at(core::Pass::kSsao)), bil = core::median(m.pass_ms.at(core::Pass::kBilateral));
       plot.series.push_back({std::string(m.name) + " vs " + m.against,
                              {{ssao, m.rmse_raw}, {ssao + bil, m.rmse}},
                              m.color});
     }
-    auto written = platform::plot::write_scatter_png(plot, o.plot);
+    auto written = plot::write_scatter_png(plot, o.plot);
     if (!written) return report(written.error());
   }
   return 0;
 }
 
-}  // namespace cli
+}  // namespace twinlight::cli

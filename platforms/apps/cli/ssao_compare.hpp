@@ -1,4 +1,4 @@
-// ssao_compare.hpp: `twinlight bench --ssao-compare`: the issue-4 figures in one process. The
+// ssao_compare.hpp: `twinlight bench --ssao-compare`: the SSAO figures of docs/ssao.md in one process. The
 // methods off (the baseline), vo, points and horizon run on the same scene, their timed frames
 // interleaved round-robin so that the machine's load falls on all alike; then one frame each gives
 // ao_raw and ao, measured against the ray-cast references of the same depth buffer: ao_truth
@@ -9,9 +9,9 @@
 
 #include <string>
 
-#include "platforms/cli/common.hpp"
+#include "platforms/apps/cli/common.hpp"
 
-namespace cli {
+namespace twinlight::cli {
 
 struct SsaoCompareOptions {
   int frames = 60;         // timed frames per method, after 3 warm-up frames each
@@ -22,4 +22,4 @@ struct SsaoCompareOptions {
 
 int run_ssao_compare(const SessionOptions& session, const SsaoCompareOptions& o);
 
-}  // namespace cli
+}  // namespace twinlight::cli

@@ -1,5 +1,5 @@
 // contact_sheet.cpp: thumbnails of frames in a labelled grid (contact_sheet.hpp).
-#include "platforms/demo/contact_sheet.hpp"
+#include "platforms/apps/demo/contact_sheet.hpp"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -8,11 +8,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "platforms/cli/plot_png.hpp"
+#include "platforms/apps/plot/plot_png.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
-core::Result<bool> write_contact_sheet(const std::vector<core::Frame>& frames,
+core::Status write_contact_sheet(const std::vector<core::Frame>& frames,
                                        const std::vector<int>& labels, const ContactSheetDesc& desc,
                                        const std::string& path) {
   namespace IBA = OIIO::ImageBufAlgo;
@@ -50,7 +50,7 @@ core::Result<bool> write_contact_sheet(const std::vector<core::Frame>& frames,
   if (!sheet.write(path))
     return core::bad_input(path +
                            ": cannot write the contact sheet: " + core::one_line(sheet.geterror()));
-  return true;
+  return {};
 }
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

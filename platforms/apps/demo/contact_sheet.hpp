@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/frame.hpp"
+#include "core/base/error.hpp"
+#include "core/base/frame.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 struct ContactSheetDesc {
   int thumb_width = 160;  // thumbnails keep the frames' aspect
@@ -18,8 +18,8 @@ struct ContactSheetDesc {
 };
 
 // labels[i] is printed under frame i ("frame N" when labels is shorter).
-core::Result<bool> write_contact_sheet(const std::vector<core::Frame>& frames,
+core::Status write_contact_sheet(const std::vector<core::Frame>& frames,
                                        const std::vector<int>& labels, const ContactSheetDesc& desc,
                                        const std::string& path);
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

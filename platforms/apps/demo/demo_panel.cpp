@@ -1,13 +1,13 @@
 // demo_panel.cpp: the ImGui panel (demo_panel.hpp).
-#include "platforms/demo/demo_panel.hpp"
+#include "platforms/apps/demo/demo_panel.hpp"
 
 #include <imgui.h>
 
 #include <cstdio>
 
-#include "core/rig_presets.hpp"
+#include "core/sh/rig_presets.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 namespace {
 
 void rig_editor(DemoState& state, RigSide side) {
@@ -72,4 +72,4 @@ PanelActions draw_panel(DemoState& state, const PanelInfo& info, double now_s) {
   return act;
 }
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

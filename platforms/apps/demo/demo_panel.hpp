@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "platforms/demo/demo_state.hpp"
+#include "platforms/apps/demo/demo_state.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 struct PanelInfo {
   std::string backend;     // "modern" / "legacy"
@@ -29,4 +29,4 @@ struct PanelActions {
 
 PanelActions draw_panel(DemoState& state, const PanelInfo& info, double now_s);
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

@@ -1,11 +1,11 @@
 // demo_script.cpp: the demo's scripted input (demo_script.hpp).
-#include "platforms/demo/demo_script.hpp"
+#include "platforms/apps/demo/demo_script.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
-namespace platform::demo {
+namespace twinlight::demo {
 namespace {
 
 bool to_float(const std::string& s, float* out) {
@@ -16,7 +16,7 @@ bool to_float(const std::string& s, float* out) {
   return true;
 }
 
-core::Result<bool> check(const ScriptStep& s) {
+core::Status check(const ScriptStep& s) {
   const auto bad = [&](const std::string& why) {
     return core::bad_input("--script: '" + s.command + "': " + why);
   };
@@ -53,7 +53,7 @@ core::Result<bool> check(const ScriptStep& s) {
   } else {
     return bad("unknown command");
   }
-  return true;
+  return {};
 }
 
 }  // namespace
@@ -98,4 +98,4 @@ bool apply_state_step(const ScriptStep& s, DemoState& state, double now_s) {
   return true;
 }
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

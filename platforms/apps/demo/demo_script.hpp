@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
-#include "platforms/demo/demo_state.hpp"
+#include "core/base/error.hpp"
+#include "platforms/apps/demo/demo_state.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 struct ScriptStep {
   std::string command;            // the first word
@@ -32,4 +32,4 @@ core::Result<std::vector<ScriptStep>> parse_script(const std::string& text);
 // the window handles (wait, backend, panel, shot, quit).
 bool apply_state_step(const ScriptStep& step, DemoState& state, double now_s);
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

@@ -1,14 +1,14 @@
 // demo_state.cpp: the demo's GL-free editing state (demo_state.hpp).
-#include "platforms/demo/demo_state.hpp"
+#include "platforms/apps/demo/demo_state.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/rig_presets.hpp"
+#include "core/sh/rig_presets.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 namespace {
 
 // color * intensity back to the panel's pair: the intensity carries the largest magnitude and
@@ -40,7 +40,7 @@ int axis_from_name(const std::string& name) {
 
 DemoState::DemoState(core::Scene scene) : scene_(std::move(scene)), camera_(scene_.camera) {
   toggles_ = {{"volumes", true, ""},
-              {"ssao", false, "modern only"},
+              {"ssao", true, "modern only"},
               {"shadows", true, ""},
               {"drop_shadow", true, ""}};
   load_edits_from_rigs();
@@ -176,4 +176,4 @@ core::Camera orbit_camera(const core::Camera& start, int i, int n) {
   return c;
 }
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

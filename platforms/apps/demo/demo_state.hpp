@@ -11,10 +11,10 @@
 
 #include <glm/glm.hpp>
 
-#include "core/frame_plan.hpp"
-#include "core/scene.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/base/scene.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 enum class RigSide { kLight, kDark };
 
@@ -99,4 +99,4 @@ int axis_from_name(const std::string& name);  // -1 when unknown
 inline constexpr float kOrbitSwingDeg = 35.0f;
 core::Camera orbit_camera(const core::Camera& start, int i, int n);
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

@@ -1,5 +1,5 @@
 // demo_window.cpp: the demo's window, frame loop, keys and script (demo_window.hpp).
-#include "platforms/demo/demo_window.hpp"
+#include "platforms/apps/demo/demo_window.hpp"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -14,20 +14,20 @@
 #include <memory>
 #include <vector>
 
-#include "core/image_io.hpp"
-#include "core/scene_loader.hpp"
-#include "platforms/demo/demo_panel.hpp"
-#include "platforms/demo/demo_script.hpp"
-#include "platforms/demo/demo_state.hpp"
-#include "platforms/demo/render_worker.hpp"
-#include "platforms/demo/scene_watch.hpp"
-#include "platforms/demo/window_gl.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/scene_io/scene_loader.hpp"
+#include "platforms/apps/demo/demo_panel.hpp"
+#include "platforms/apps/demo/demo_script.hpp"
+#include "platforms/apps/demo/demo_state.hpp"
+#include "platforms/apps/demo/render_worker.hpp"
+#include "platforms/apps/demo/scene_watch.hpp"
+#include "platforms/apps/demo/window_gl.hpp"
 
 #ifndef GL_CLAMP_TO_EDGE
 #define GL_CLAMP_TO_EDGE 0x812F
 #endif
 
-namespace platform::demo {
+namespace twinlight::demo {
 namespace {
 
 std::string g_glfw_error;
@@ -78,15 +78,20 @@ class Keys {
 class Backends {
  public:
   Backends(const WindowDesc& d) : d_(d) {}
-  // Opens (or finds) `name` ("auto", "modern", "legacy") and makes it current.
-  core::Result<bool> use(const std::string& name) {
+  // Opens (or finds) `name` ("auto", "modern", "legacy", as a script names it) and makes it
+  // current.
+  core::Status use(const std::string& name) {
     for (auto& [n, w] : workers_) {
       if (n == name) {
         current_ = n;
-        return true;
+        return {};
       }
     }
-    auto w = std::make_unique<RenderWorker>(SessionDesc{name, d_.platform, d_.width, d_.height});
+    const auto choice = platform::parse_backend_choice(name);
+    if (!choice || *choice == platform::BackendChoice::kNull)
+      return core::bad_input("demo: backend '" + name + "' is not auto, modern or legacy");
+    auto w = std::make_unique<RenderWorker>(
+        platform::SessionDesc{*choice, d_.platform, d_.width, d_.height});
     if (!w->ok())
       return core::Error{"demo: cannot open the " + name + " backend: " + w->error(),
                          core::ErrorKind::kNoGl};
@@ -94,9 +99,9 @@ class Backends {
     current_ = w->backend_name();
     just_opened_ = true;
     workers_.emplace_back(current_, std::move(w));
-    return true;
+    return {};
   }
-  core::Result<bool> toggle() { return use(current_ == "modern" ? "legacy" : "modern"); }
+  core::Status toggle() { return use(current_ == "modern" ? "legacy" : "modern"); }
   RenderWorker& current() {
     for (auto& [n, w] : workers_) {
       if (n == current_) return *w;
@@ -113,7 +118,7 @@ class Backends {
   bool just_opened_ = false;
 };
 
-core::Result<bool> write_screenshot(const WindowGl& gl, int w, int h, const std::string& path) {
+core::Status write_screenshot(const WindowGl& gl, int w, int h, const std::string& path) {
   std::vector<uint8_t> rows(static_cast<size_t>(w) * h * 4), flipped(rows.size());
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl.ReadBuffer(GL_BACK);
@@ -134,7 +139,7 @@ class Window {
     if (window_) glfwDestroyWindow(window_);
     if (glfw_) glfwTerminate();
   }
-  core::Result<bool> open(int width, int height) {
+  core::Status open(int width, int height) {
     glfwSetErrorCallback(on_glfw_error);
     if (!glfwInit()) {
       const char* display = std::getenv("DISPLAY");
@@ -171,7 +176,7 @@ class Window {
                    nullptr);
     tex_w_ = width;
     tex_h_ = height;
-    return true;
+    return {};
   }
   void upload(const core::Frame& f) {
     gl_.BindTexture(GL_TEXTURE_2D, texture_);
@@ -213,7 +218,7 @@ class Window {
 
 }  // namespace
 
-core::Result<bool> run_window(const WindowDesc& d) {
+core::Status run_window(const WindowDesc& d) {
   auto steps = parse_script(d.script);
   if (!steps) return steps.error();
   const bool scripted = !d.script.empty();
@@ -226,7 +231,7 @@ core::Result<bool> run_window(const WindowDesc& d) {
   Window window;
   if (auto r = window.open(d.width, d.height); !r) return r;
   Backends backends(d);
-  if (auto r = backends.use(d.backend); !r) return r;
+  if (auto r = backends.use(std::string(platform::to_string(d.backend))); !r) return r;
 
   Keys keys(window.handle());
   std::map<std::string, BackendStats> stats;
@@ -243,7 +248,7 @@ core::Result<bool> run_window(const WindowDesc& d) {
   double last_now = 0.0;
   double last_mx = 0.0, last_my = 0.0;
   auto last_frame = std::chrono::steady_clock::now();
-  const auto switch_backend = [&](const std::string& name) -> core::Result<bool> {
+  const auto switch_backend = [&](const std::string& name) -> core::Status {
     auto r = name == "tab" ? backends.toggle() : backends.use(name);
     if (!r) info.error = r.error().message;
     return r;
@@ -385,7 +390,7 @@ core::Result<bool> run_window(const WindowDesc& d) {
         name.c_str(), b.frame_ms.size(), d.width, d.height, median(b.frame_ms),
         1000.0 / std::max(1e-6, median(b.frame_ms)), median(b.render_ms), median(b.plan_ms));
   }
-  return true;
+  return {};
 }
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

@@ -7,14 +7,15 @@
 
 #include <string>
 
-#include "core/error.hpp"
+#include "core/base/error.hpp"
+#include "platforms/context/session.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 struct WindowDesc {
   std::string scene = "builtin:default";
-  std::string backend = "auto";  // the first backend shown
-  std::string platform = "auto";
+  platform::BackendChoice backend = platform::BackendChoice::kAuto;  // the first backend shown
+  platform::PlatformChoice platform = platform::PlatformChoice::kAuto;
   int width = 640;  // the rendered frame; the window opens at this size
   int height = 480;
   std::string script;  // demo_script.hpp; empty: interactive
@@ -25,6 +26,6 @@ struct WindowDesc {
 // Runs until the window closes (or the script ends). Prints each backend's frame-time summary
 // on stdout at the end. Errors: no display, no GL context, a bad script, a render error while
 // scripted (interactive render errors show on the panel).
-core::Result<bool> run_window(const WindowDesc& desc);
+core::Status run_window(const WindowDesc& desc);
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

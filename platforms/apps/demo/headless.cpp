@@ -1,5 +1,5 @@
 // headless.cpp: the demo's camera path to PNGs and a contact sheet (headless.hpp).
-#include "platforms/demo/headless.hpp"
+#include "platforms/apps/demo/headless.hpp"
 
 #include <unistd.h>
 
@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/image_io.hpp"
-#include "core/scene_loader.hpp"
+#include "core/scene_io/image_io.hpp"
+#include "core/scene_io/scene_loader.hpp"
 #include "platforms/context/session.hpp"
-#include "platforms/demo/contact_sheet.hpp"
-#include "platforms/demo/demo_state.hpp"
+#include "platforms/apps/demo/contact_sheet.hpp"
+#include "platforms/apps/demo/demo_state.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 namespace {
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
@@ -42,7 +42,7 @@ core::Result<HeadlessResult> run_headless(const HeadlessDesc& d) {
   if (d.frames < 1 || d.frames > 10000) return core::bad_input("--frames must be 1..10000");
   auto scene = core::load_scene(d.scene, core::LoadOptions{d.allow_outside_files});
   if (!scene) return scene.error();
-  auto session = open_session({d.backend, d.platform, d.width, d.height});
+  auto session = platform::open_session({d.backend, d.platform, d.width, d.height});
   if (!session) return session.error();
   std::error_code ec;
   std::filesystem::create_directories(d.out_dir, ec);
@@ -87,4 +87,4 @@ core::Result<HeadlessResult> run_headless(const HeadlessDesc& d) {
   return out;
 }
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

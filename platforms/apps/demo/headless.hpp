@@ -7,14 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
+#include "core/base/error.hpp"
+#include "platforms/context/session.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 struct HeadlessDesc {
   std::string scene = "builtin:default";
-  std::string backend = "auto";
-  std::string platform = "auto";
+  platform::BackendChoice backend = platform::BackendChoice::kAuto;
+  platform::PlatformChoice platform = platform::PlatformChoice::kAuto;
   int width = 640;
   int height = 480;
   int frames = 24;
@@ -33,4 +34,4 @@ struct HeadlessResult {
 
 core::Result<HeadlessResult> run_headless(const HeadlessDesc& desc);
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

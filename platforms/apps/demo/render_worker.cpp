@@ -1,11 +1,11 @@
 // render_worker.cpp: a backend on its own thread (render_worker.hpp).
-#include "platforms/demo/render_worker.hpp"
+#include "platforms/apps/demo/render_worker.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
-RenderWorker::RenderWorker(const SessionDesc& desc) : thread_([this] { loop(); }) {
+RenderWorker::RenderWorker(const platform::SessionDesc& desc) : thread_([this] { loop(); }) {
   run([this, desc] {
-    auto s = open_session(desc);
+    auto s = platform::open_session(desc);
     if (!s) {
       error_ = s.error().message;
       return;
@@ -65,4 +65,4 @@ core::Result<core::Frame> RenderWorker::render(const core::FramePlan& plan,
   return out;
 }
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

@@ -11,15 +11,15 @@
 #include <string>
 #include <thread>
 
-#include "core/frame.hpp"
+#include "core/base/frame.hpp"
 #include "platforms/context/session.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 class RenderWorker {
  public:
   // Opens the session on the worker thread; check ok() / error() afterwards.
-  explicit RenderWorker(const SessionDesc& desc);
+  explicit RenderWorker(const platform::SessionDesc& desc);
   ~RenderWorker();  // destroys backend and context on the worker thread, then joins it
   RenderWorker(const RenderWorker&) = delete;
   RenderWorker& operator=(const RenderWorker&) = delete;
@@ -40,10 +40,10 @@ class RenderWorker {
   std::condition_variable cv_;
   std::function<void()> job_;
   bool has_job_ = false, done_ = false, quit_ = false;
-  Session session_;
+  platform::Session session_;
   bool opened_ = false;
   std::string error_, reason_, name_;
   std::thread thread_;
 };
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

@@ -1,9 +1,9 @@
 // scene_watch.cpp: the scene file's change detection and reload (scene_watch.hpp).
-#include "platforms/demo/scene_watch.hpp"
+#include "platforms/apps/demo/scene_watch.hpp"
 
-#include "core/scene_loader.hpp"
+#include "core/scene_io/scene_loader.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 SceneWatch::SceneWatch(std::string spec, double interval_s, bool allow_outside_files)
     : spec_(std::move(spec)), interval_s_(interval_s), allow_outside_files_(allow_outside_files) {
@@ -36,4 +36,4 @@ std::optional<core::Scene> SceneWatch::poll(double now_s) {
   return std::move(*scene);
 }
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

@@ -9,10 +9,10 @@
 #include <optional>
 #include <string>
 
-#include "core/error.hpp"
-#include "core/scene.hpp"
+#include "core/base/error.hpp"
+#include "core/base/scene.hpp"
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 class SceneWatch {
  public:
@@ -37,4 +37,4 @@ class SceneWatch {
   int reloads_ = 0;
 };
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

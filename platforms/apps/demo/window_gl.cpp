@@ -1,11 +1,11 @@
 // window_gl.cpp: the window's own GL entry points (window_gl.hpp).
-#include "platforms/demo/window_gl.hpp"
+#include "platforms/apps/demo/window_gl.hpp"
 
 #include <GLFW/glfw3.h>
 
 #include <type_traits>
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 bool load_window_gl(WindowGl* gl, const char** missing) {
   bool ok = true;
@@ -33,4 +33,4 @@ bool load_window_gl(WindowGl* gl, const char** missing) {
   return ok;
 }
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

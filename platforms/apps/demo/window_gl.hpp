@@ -6,7 +6,7 @@
 
 #include <GL/gl.h>
 
-namespace platform::demo {
+namespace twinlight::demo {
 
 struct WindowGl {
   void (*GenTextures)(GLsizei, GLuint*) = nullptr;
@@ -30,4 +30,4 @@ struct WindowGl {
 // Loads every entry point from the current context; false names the first one missing.
 bool load_window_gl(WindowGl* gl, const char** missing);
 
-}  // namespace platform::demo
+}  // namespace twinlight::demo

@@ -1,6 +1,8 @@
 // plot_png.cpp: the scatter and bar plots of plot_png.hpp, drawn into a float RGB ImageBuf and
 // written as 8-bit PNG.
-#include "platforms/cli/plot_png.hpp"
+#include "platforms/apps/plot/plot_png.hpp"
+
+#include "platforms/apps/plot/plot_desc.hpp"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -10,7 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 
-namespace platform::plot {
+namespace twinlight::plot {
 namespace {
 
 namespace IBA = OIIO::ImageBufAlgo;
@@ -25,48 +27,14 @@ struct Area {
   int x0, y0, x1, y1;  // x0 < x1, y0 (top) < y1 (bottom)
 };
 
-struct Axis {
-  double lo, hi, step;
-};
-
-core::Result<bool> check_common(int width, int height) {
+core::Status check_common(int width, int height) {
   if (width < 200 || width > 4096 || height < 200 || height > 4096)
     return core::bad_input("plot: size " + std::to_string(width) + "x" + std::to_string(height) +
                            " out of [200, 4096]");
   if (!std::filesystem::exists(kFontPath))
     return core::bad_input(std::string("plot: font ") + kFontPath +
                            " missing (Debian package fonts-dejavu-core)");
-  return true;
-}
-
-// Ticks at 1, 2 or 5 times a power of ten, about `target` of them over [lo, hi].
-Axis nice_axis(double lo, double hi, int target) {
-  if (!(hi > lo)) {
-    const double pad = lo == 0.0 ? 1.0 : std::fabs(lo) * 0.1;
-    lo -= pad;
-    hi += pad;
-  }
-  const double raw = (hi - lo) / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = mag;
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    step = m * mag;
-    if (step >= raw) break;
-  }
-  return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step, step};
-}
-
-std::string format_tick(double v, double step) {
-  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, std::fabs(v) < step * 1e-6 ? 0.0 : v);
-  return buf;
-}
-
-std::string format_value(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
+  return {};
 }
 
 void text(OIIO::ImageBuf& buf, int x, int y, const std::string& s, int size,
@@ -116,35 +84,24 @@ OIIO::ImageBuf blank(int width, int height) {
   return buf;
 }
 
-core::Result<bool> save(OIIO::ImageBuf& buf, const std::string& path) {
+core::Status save(OIIO::ImageBuf& buf, const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ec;
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
   buf.set_write_format(OIIO::TypeDesc::UINT8);
   if (!buf.write(path, OIIO::TypeDesc::UINT8, "png"))
     return core::bad_input(path + ": cannot write the plot: " + core::one_line(buf.geterror()));
-  return true;
+  return {};
 }
 
 }  // namespace
 
-core::Result<bool> write_scatter_png(const ScatterDesc& desc, const std::string& path) {
+core::Status write_scatter_png(const ScatterDesc& desc, const std::string& path) {
   if (auto r = check_common(desc.width, desc.height); !r) return r;
-  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
-  size_t n = 0;
-  for (const Series& s : desc.series) {
-    for (const auto& [x, y] : s.points) {
-      if (!std::isfinite(x) || !std::isfinite(y)) continue;
-      xmin = std::min(xmin, x), xmax = std::max(xmax, x);
-      ymin = std::min(ymin, y), ymax = std::max(ymax, y);
-      ++n;
-    }
-  }
-  if (n == 0)
+  Range range;
+  if (!scatter_range(desc, &range))
     return core::bad_input(path + ": scatter plot \"" + desc.title + "\" has no finite point");
-  // From 0 when the data are positive: the eye reads ratios off a plot.
-  const Axis ax = nice_axis(std::min(0.0, xmin), xmax * 1.08 - std::min(0.0, xmin) * 0.08, 6);
-  const Axis ay = nice_axis(std::min(0.0, ymin), ymax * 1.08 - std::min(0.0, ymin) * 0.08, 5);
+  const Axis ax = scatter_x_axis(range), ay = scatter_y_axis(range);
 
   OIIO::ImageBuf buf = blank(desc.width, desc.height);
   const Area a{88, 44, desc.width - 24, desc.height - 58};
@@ -200,29 +157,22 @@ core::Result<bool> write_scatter_png(const ScatterDesc& desc, const std::string&
   return save(buf, path);
 }
 
-core::Result<bool> write_bar_png(const BarDesc& desc, const std::string& path) {
+core::Status write_bar_png(const BarDesc& desc, const std::string& path) {
   if (auto r = check_common(desc.width, desc.height); !r) return r;
   if (desc.bars.empty())
     return core::bad_input(path + ": bar plot \"" + desc.title + "\" has no bar");
-  double lo = 0.0, hi = 0.0;
   for (const Bar& b : desc.bars) {
     if (!std::isfinite(b.value))
       return core::bad_input(path + ": bar \"" + b.label + "\" is not a finite number");
-    lo = std::min(lo, b.value), hi = std::max(hi, b.value);
   }
-  const Axis ay = nice_axis(lo * 1.12, hi * 1.12, 5);
+  const Axis ay = bar_axis(desc);
   OIIO::ImageBuf buf = blank(desc.width, desc.height);
   const Area a{88, 44, desc.width - 24, desc.height - 58};
   draw_y_axis(buf, a, ay);
   const auto py = [&](double y) {
     return a.y1 - static_cast<int>(std::lround((y - ay.lo) / (ay.hi - ay.lo) * (a.y1 - a.y0)));
   };
-  static constexpr std::array<std::array<float, 3>, 6> kPalette{{{0.20f, 0.40f, 0.80f},
-                                                                 {0.85f, 0.45f, 0.15f},
-                                                                 {0.25f, 0.65f, 0.30f},
-                                                                 {0.75f, 0.25f, 0.30f},
-                                                                 {0.55f, 0.40f, 0.75f},
-                                                                 {0.55f, 0.55f, 0.55f}}};
+  const auto& kPalette = kBarPalette;
   const double slot = static_cast<double>(a.x1 - a.x0) / desc.bars.size();
   int label_size = 13;
   for (const Bar& b : desc.bars) {
@@ -260,4 +210,4 @@ core::Result<bool> write_bar_png(const BarDesc& desc, const std::string& path) {
   return save(buf, path);
 }
 
-}  // namespace platform::plot
+}  // namespace twinlight::plot

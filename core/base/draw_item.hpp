@@ -1,0 +1,31 @@
+// draw_item.hpp: one object as a frame draws it: its matrices, material and visibility, written
+// by plan_frame (core/plan/frame_plan.hpp) and read by the shadow plan and both backends.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace twinlight::core {
+
+struct DrawItem {
+  // User-provided, so that a vector of them (one per object, every frame) is not zeroed before
+  // the member initialisers run.
+  DrawItem() {}  // NOLINT(modernize-use-equals-default)
+  int object = 0;
+  int mesh = 0;
+  glm::mat4 model{1.0f};
+  glm::mat4 model_view{1.0f};
+  glm::mat3 normal_view{1.0f};  // inverse transpose of model_view's 3x3
+  glm::vec3 albedo{0.8f};
+  int texture = -1;  // base colour, index into *FramePlan::textures (multiplies albedo), or -1
+  bool shadow_cookie = false;  // baked to the near plane of every shadow map (Object)
+  // Main-camera culling (PlanSettings::main_contribution_px): false, the main view's passes skip
+  // it; shadow passes use their own lists.
+  bool main_visible = true;
+  // The occlusion query's box: the unit cube [-1, 1]^3 to view space (the world bounds, grown by
+  // 1 % and 1 cm so that the box never lies behind its own surface), and whether to query at all
+  // (not when the camera's near plane could cut the box: then it is taken as visible).
+  glm::mat4 query_box_view{1.0f};
+  bool query = false;
+};
+
+}  // namespace twinlight::core
