@@ -203,21 +203,8 @@ void aovs(Html& p, const Collected& c) {
 
 }  // namespace
 
-std::string html_escape(std::string_view s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&#39;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+// HTML text and attribute values escape as XML's do.
+std::string html_escape(std::string_view s) { return plot::xml_escape(std::string(s)); }
 
 std::string num(double v, int decimals) {
   if (std::isnan(v)) return "n/a";
