@@ -197,6 +197,10 @@ void add_bench_command(CLI::App& app, int* exit_code) {
                 "512x512 against 2048x2048 cascades in one run: cost and error against "
                 "shadow_reference");
   cmd->callback([o, exit_code] {
+    if (!std::isfinite(o->ssao_connect)) {  // CLI11's range lets NaN through
+      *exit_code = report(core::bad_input("--ssao-connect must be a number in 0..10"));
+      return;
+    }
     if (!o->ssao_compare && !o->plot.empty()) {
       *exit_code = report(core::bad_input("--plot needs --ssao-compare"));
       return;

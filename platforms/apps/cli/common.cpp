@@ -44,17 +44,24 @@ int exit_code(core::ErrorKind kind) {
 }
 
 core::Result<std::pair<int, int>> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) {
-    return core::bad_input("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 640x480");
+  // Digits only, each side at most 9 of them: no sign, no wrap-around past 32 bits.
+  const size_t x = text.find_first_of("xX");
+  const auto side = [&](std::string_view s) {
+    return !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == s.npos;
+  };
+  if (x == std::string::npos || !side(std::string_view(text).substr(0, x)) ||
+      !side(std::string_view(text).substr(x + 1))) {
+    const bool digits = x != std::string::npos && text.find_first_not_of("0123456789xX") == text.npos;
+    return core::bad_input("--size '" + text + "': " +
+                           (digits ? "each side must be 1..16384"
+                                   : "expected WIDTHxHEIGHT, e.g. 640x480"));
   }
-  if (w < 1 || h < 1 || w > 16384 || h > 16384 ||
-      static_cast<long long>(w) * h > 64LL * 1024 * 1024) {
+  const long long w = std::stoll(text.substr(0, x)), h = std::stoll(text.substr(x + 1));
+  if (w < 1 || h < 1 || w > 16384 || h > 16384 || w * h > 64LL * 1024 * 1024) {
     return core::bad_input("--size '" + text +
                            "': each side must be 1..16384 and the frame at most 64 Mpixels");
   }
-  return std::make_pair(w, h);
+  return std::make_pair(int(w), int(h));
 }
 
 core::Result<core::AovSet> parse_aovs(const std::string& text) {

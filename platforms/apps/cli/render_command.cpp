@@ -51,6 +51,17 @@ int run_render(const RenderOptions& o) {
   if (!scene) return report(scene.error());
   auto ssao = parse_ssao(o.ssao, scene->settings.ssao_method);
   if (!ssao) return report(ssao.error());
+  if (aovs->has(core::AovId::kAoReference) && *ssao != core::SsaoMethod::kVolumetric &&
+      *ssao != core::SsaoMethod::kVolumetricPlain)
+    return report(core::bad_input(
+        "--aov ao_reference: the dense reference is the line integrals' (--ssao vo or vo_plain), "
+        "not " + std::string(core::ssao_method_name(*ssao)) + "'s"));
+  // Every output place is checked before anything is drawn or written.
+  if (std::filesystem::is_directory(o.out))
+    return report(core::bad_input("--out " + o.out + ": is a folder, not a PNG file"));
+  if (!aovs->empty() && std::filesystem::exists(o.aov_dir) &&
+      !std::filesystem::is_directory(o.aov_dir))
+    return report(core::bad_input("--aov-dir " + o.aov_dir + ": exists and is not a folder"));
   if (!o.camera.empty()) {
     auto cam = pick_camera(*scene, o.camera);
     if (!cam) return report(cam.error());
