@@ -6,7 +6,7 @@
 //   unit 0: light table;  unit 1: INTERPOLATE toward the dark table by the primary alpha (the
 //   per-vertex volume blend from core); unit 2: x albedo, RGB_SCALE 2; unit 3: + primary colour.
 // The framebuffer then holds clamp(albedo (ambient + direct) exposure) in linear 8 bits; the
-// readback applies the sRGB curve by table (core/tone_map.hpp). Where a draw has a base-colour
+// readback applies the sRGB curve by table (core/sh/tone_map.hpp). Where a draw has a base-colour
 // texture, unit kBaseColorUnit (4) multiplies that sum by the linear texel; units between stay
 // disabled and pass the colour through.
 #pragma once

@@ -1,5 +1,5 @@
 // lookup_textures.hpp: the textures of the fixed-function path: the per-frame SH sphere tables
-// (light and dark rig, colour and AOV encodings, core/sphere_lut.hpp), the normal cube, and a 1x1
+// (light and dark rig, colour and AOV encodings, core/sh/sphere_lut.hpp), the normal cube, and a 1x1
 // white texture that keeps a combiner unit enabled. Also the texgen that indexes a sphere table by
 // the eye normal.
 #pragma once

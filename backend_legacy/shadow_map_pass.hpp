@@ -3,10 +3,10 @@
 // the default framebuffer's depth buffer and copied into a depth texture by glCopyTexSubImage2D;
 // a map larger than the framebuffer is rendered in square tiles, each through a tile matrix in
 // front of the plan's projection. Two maps:
-//   sun:  the one map core fits to the view (core/legacy_shadow_fit.hpp), every draw, front faces
+//   sun:  the one map core fits to the view (core/shadows/legacy_shadow_fit.hpp), every draw, front faces
 //         culled and a slope-scaled polygon offset (the depth bias of this path);
 //   drop: the main character alone seen straight down through its drop-shadow box
-//         (core/drop_shadow.hpp); it is no receiver of its own (shadow_passes.hpp).
+//         (core/shadows/drop_shadow.hpp); it is no receiver of its own (shadow_passes.hpp).
 // Looked up with hardware compare (LEQUAL, GL_LINEAR: 2x2 filtered compare where the driver
 // offers it) and a border of depth 1, so that everything outside a map reads lit.
 #pragma once

@@ -1,8 +1,8 @@
 // shadow_cascade_pass.hpp: the sun's cascades, rendered depth-only (depth.vert: the
 // position-only stream) into one GL_DEPTH_COMPONENT32F 2D array, a layer per cascade, at the
 // plan's low resolution (512x512 by default). Depth clamp is on: casters in front of a
-// cascade's pancaked near plane are flattened onto it (core/cascades.hpp). Each cascade draws
-// the caster list core culled for it (core/shadow_plan.hpp), timed as shadow_cascade_N.
+// cascade's pancaked near plane are flattened onto it (core/shadows/cascades.hpp). Each cascade draws
+// the caster list core culled for it (core/shadows/shadow_plan.hpp), timed as shadow_cascade_N.
 #pragma once
 
 #include "backend_modern/gl_device.hpp"

@@ -1,7 +1,7 @@
 #version 450 core
 // Depth-only draws (the pre-pass and the shadow cascades): a position-only stream, the same
 // transform as forward.vert. In a cascade, u_depth_mode flattens casters onto the pulled-in near
-// plane (core/cascades.hpp, "Pancaking"): 1 clamps each vertex (the talk's console line; the
+// plane (core/shadows/cascades.hpp, "Pancaking"): 1 clamps each vertex (the talk's console line; the
 // pass then leaves depth clamp off), 2 is the shadow cookie: every vertex on the near plane.
 layout(location = 0) in vec3 a_position;
 

@@ -53,7 +53,7 @@ void main() {
   vec3 direct = u_sun_radiance * max(0.0, dot(n, u_sun_dir_view));
   // core::shade_color: the ambient term within [0, 2] and the sun term within [0, 1] after
   // exposure, as the fixed-function combiners of the legacy path hold them; then clip and sRGB.
-  // core/ssao_plan.hpp: visibility = clamp(2 (1 - ao), 0, 1) scales the ambient in the colour only.
+  // core/ssao/ssao_plan.hpp: visibility = clamp(2 (1 - ao), 0, 1) scales the ambient in the colour only.
   float visibility = 1.0;
   if (u_use_ao != 0) visibility = clamp(2.0 * (1.0 - texelFetch(u_ao, ivec2(gl_FragCoord.xy), 0).r), 0.0, 1.0);
   // The sun's shadow (1 lit, 0 shadowed; docs/aovs.md: it multiplies `direct`), after the filter.

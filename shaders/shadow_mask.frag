@@ -1,6 +1,6 @@
 #version 450 core
 // The deferred sun shadow mask (backend_modern/shadow_mask_pass.hpp). Every number comes from
-// core::ShadowPlan (core/shadow_plan.hpp); this file only evaluates it.
+// core::ShadowPlan (core/shadows/shadow_plan.hpp); this file only evaluates it.
 // 1. The view position from the depth pre-pass and the inverse projection.
 // 2. The cascade: the first whose far split lies beyond the pixel's view depth (none: lit).
 // 3. Receiver-plane depth bias (Isidoro, GDC 2006): from the screen derivatives of the shadow

@@ -1,6 +1,6 @@
 #version 450 core
 // Line-integral SSAO with paired samples (the talk's volumetric obscurance). Every constant comes
-// from core::SsaoPlan (core/ssao_plan.hpp, which states the estimator); this file only evaluates it.
+// from core::SsaoPlan (core/ssao/ssao_plan.hpp, which states the estimator); this file only evaluates it.
 // TL_REFERENCE 1 builds ao_reference instead: the same estimator over a dense G x G grid of lines,
 // chord-weighted, grid point (i, j) paired with its mirror (G-1-i, G-1-j), no rotation.
 #ifndef TL_REFERENCE
@@ -52,14 +52,14 @@ vec3 view_point(vec2 px, float z) {
 
 // The occupied share of the line at unit-disk offset `p`; `valid` false when it lies in front.
 // For a sample in front, `solid` is how surely it hides solid matter rather than empty space
-// (core/ssao_plan.hpp, connect): 1 when the surface seen there lies within (connect - 1) R of
+// (core/ssao/ssao_plan.hpp, connect): 1 when the surface seen there lies within (connect - 1) R of
 // the centre's point, 0 from connect R on.
 float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, out float solid) {
   solid = 0.0;
   float h = u_radius * sqrt(max(0.0, 1.0 - dot(p, p)));
   // The fetched point lies on the view ray through the sample's texel; the line is parallel to
   // the view axis. Where the surface, taken planar from the centre to that point, crosses the
-  // line: d = z (1 - z / z_s), by similar triangles (core/ssao_plan.hpp). A sample off the
+  // line: d = z (1 - z / z_s), by similar triangles (core/ssao/ssao_plan.hpp). A sample off the
   // screen has no depth at all: it is invalid, and the pair rule fills it in.
   ivec2 texel = ivec2(floor(center_px + p * r_px));
   if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, textureSize(u_depth, 0)))) {

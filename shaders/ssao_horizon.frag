@@ -2,7 +2,7 @@
 // The horizon rival (--ssao horizon), in the style of GTAO (Jimenez et al. 2016): per pixel, a few
 // slices through the view vector; along each, both sides, a few depth samples raise the horizon;
 // the cosine-weighted visible arc between the two horizons is integrated in closed form. Every
-// number (slice angles, step radii, radius, tile) comes from core::SsaoPlan (core/ssao_plan.hpp,
+// number (slice angles, step radii, radius, tile) comes from core::SsaoPlan (core/ssao/ssao_plan.hpp,
 // which states the method and its output scale: ao = 1 - v / 2, a plane reads 0.5).
 layout(binding = 0) uniform sampler2D u_depth;  // window depth of the pre-pass
 
@@ -101,7 +101,7 @@ void main() {
     visibility += proj_len * (arc(h0, n) + arc(h1, n));
     open += proj_len * (cos(n) + n * sin(n));  // the same slice with nothing above its tangents
   }
-  // The slices' visible arcs over their open-hemisphere values (core/ssao_plan.hpp): a ratio
+  // The slices' visible arcs over their open-hemisphere values (core/ssao/ssao_plan.hpp): a ratio
   // estimator, 1 on any plane with any 2 slices, where the plain mean reads a 60-degree plane
   // 0.95..1.04 by slice angle.
   visibility = clamp(visibility / max(open, 1e-6), 0.0, 1.0);

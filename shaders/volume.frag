@@ -1,6 +1,6 @@
 #version 450 core
 // Ambient-volume pass: the surface point under this pixel, rebuilt from the pre-pass depth, taken
-// into the volume's unit space; its blend b is core::volume_blend's closed form (core/volume.hpp):
+// into the volume's unit space; its blend b is core::volume_blend's closed form (core/sh/volume.hpp):
 // sphere x = |u|; box x = |cube_to_ball(u)| inside the unit cube; b = clamp((1-x)/(1-f), 0, 1).
 // The output is 1 - b, multiplied into the buffer (blend ZERO, SRC_COLOR), so overlapping
 // volumes give 1 - (1 - a)(1 - b); the main pass reads 1 - buffer.

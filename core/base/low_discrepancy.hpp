@@ -1,5 +1,5 @@
-// low_discrepancy.hpp: Halton points, shared by the SSAO rival's sample set (core/ssao_plan.cpp)
-// and the ray-cast ground truth's ball points (core/ao_truth.cpp).
+// low_discrepancy.hpp: Halton points, shared by the SSAO rival's sample set (core/ssao/ssao_plan.cpp)
+// and the ray-cast ground truth's ball points (core/reference/ao_truth.cpp).
 #pragma once
 
 #include <cstdint>

@@ -24,7 +24,7 @@ struct Bounds {
 
 // The axis-aligned box around `local` taken through the affine `m` (world bounds of a mesh).
 // Arvo: the world box of a transformed box from the matrix's absolute values. Inline: it runs
-// for every object every frame (core/culling.cpp object_bounds).
+// for every object every frame (core/base/culling.cpp object_bounds).
 inline Bounds transform_bounds(const Bounds& local, const glm::mat4& m) {
   const glm::vec3 c = glm::vec3(m * glm::vec4(local.center(), 1.0f));
   const glm::vec3 e = 0.5f * (local.max - local.min);
@@ -55,7 +55,7 @@ struct Object {
   int material = 0;
   glm::mat4 world{1.0f};
   // The scene file's `shadow_cookie` lists it: its light-space depth is baked to each shadow
-  // map's near plane (core/cascades.hpp, "Pancaking").
+  // map's near plane (core/shadows/cascades.hpp, "Pancaking").
   bool shadow_cookie = false;
 };
 
@@ -109,7 +109,7 @@ struct Volume {
   float scale_bias = 1.05f;    // >= 1
 };
 
-// The main character's drop shadow (scene file `drop_shadow`, core/drop_shadow.hpp): a box
+// The main character's drop shadow (scene file `drop_shadow`, core/shadows/drop_shadow.hpp): a box
 // `width` x `width` wide and `height` tall standing on the ground under object `node`.
 struct DropShadowDesc {
   std::string node = "Hero";
@@ -118,16 +118,16 @@ struct DropShadowDesc {
 };
 
 // How casters between the sun and a cascade's pulled-in near plane are flattened onto it
-// (core/cascades.hpp): per fragment by depth clamp, or per vertex in the vertex shader, the
+// (core/shadows/cascades.hpp): per fragment by depth clamp, or per vertex in the vertex shader, the
 // talk's console line, which bends a long triangle's depth and shows its sliver.
 enum class Pancake { kUnset, kDepthClamp, kVertex };
 
 struct RenderSettings {
-  float exposure = 1.0f;  // linear multiplier before the tone map (core/tone_map.hpp)
+  float exposure = 1.0f;  // linear multiplier before the tone map (core/sh/tone_map.hpp)
   // The modern path's obscurance (settings.ssao.method; the command line's --ssao overrides it).
   SsaoMethod ssao_method = SsaoMethod::kVolumetric;
   float ssao_radius = 0.5f;  // world radius of the obscurance sphere (settings.ssao.radius)
-  // scene file settings.shadows: 0 = unset (core/cascades.hpp resolves 3 cascades of 512)
+  // scene file settings.shadows: 0 = unset (core/shadows/cascades.hpp resolves 3 cascades of 512)
   int shadow_cascades = 0;
   int shadow_resolution = 0;
   Pancake shadow_pancake = Pancake::kUnset;  // settings.shadows.pancake

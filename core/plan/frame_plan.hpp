@@ -37,9 +37,9 @@ struct PlanSettings {
   bool volumes = true;  // false: plan as if the scene had no ambient volume
   SsaoMethod ssao = SsaoMethod::kOff;
   bool ssao_reference = false;  // also compute ao_reference (dense; for tests and the report)
-  LegacyShadowSettings legacy_shadow;  // the legacy path's one sun map (core/legacy_shadow_fit)
+  LegacyShadowSettings legacy_shadow;  // the legacy path's one sun map (core/shadows/legacy_shadow_fit)
   bool drop_shadow = true;             // false: plan as if the scene had no drop shadow
-  ShadowSettings shadows;  // the sun's cascades (core/cascades.hpp); shadows.enabled switches
+  ShadowSettings shadows;  // the sun's cascades (core/shadows/cascades.hpp); shadows.enabled switches
   // The main camera's culling: a draw outside the view frustum, or whose bounding sphere spans
   // fewer pixels than this, is left out of the main view's passes (it may still cast shadows).
   float main_contribution_px = 1.0f;
@@ -93,18 +93,18 @@ struct FramePlan {
   std::vector<PlannedVolume> volumes;
   std::vector<std::vector<float>> vertex_blend;
 
-  // Screen-space obscurance (modern path only; core/ssao_plan.hpp).
+  // Screen-space obscurance (modern path only; core/ssao/ssao_plan.hpp).
   SsaoPlan ssao;
 
-  // The sun's cascaded shadow maps and their caster lists (core/shadow_plan.hpp).
+  // The sun's cascaded shadow maps and their caster lists (core/shadows/shadow_plan.hpp).
   ShadowPlan shadows;
 
-  // The legacy path's one sun shadow map (core/legacy_shadow_fit.hpp), and the drop shadow's
-  // box under the main character (core/drop_shadow.hpp; both backends).
+  // The legacy path's one sun shadow map (core/shadows/legacy_shadow_fit.hpp), and the drop shadow's
+  // box under the main character (core/shadows/drop_shadow.hpp; both backends).
   LegacyShadowPlan legacy_shadow;
   DropShadowPlan drop_shadow;
 
-  // The legacy path's per-frame lookup textures (core/sphere_lut.hpp) and fixed-point scales.
+  // The legacy path's per-frame lookup textures (core/sh/sphere_lut.hpp) and fixed-point scales.
   // Light and dark tables of one kind share their encoding, so the combiner may interpolate them.
   SphereLut ambient_lut_aov;    // full-range encoding, for the ambient AOV
   SphereLut ambient_lut_color;  // clamp(exposure * ambient / 2): the combiner doubles it
@@ -123,7 +123,7 @@ struct FramePlan {
 };
 
 FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings);
-// The same, carrying the shadow casters' alternation across frames (core/shadow_caster_cache.hpp).
+// The same, carrying the shadow casters' alternation across frames (core/shadows/shadow_caster_cache.hpp).
 FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings,
                      ShadowCasterCache* shadow_cache);
 

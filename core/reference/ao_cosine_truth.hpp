@@ -1,4 +1,4 @@
-// ao_cosine_truth.hpp: the reference for the horizon rival (--ssao horizon, core/ssao_plan.hpp),
+// ao_cosine_truth.hpp: the reference for the horizon rival (--ssao horizon, core/ssao/ssao_plan.hpp),
 // which estimates cosine-weighted visibility within the sphere's radius, not volume, so ao_truth
 // does not measure it. For each pixel: the camera ray's hit on the scene (Embree, the same
 // SceneRaycaster as ao_truth) and its geometric normal facing the camera; N cosine-weighted

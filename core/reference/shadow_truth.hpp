@@ -2,7 +2,7 @@
 // truth", AOV shadow_reference). Per pixel, a primary ray from the camera through the pixel's
 // centre (as the rasteriser samples it) finds the visible surface; a second ray from there toward
 // the sun says whether it is lit (1) or shadowed (0). A surface facing away from the sun is 0.
-// Both rays use the Embree scene of core/ao_truth.hpp (SceneRaycaster), on the CPU.
+// Both rays use the Embree scene of core/reference/ao_truth.hpp (SceneRaycaster), on the CPU.
 #pragma once
 
 #include "core/base/frame.hpp"

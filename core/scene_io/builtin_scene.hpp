@@ -15,7 +15,7 @@ namespace twinlight::core {
 Result<Scene> make_builtin_scene(const std::string& name);
 std::vector<std::string> builtin_scene_names();
 
-// builtin:town (core/builtin_town.cpp): `blocks` blocks of buildings, props and characters, at
+// builtin:town (core/scene_io/builtin_town.cpp): `blocks` blocks of buildings, props and characters, at
 // least 27 objects each, customised from `seed`.
 inline constexpr int kMaxTownBlocks = 100000;
 inline constexpr int kDefaultTownBlocks = 16;

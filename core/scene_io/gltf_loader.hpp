@@ -1,11 +1,11 @@
 // gltf_loader.hpp: glTF 2.0 (`.gltf` with external or data-URI buffers, `.glb`) to a Scene.
-// Parsing, the URI policy and every bounds check are in core/gltf_parse.hpp and
-// core/gltf_accessors.hpp: a broken file is one error line `<file>: <problem>`, never a crash, and
+// Parsing, the URI policy and every bounds check are in core/scene_io/gltf_parse.hpp and
+// core/scene_io/gltf_accessors.hpp: a broken file is one error line `<file>: <problem>`, never a crash, and
 // a file whose buffer views or accessors point outside its data is refused as a whole.
 // Geometry is flattened: one Mesh per triangle primitive (POSITION, NORMAL or flat normals,
 // TEXCOORD_0 in glTF's convention, (0, 0) the image's top-left), one Object per node and primitive,
 // placed by the node's world matrix. Materials keep the base colour factor and texture (decoded,
-// capped: core/texture_decode.hpp). The first KHR_lights_punctual directional light is the sun;
+// capped: core/scene_io/texture_decode.hpp). The first KHR_lights_punctual directional light is the sun;
 // perspective cameras land in Scene::cameras by name; skins, animations and other lights are left
 // out with a line in Scene::notes. The scene's camera frames the whole scene (frame_bounds).
 #pragma once

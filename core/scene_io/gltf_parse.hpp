@@ -1,9 +1,9 @@
 // gltf_parse.hpp: the bytes of a `.gltf` or `.glb` to a tinygltf::Model whose buffers are loaded
 // and whose every buffer view and accessor is known to lie inside its data. tinygltf 2.7 parses but
 // hardly validates, and it reads files and images by itself; here it only parses JSON:
-//  - the GLB container is split and checked first (core/glb_container.hpp);
+//  - the GLB container is split and checked first (core/scene_io/glb_container.hpp);
 //  - every buffer is loaded here, not by tinygltf: a data URI, the GLB's BIN chunk, or an external
-//    file that the URI policy allows (core/uri_policy.hpp), each checked against its declared
+//    file that the URI policy allows (core/scene_io/uri_policy.hpp), each checked against its declared
 //    byteLength and the memory cap *before* anything is allocated;
 //  - images are taken out of the JSON before tinygltf sees it (tinygltf 2.7 hands an image's
 //    bufferView to its image loader without a bounds check) and described as GltfImage, decoded

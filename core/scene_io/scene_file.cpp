@@ -460,7 +460,7 @@ void expect_node(const Scene& scene, const std::string& name, const std::string&
   }
 }
 
-// The drop shadow under `node` (core/drop_shadow.hpp); width and height default to 0.8 and 2 m.
+// The drop shadow under `node` (core/shadows/drop_shadow.hpp); width and height default to 0.8 and 2 m.
 DropShadowDesc read_drop_shadow(const Json& j, const std::string& path, const Scene& scene) {
   expect_object(j, path);
   check_keys(j, path, kDropShadowKeys);

@@ -38,7 +38,7 @@ struct ShadowSettings {
   Pancake pancake = Pancake::kUnset;  // unset: the scene's, then depth clamp
   float split_lambda = 0.75f;         // practical split: 1 logarithmic, 0 uniform
   // The view depths the cascades cover: from the nearest object the main view keeps (or the
-  // camera's near; core/shadow_plan.cpp cascade_depth_range) to `max_distance` metres or the
+  // camera's near; core/shadows/shadow_plan.cpp cascade_depth_range) to `max_distance` metres or the
   // camera's far. 0: the scene's (settings.shadows.max_distance; builtin:town's reaches its far
   // corner), else 80 m.
   float max_distance = 0.0f;
@@ -55,7 +55,7 @@ struct ShadowSettings {
   // The 4x4 PCF's Gaussian, in texels (core::ShadowPlan::pcf_weights).
   float pcf_sigma_texels = 0.75f;
   // The talk's alternation: cascade 1 culled every frame, cascades 2 and 3 on alternate frames
-  // (core/shadow_caster_cache.hpp). A list culled one frame is reused the next, so it is culled
+  // (core/shadows/shadow_caster_cache.hpp). A list culled one frame is reused the next, so it is culled
   // with the region grown by `alternation_margin` metres.
   bool alternate = true;
   float alternation_margin = 0.5f;

@@ -1,8 +1,8 @@
 // shadow_plan.hpp: what the modern shadow passes need for a frame, planned in core: per cascade
-// the light's view-projection (core/cascades.hpp: stable fit, pancaked), the matrix from view
+// the light's view-projection (core/shadows/cascades.hpp: stable fit, pancaked), the matrix from view
 // space to shadow-map coordinates, the split depths, the texel size and the bias limits in the
 // map's depth units, and the caster list (indices into FramePlan::draws) after frustum,
-// contribution and alternation culling (core/culling.hpp, core/shadow_caster_cache.hpp), with
+// contribution and alternation culling (core/base/culling.hpp, core/shadows/shadow_caster_cache.hpp), with
 // the counts of each.
 //
 // Accounting: every scene object lands in exactly one bucket per cascade each frame: drawn, or
@@ -55,7 +55,7 @@ struct ShadowPlan {
 struct BoundsSoA;
 
 // Plans the shadows of a frame. `cache` may be null: then every cascade is culled every frame.
-// `bounds`: the objects' world bounds (core/culling.hpp object_bounds), computed once a frame.
+// `bounds`: the objects' world bounds (core/base/culling.hpp object_bounds), computed once a frame.
 ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
                         const glm::mat4& view, const ShadowSettings& settings,
                         const std::vector<DrawItem>& draws, const BoundsSoA& bounds,

@@ -1,6 +1,6 @@
 // ssao_plan.hpp: what the modern SSAO pass needs for a frame, computed in core: the method, the
 // sphere radius and its projection to pixels, the paired sample pattern with each sample's volume
-// (core/ssao_pattern.hpp, the `twinlight pattern` tool's output), the rotation tile, the dense
+// (core/ssao/ssao_pattern.hpp, the `twinlight pattern` tool's output), the rotation tile, the dense
 // reference grid, and the cross-bilateral filter's depth threshold.
 //
 // The estimator (the talk's line integrals, docs/ssao.md): for a pixel at view depth z
@@ -77,7 +77,7 @@ struct SsaoPlan {
   // a ratio estimator, exactly 1 on any plane. Visibility v, 0 fully enclosed. It estimates
   // cosine-weighted visibility within R, not volume; it is reported on the volumetric scale as
   // ao = 1 - v / 2, so that a plane reads 0.5 and the final colour's visibility clamp(2 (1 - ao))
-  // is v itself (core/ao_cosine_truth.hpp computes its own reference on that scale).
+  // is v itself (core/reference/ao_cosine_truth.hpp computes its own reference on that scale).
   std::vector<float> slice_angles;  // radians, 2 slices by default
   std::vector<float> step_radii;    // fractions of the projected radius, 4 steps per side
 };

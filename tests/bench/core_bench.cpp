@@ -41,7 +41,7 @@ void BM_plan_frame_default(benchmark::State& state) {
 }
 BENCHMARK(BM_plan_frame_default);
 
-// --- culling (core/culling.hpp) and shadow planning: the throughput figures of docs/performance.md -----------
+// --- culling (core/base/culling.hpp) and shadow planning: the throughput figures of docs/performance.md -----------
 // items_per_second is sphere-frustum (box-frustum) tests per second on one core: objects times
 // the 6 planes of a frustum count as one test per object. Bounds: builtin:town for 10k objects,
 // synthetic (uniform in a 2 km square) for 1M.

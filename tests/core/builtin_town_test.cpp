@@ -1,4 +1,4 @@
-// Tests of builtin:town (core/builtin_town.cpp): the object count the culling work needs, a load
+// Tests of builtin:town (core/scene_io/builtin_town.cpp): the object count the culling work needs, a load
 // time and memory that stay bounded at 100k objects, determinism for a seed, and the query.
 #include <chrono>
 

@@ -1,4 +1,4 @@
-// Cascades (core/cascades.hpp) and their culling (core/culling.hpp, core/shadow_plan.hpp):
+// Cascades (core/shadows/cascades.hpp) and their culling (core/base/culling.hpp, core/shadows/shadow_plan.hpp):
 // splits, stable fits that move by whole texels, pancaking, and the SoA tests against the
 // obvious per-object answer.
 #include <cmath>

@@ -1,4 +1,4 @@
-// The drop shadow's box (core/drop_shadow.hpp): found straight down under the node, its
+// The drop shadow's box (core/shadows/drop_shadow.hpp): found straight down under the node, its
 // projection straight down, its thickness the box's height; read from the scene file.
 #include <cmath>
 #include <cstdio>

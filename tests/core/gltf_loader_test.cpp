@@ -1,5 +1,5 @@
-// Tests of the glTF loader (core/gltf_loader.hpp) and of load_scene / frame_bounds / scene_bounds
-// (core/scene_loader.hpp): real models checked against numbers read from their own JSON, small
+// Tests of the glTF loader (core/scene_io/gltf_loader.hpp) and of load_scene / frame_bounds / scene_bounds
+// (core/scene_io/scene_loader.hpp): real models checked against numbers read from their own JSON, small
 // glTFs written here, and broken files that must give one-line errors and never crash.
 #include "core/scene_io/gltf_loader.hpp"
 

@@ -1,4 +1,4 @@
-// The legacy path's one sun map (core/legacy_shadow_fit.hpp): it covers what the camera sees,
+// The legacy path's one sun map (core/shadows/legacy_shadow_fit.hpp): it covers what the camera sees,
 // and a small camera move shifts it by whole texels only (shadows do not swim).
 #include <cmath>
 #include <cstdio>

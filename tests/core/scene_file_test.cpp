@@ -1,4 +1,4 @@
-// Tests of the scene-file reader (core/scene_file.hpp): every supported key read with its values,
+// Tests of the scene-file reader (core/scene_io/scene_file.hpp): every supported key read with its values,
 // and every class of bad input an error naming the file and the key path.
 #include "core/scene_io/scene_file.hpp"
 

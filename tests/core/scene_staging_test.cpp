@@ -1,4 +1,4 @@
-// The scene file's `transform` and `floor` (core/scene_staging.hpp): a model made elsewhere is
+// The scene file's `transform` and `floor` (core/scene_io/scene_staging.hpp): a model made elsewhere is
 // placed and stood on a closed floor by its scene file, and bad values name their key path.
 #include <cmath>
 #include <cstdio>

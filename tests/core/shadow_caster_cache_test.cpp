@@ -1,4 +1,4 @@
-// The alternation's cache (core/shadow_caster_cache.hpp): handles, deferred deletion, camera
+// The alternation's cache (core/shadows/shadow_caster_cache.hpp): handles, deferred deletion, camera
 // cuts and level changes. Run under ASan too (build-h5a-asan): a record freed while cached must
 // never be read.
 #include <cstdio>

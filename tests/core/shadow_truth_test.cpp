@@ -1,4 +1,4 @@
-// shadow_reference (core/shadow_truth.hpp) against the closed form: a unit box on a floor casts
+// shadow_reference (core/reference/shadow_truth.hpp) against the closed form: a unit box on a floor casts
 // the convex hull of its base and its top projected along the sun; the ray-cast reference must
 // agree with that polygon on every floor pixel away from its edge, for three sun angles.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The line-integral SSAO pattern (core/ssao_pattern.hpp) against its definition: exact pairs,
+// The line-integral SSAO pattern (core/ssao/ssao_pattern.hpp) against its definition: exact pairs,
 // brute-force volumes that are the sphere's and converge, equal shares, several rings, and a
 // rotation tile that spaces its angles evenly and keeps neighbouring pixels apart in angle.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// libFuzzer target for the glTF loader (core/gltf_loader.hpp), through its in-memory entry point.
+// libFuzzer target for the glTF loader (core/scene_io/gltf_loader.hpp), through its in-memory entry point.
 // An input is read as a `.glb` when its size is odd and as a `.gltf` when even (a GLB is also known
 // by its magic), so both paths see every mutation. External URIs resolve inside an empty folder
 // made at start-up: the loader's URI policy keeps everything else out of reach.

@@ -1,4 +1,4 @@
-// libFuzzer target for the scene-file parser (core/scene_file.hpp): any bytes as a
+// libFuzzer target for the scene-file parser (core/scene_io/scene_file.hpp): any bytes as a
 // `*.scene.json`. A relative `gltf` path resolves inside an empty folder made at start-up.
 #include <cstddef>
 #include <cstdint>

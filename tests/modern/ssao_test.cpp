@@ -292,7 +292,7 @@ TEST(Ssao, the_points_rival_reads_one_half_on_a_facing_plane_in_the_same_harness
 
 namespace {
 
-// The horizon rival (GTAO-style, core/ssao_plan.hpp): on the volumetric scale, ao = 1 - v / 2.
+// The horizon rival (GTAO-style, core/ssao/ssao_plan.hpp): on the volumetric scale, ao = 1 - v / 2.
 
 TEST(SsaoHorizon, a_plane_reads_one_half_at_tilts_up_to_60_degrees) {
   for (float tilt : {0.0f, 30.0f, 45.0f, 60.0f, 75.0f}) {

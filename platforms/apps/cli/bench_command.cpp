@@ -30,11 +30,11 @@ struct BenchOptions : SessionOptions {
   int frames = 120;
   std::string json;
   bool ssao_compare =
-      false;         // off, vo, points, horizon in one run (platforms/cli/ssao_compare.hpp)
+      false;         // off, vo, points, horizon in one run (platforms/apps/cli/ssao_compare.hpp)
   std::string plot;  // with --ssao-compare: the error-against-ms PNG
   float ssao_connect = 0.0f;    // with --ssao-compare: core::SsaoPlan::connect for vo
   int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
-  bool shadow_compare = false;  // 512 against 2048 cascades (platforms/cli/shadow_compare.hpp)
+  bool shadow_compare = false;  // 512 against 2048 cascades (platforms/apps/cli/shadow_compare.hpp)
   bool no_occlusion_queries = false;  // core::PlanSettings::occlusion_queries off
 };
 

@@ -1,6 +1,6 @@
-// twinlight demo: the low-spec demo. In a window (GLFW + Dear ImGui, platforms/demo/demo_window)
+// twinlight demo: the low-spec demo. In a window (GLFW + Dear ImGui, platforms/apps/demo/demo_window)
 // or, with --headless, a camera path to numbered PNGs and a contact sheet
-// (platforms/demo/headless).
+// (platforms/apps/demo/headless).
 #include <cstdio>
 
 #include "platforms/apps/cli/commands.hpp"

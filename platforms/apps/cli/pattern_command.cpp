@@ -1,4 +1,4 @@
-// twinlight pattern: the line-integral SSAO sample pattern (core/ssao_pattern.hpp): a table of each
+// twinlight pattern: the line-integral SSAO sample pattern (core/ssao/ssao_pattern.hpp): a table of each
 // sample's point, radius and volume share, the spread, and optionally the JSON and the cell
 // picture.
 #include <cmath>

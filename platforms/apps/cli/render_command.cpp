@@ -78,9 +78,9 @@ int run_render(const RenderOptions& o) {
   ps.ssao_reference = aovs->has(core::AovId::kAoReference);
   ps.target = core::plan_target(session->backend->kind());
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
-  // ao_truth is no backend's: it is ray-cast on the CPU (core/ao_truth.hpp) over the depth AOV.
+  // ao_truth is no backend's: it is ray-cast on the CPU (core/reference/ao_truth.hpp) over the depth AOV.
   const bool truth = aovs->has(core::AovId::kAoTruth);
-  // shadow_reference is no backend's either: rays toward the sun on the CPU (core/shadow_truth).
+  // shadow_reference is no backend's either: rays toward the sun on the CPU (core/reference/shadow_truth).
   const bool shadow_truth = aovs->has(core::AovId::kShadowReference);
   core::FrameRequest req;
   req.aovs = *aovs - core::AovSet{core::AovId::kAoTruth, core::AovId::kShadowReference};

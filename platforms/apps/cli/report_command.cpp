@@ -1,7 +1,7 @@
 // twinlight report: one self-contained HTML page (index.html, its PNGs beside it) with every
 // figure the project measures for a scene: both backends' colour side by side, each AOV both
 // produce (EXR beside a PNG made by a stated mapping), the difference images, the consistency
-// figures (core/consistency.hpp, the tests' metric), each technique's error against its ground
+// figures (core/reference/consistency.hpp, the tests' metric), each technique's error against its ground
 // truth beside its cost, and plots inline as SVG (error against milliseconds; a bar per pass). A
 // script in the page sets document.title to "report ok: N images" once every image has decoded,
 // so a headless browser can check the page (tests/platforms/report_test.cpp).

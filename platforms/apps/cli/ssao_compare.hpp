@@ -2,8 +2,8 @@
 // methods off (the baseline), vo, points and horizon run on the same scene, their timed frames
 // interleaved round-robin so that the machine's load falls on all alike; then one frame each gives
 // ao_raw and ao, measured against the ray-cast references of the same depth buffer: ao_truth
-// (volumetric, core/ao_truth.hpp) for vo and points, ao_cosine_truth (cosine-weighted visibility
-// within R, core/ao_cosine_truth.hpp) for horizon, which estimates that and not volume. Prints a
+// (volumetric, core/reference/ao_truth.hpp) for vo and points, ao_cosine_truth (cosine-weighted visibility
+// within R, core/reference/ao_cosine_truth.hpp) for horizon, which estimates that and not volume. Prints a
 // table, writes the JSON and, with a path, a PNG plot of RMSE against milliseconds.
 #pragma once
 

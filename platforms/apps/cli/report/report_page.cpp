@@ -150,7 +150,7 @@ void shadows(Html& p, const Metrics& m) {
     p("<p>Neither backend produces the shadow AOV.</p>\n");
     return;
   }
-  p("<p class=\"note\">Truth: shadow_reference (core/shadow_truth.hpp: a ray from each pixel's "
+  p("<p class=\"note\">Truth: shadow_reference (core/reference/shadow_truth.hpp: a ray from each pixel's "
     "surface toward the sun, Embree). Error: mean |shadow AOV - truth| over pixels where the "
     "backend and the primary ray hit the same depth (0.5%). Cost: frame time with every shadow "
     "(cascades or the legacy sun map, and the drop shadow) minus without, median of {} each.</p>\n"
