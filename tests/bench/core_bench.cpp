@@ -4,6 +4,7 @@
 
 #include "core/scene_io/builtin_scene.hpp"
 #include "core/plan/frame_plan.hpp"
+#include "core/sh/environment.hpp"
 #include "core/sh/rig.hpp"
 #include "core/sh/sphere_lut.hpp"
 
@@ -137,6 +138,21 @@ BENCHMARK(BM_plan_frame_town_10k)
     ->Args({1, 2})
     ->Args({0, 0})
     ->Unit(benchmark::kMillisecond);
+
+// --- environment rigs (core/sh/environment.hpp): the least-squares SH9 of a lat-long map, a
+// reduction over rows; the load-time goal is a 4k map (4096 x 2048) in under a second, decode
+// included (the decode is OpenImageIO's and is not timed here).
+void BM_environment_projection(benchmark::State& state) {
+  const int w = int(state.range(0)), h = w / 2;
+  std::vector<float> rgb(size_t(w) * h * 3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) rgb[(size_t(y) * w + x) * 3 + c] = 0.2f + 0.8f * float(h - y) / h;
+  const core::LatLongMap map{w, h, rgb};
+  for (auto _ : state) benchmark::DoNotOptimize(core::project_latlong(map));
+  state.counters["texels"] = double(w) * h;
+}
+BENCHMARK(BM_environment_projection)->Arg(1024)->Arg(4096)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

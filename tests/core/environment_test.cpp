@@ -424,13 +424,15 @@ TEST_F(EnvironmentFiles, projection_is_cached_by_path_and_modification_time) {
 
 // A 4096x2048 sky with a sun and per-texel noise (a photograph's grain, so that the file does not
 // compress to nothing), written as RGBE .hdr and as float .exr, then loaded as a scene file's map
-// is. The decode is OpenImageIO's; the projection is ours, a reduction over rows. Timed and
-// printed; the bounds asserted are loose, since the test machines are shared.
-TEST_F(EnvironmentFiles, a_4k_map_loads_in_under_a_second) {
+// is: the file's SH9 is the in-memory map's (to RGBE's 8-bit mantissa, or float), and the cached
+// reload gives the same bits. The times are printed, not asserted (speed is the benchmark's:
+// core_bench's BM_environment_projection_4k).
+TEST_F(EnvironmentFiles, a_4k_map_round_trips_through_hdr_and_exr_and_the_cache) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> grain(0.85f, 1.15f);
   core::EnvironmentImage m = make_map(4096, [](const glm::dvec3& d) { return sky(d, true); });
   for (float& t : m.rgb) t *= grain(rng);
+  const core::Sh9 in_memory = project(m);
   for (const char* name : {"sky4k.hdr", "sky4k.exr"}) {
     write_map(path(name), m);
     core::clear_environment_cache();
@@ -450,19 +452,16 @@ TEST_F(EnvironmentFiles, a_4k_map_loads_in_under_a_second) {
         "[timing] 4096x2048 %s (%.1f MB): read + project %.3f s (the read alone %.3f s), "
         "again (cached) %.6f s\n",
         name, fs::file_size(path(name)) / 1e6, load, read, cached);
-    EXPECT_LT(load, 4.0) << name;
-    EXPECT_LT(cached, 0.01);
+    // RGBE keeps 8 bits of mantissa per texel (0.4 % a step, averaging out over 8M texels).
+    const float tol = std::string(name).ends_with(".hdr") ? 5e-3f : 1e-5f;
+    for (int k = 0; k < 9; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR((*sh)[k][c], in_memory[k][c], tol * std::abs(in_memory[0][c])) << name << k;
+        EXPECT_EQ((*again)[k][c], (*sh)[k][c]) << name << " cached " << k;
+      }
+    }
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  const core::Sh9 sh = project(m);
-  const double all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto t1 = std::chrono::steady_clock::now();
-  project(m, 1);
-  const double one = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  std::printf("[timing] 4096x2048 projection alone: %.3f s on %u hardware threads, %.3f s on one\n",
-              all, std::thread::hardware_concurrency(), one);
-  EXPECT_LT(all, 1.0);
-  EXPECT_GT(sh[0].r, 0.0f);
+  EXPECT_GT(in_memory[0].r, 0.0f);
 }
 
 // ---- bad input ------------------------------------------------------------------------------
