@@ -78,13 +78,18 @@ void volume_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists&
       [](const core::DrawItem&) {});
 }
 
-void direct_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists) {
+void direct_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                 const LookupTextures& tex) {
   begin_pass(d, plan);
-  enable_sun(d, plan, plan.direct_aov_gain);
-  const float white[4] = {1, 1, 1, 1};
-  d.gl.Materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
-  draw_all(d, plan, lists, [](const core::DrawItem&) {});
   disable_lighting(d);
+  // The sun cube at the AOV's gain (core/sh/sun_cube.hpp): I c max(0, n.l) per pixel, unshadowed.
+  d.gl.ActiveTexture(GL_TEXTURE0);
+  d.gl.Enable(GL_TEXTURE_CUBE_MAP);
+  d.gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.get(SunTable::kAov));
+  d.gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  bind_cube_texgen(d);
+  draw_all(d, plan, lists, [](const core::DrawItem&) {});
+  end_texture(d, GL_TEXTURE_CUBE_MAP);
 }
 
 void normal_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,

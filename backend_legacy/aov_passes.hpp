@@ -1,7 +1,7 @@
 // aov_passes.hpp: the legacy path's AOVs, each from one extra fixed-function pass that isolates a
 // term, read back in 8 bits and decoded on the CPU with the encoding the plan chose:
 //   ambient: the full-range sphere table alone (GL_REPLACE), decoded by SphereLut::decode
-//   direct:  the per-vertex sun alone with white material, light scaled by direct_aov_gain
+//   direct:  the sun cube at direct_aov_gain alone (GL_REPLACE, per pixel, unshadowed)
 //   normal:  the normal cube (texel = its own direction) under GL_NORMAL_MAP texgen
 //   depth:   the depth buffer, linearised by core::linear_depth_from_window
 //   volume:  the per-vertex blend from core as a grey vertex colour
@@ -17,7 +17,8 @@ namespace twinlight::legacy {
 
 void ambient_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                   const LookupTextures& tex);
-void direct_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists);
+void direct_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
+                 const LookupTextures& tex);
 void volume_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists);
 void normal_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                  const LookupTextures& tex);

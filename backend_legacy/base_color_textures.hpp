@@ -1,7 +1,7 @@
 // base_color_textures.hpp: the scene's base-colour textures on the Wii-class path: decoded to
 // linear 8-bit and held to 1024 texels a side by core::legacy_texture (GL 1.4 has no sRGB format),
 // mipmapped by GL_GENERATE_MIPMAP, repeat, trilinear. They sit on one fixed texture unit,
-// kBaseColorUnit, after the colour pass's lighting units: the display lists carry TEXCOORD_0 for
+// kBaseColorUnit, after every pass's lighting units: the display lists carry TEXCOORD_0 for
 // that unit, so the unit number is compiled into them and must not move.
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace twinlight::legacy {
 
-inline constexpr int kBaseColorUnit = 4;  // after the volume path's four lighting units
+inline constexpr int kBaseColorUnit = 5;  // after the sun pass's four PCF taps and its sun unit
 
 class BaseColorTextures {
  public:

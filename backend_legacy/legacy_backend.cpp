@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "backend_legacy/aov_passes.hpp"
+#include "backend_legacy/base_color_pass.hpp"
 #include "backend_legacy/base_color_textures.hpp"
 #include "backend_legacy/color_pass.hpp"
 #include "backend_legacy/display_lists.hpp"
@@ -12,6 +13,7 @@
 #include "backend_legacy/lookup_textures.hpp"
 #include "backend_legacy/shadow_map_pass.hpp"
 #include "backend_legacy/shadow_passes.hpp"
+#include "backend_legacy/sun_pass.hpp"
 #include "core/sh/tone_map.hpp"
 
 namespace twinlight::legacy {
@@ -45,12 +47,13 @@ class LegacyBackend final : public core::Backend {
                              ") has no fixed-function pipeline; it needs a compatibility context",
                          core::ErrorKind::kNoGl};
     }
-    // Four lighting units and the base-colour unit: within the Wii's eight texture coordinates.
+    // The sun pass's four PCF taps and its sun unit, then the base-colour unit: within the Wii's
+    // eight texture coordinates.
     GLint units = 0;
     d_.gl.GetIntegerv(GL_MAX_TEXTURE_UNITS, &units);
     if (units < kBaseColorUnit + 1) {
       return core::Error{"legacy backend: the context has " + std::to_string(units) +
-                             " texture units; the colour pass needs " +
+                             " texture units; the sun pass needs " +
                              std::to_string(kBaseColorUnit + 1),
                          core::ErrorKind::kNoGl};
     }
@@ -92,8 +95,10 @@ class LegacyBackend final : public core::Backend {
       PassTimer t(d_, &frame, core::Pass::kMain, req.time_passes);
       textures_.upload(Table::kLightColor, plan.ambient_lut_color);
       if (!plan.volumes.empty()) textures_.upload(Table::kDarkColor, plan.dark_lut_color);
-      color_pass(d_, plan, lists_, textures_, base_colors_);
-      if (plan.legacy_shadow.enabled) sun_shadowed_pass(d_, plan, lists_, shadows_, base_colors_);
+      textures_.upload(SunTable::kColor, plan.sun_cube_color);
+      color_pass(d_, plan, lists_, textures_);
+      sun_pass(d_, plan, lists_, textures_, shadows_);
+      base_color_pass(d_, plan, lists_, base_colors_);
     }
     if (plan.drop_shadow.enabled) {
       PassTimer t(d_, &frame, core::Pass::kDropShadow, req.time_passes);
@@ -143,7 +148,8 @@ class LegacyBackend final : public core::Backend {
       frame.aovs[AovId::kAmbient] = decode_ambient(read_rgba8(d_, w, h), depth, plan.ambient_lut_aov);
     }
     if (wants(AovId::kDirect)) {
-      direct_pass(d_, plan, lists_);
+      textures_.upload(SunTable::kAov, plan.sun_cube_aov);
+      direct_pass(d_, plan, lists_, textures_);
       frame.aovs[AovId::kDirect] = decode_direct(read_rgba8(d_, w, h), depth, plan.direct_aov_gain);
     }
     if (wants(AovId::kVolume)) {
@@ -155,7 +161,7 @@ class LegacyBackend final : public core::Backend {
       frame.aovs[AovId::kNormal] = decode_normal(read_rgba8(d_, w, h), depth);
     }
     if (wants(AovId::kShadow)) {
-      sun_shadow_aov_pass(d_, plan, lists_, shadows_);
+      sun_shadow_aov_pass(d_, plan, lists_, shadows_, textures_);
       drop_shadow_pass(d_, plan, lists_, shadows_, 1.0f);
       frame.aovs[AovId::kShadow] = decode_shadow(read_rgba8(d_, w, h), depth);
     }

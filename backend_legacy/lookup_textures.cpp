@@ -18,6 +18,7 @@ void set_linear_clamp(Gl14Device& d, GLenum target) {
 
 LookupTextures::~LookupTextures() {
   d_.gl.DeleteTextures(int(Table::kCount), tables_);
+  d_.gl.DeleteTextures(int(SunTable::kCount), suns_);
   d_.gl.DeleteTextures(1, &white_);
   d_.gl.DeleteTextures(1, &cube_);
 }
@@ -58,6 +59,27 @@ void LookupTextures::upload(Table t, const core::SphereLut& lut) {
     gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, lut.size, lut.size, GL_RGBA, GL_UNSIGNED_BYTE,
                      lut.rgba.data());
   }
+}
+
+void LookupTextures::upload(SunTable t, const core::SunCube& cube) {
+  auto& gl = d_.gl;
+  GLuint& tex = suns_[int(t)];
+  int& size = sun_sizes_[int(t)];
+  if (!tex) gl.GenTextures(1, &tex);
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex);
+  for (int f = 0; f < 6; ++f) {
+    const GLenum face = GL_TEXTURE_CUBE_MAP_POSITIVE_X + f;
+    if (size != cube.size) {
+      gl.TexImage2D(face, 0, GL_RGBA8, cube.size, cube.size, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    cube.rgba[f].data());
+    } else {
+      gl.TexSubImage2D(face, 0, 0, 0, cube.size, cube.size, GL_RGBA, GL_UNSIGNED_BYTE,
+                       cube.rgba[f].data());
+    }
+  }
+  if (size != cube.size) set_linear_clamp(d_, GL_TEXTURE_CUBE_MAP);
+  size = cube.size;
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
 }
 
 void bind_sphere_texgen(Gl14Device& d) {

@@ -1,15 +1,18 @@
 // lookup_textures.hpp: the textures of the fixed-function path: the per-frame SH sphere tables
-// (light and dark rig, colour and AOV encodings, core/sh/sphere_lut.hpp), the normal cube, and a 1x1
+// (light and dark rig, colour and AOV encodings, core/sh/sphere_lut.hpp), the per-pixel sun's cube
+// maps (core/sh/sun_cube.hpp), the normal cube, and a 1x1
 // white texture that keeps a combiner unit enabled. Also the texgen that indexes a sphere table by
 // the eye normal.
 #pragma once
 
 #include "backend_legacy/gl14_device.hpp"
 #include "core/sh/sphere_lut.hpp"
+#include "core/sh/sun_cube.hpp"
 
 namespace twinlight::legacy {
 
 enum class Table { kLightColor, kDarkColor, kLightAov, kDarkAov, kCount };
+enum class SunTable { kColor, kAov, kCount };  // core::FramePlan::sun_cube_color, sun_cube_aov
 
 class LookupTextures {
  public:
@@ -19,6 +22,9 @@ class LookupTextures {
   // Uploads a table; its texture is made at the first upload and remade when the size changes.
   void upload(Table t, const core::SphereLut& lut);
   GLuint get(Table t) const { return tables_[int(t)]; }
+  // The same for the per-pixel sun's cube maps (core/sh/sun_cube.hpp).
+  void upload(SunTable t, const core::SunCube& cube);
+  GLuint get(SunTable t) const { return suns_[int(t)]; }
   GLuint white() const { return white_; }
   GLuint normal_cube() const { return cube_; }
 
@@ -26,6 +32,8 @@ class LookupTextures {
   Gl14Device& d_;
   GLuint tables_[int(Table::kCount)] = {};
   int sizes_[int(Table::kCount)] = {};
+  GLuint suns_[int(SunTable::kCount)] = {};
+  int sun_sizes_[int(SunTable::kCount)] = {};
   GLuint white_ = 0, cube_ = 0;
 };
 

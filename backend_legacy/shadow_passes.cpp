@@ -2,72 +2,12 @@
 
 #include <algorithm>
 
+#include "backend_legacy/combiners.hpp"
+#include "backend_legacy/overlay.hpp"
+#include "backend_legacy/pcf_taps.hpp"
 #include "backend_legacy/scene_draw.hpp"
 
 namespace twinlight::legacy {
-namespace {
-
-// Sun-map bias along R, in texels of its world size turned into depth units (on top of the
-// polygon offset the map was rendered with).
-constexpr float kSunBiasTexels = 1.0f;
-
-float sun_r_bias(const core::LegacyShadowPlan& s) {
-  return kSunBiasTexels * s.texel_world / std::max(s.depth_range, 1e-6f);
-}
-
-// Redraws of already-drawn geometry: same depth, no depth writes.
-void begin_overlay(Gl14Device& d, GLenum src, GLenum dst) {
-  auto& gl = d.gl;
-  gl.DepthFunc(GL_LEQUAL);
-  gl.DepthMask(GL_FALSE);
-  gl.Enable(GL_BLEND);
-  gl.BlendFunc(src, dst);
-}
-
-void end_overlay(Gl14Device& d) {
-  d.gl.Disable(GL_BLEND);
-  d.gl.DepthMask(GL_TRUE);
-  d.gl.DepthFunc(GL_LESS);
-}
-
-}  // namespace
-
-void sun_shadowed_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-                       const ShadowMaps& maps, const BaseColorTextures& base) {
-  auto& gl = d.gl;
-  begin_overlay(d, GL_ONE, GL_ONE);
-  enable_sun(d, plan, plan.exposure);
-  bind_shadow_lookup(d, 0, maps.sun(), plan.legacy_shadow.texgen_planes,
-                     sun_r_bias(plan.legacy_shadow));
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);  // primary (the sun) x compare
-  bool texel_unit = false;
-  draw_all(d, plan, lists, [&](const core::DrawItem& item) {
-    const float albedo[4] = {item.albedo.r, item.albedo.g, item.albedo.b, 1.0f};
-    gl.Materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, albedo);
-    const bool textured = item.texture >= 0 && size_t(item.texture) < base.size();
-    if (textured == texel_unit && !textured) return;
-    gl.ActiveTexture(GL_TEXTURE0 + kBaseColorUnit);
-    if (textured) {
-      gl.Enable(GL_TEXTURE_2D);
-      gl.BindTexture(GL_TEXTURE_2D, base.at(item.texture));
-      gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    } else {
-      gl.BindTexture(GL_TEXTURE_2D, 0);
-      gl.Disable(GL_TEXTURE_2D);
-    }
-    texel_unit = textured;
-    gl.ActiveTexture(GL_TEXTURE0);
-  });
-  if (texel_unit) {
-    gl.ActiveTexture(GL_TEXTURE0 + kBaseColorUnit);
-    gl.BindTexture(GL_TEXTURE_2D, 0);
-    gl.Disable(GL_TEXTURE_2D);
-  }
-  unbind_shadow_lookup(d, 0);
-  disable_lighting(d);
-  end_overlay(d);
-}
-
 void drop_shadow_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                       const ShadowMaps& maps, float strength) {
   const core::DropShadowPlan& p = plan.drop_shadow;
@@ -115,7 +55,7 @@ void drop_shadow_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayL
 }
 
 void sun_shadow_aov_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-                         const ShadowMaps& maps) {
+                         const ShadowMaps& maps, const LookupTextures& tex) {
   auto& gl = d.gl;
   begin_pass(d, plan);
   // A diffuse of ~1e4 saturates the lit colour to 1 wherever n.l > 1e-4: a step of n.l.
@@ -123,13 +63,14 @@ void sun_shadow_aov_pass(Gl14Device& d, const core::FramePlan& plan, const Displ
   enable_sun(d, plan, 1e4f / std::max(std::min({c.r, c.g, c.b}), 1e-4f));
   const float white[4] = {1, 1, 1, 1};
   gl.Materialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
-  if (plan.legacy_shadow.enabled) {
-    bind_shadow_lookup(d, 0, maps.sun(), plan.legacy_shadow.texgen_planes,
-                       sun_r_bias(plan.legacy_shadow));
-    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  const int taps = bind_pcf_taps(d, plan, maps);  // their mean, then x the step
+  if (taps > 0) {
+    bind_unit(d, taps, tex.white(), false);
+    combine(d, GL_MODULATE, GL_PREVIOUS, GL_PRIMARY_COLOR, 1.0f);
   }
   draw_all(d, plan, lists, [](const core::DrawItem&) {});
-  if (plan.legacy_shadow.enabled) unbind_shadow_lookup(d, 0);
+  if (taps > 0) reset_unit(d, taps);
+  unbind_pcf_taps(d, taps);
   disable_lighting(d);
 }
 

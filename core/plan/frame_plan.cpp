@@ -187,6 +187,13 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   }
   const float sun_max = std::max({p.sun_radiance.r, p.sun_radiance.g, p.sun_radiance.b});
   p.direct_aov_gain = sun_max > 0.0f ? 1.0f / sun_max : 1.0f;
+  if (legacy) {
+    p.sun_combiner_scale = sun_combiner_scale(p.sun_radiance, p.exposure);
+    p.sun_cube_color = bake_sun_cube(p.sun_dir_view, p.sun_radiance,
+                                     p.exposure / float(p.sun_combiner_scale), settings.sun_cube_size);
+    p.sun_cube_aov =
+        bake_sun_cube(p.sun_dir_view, p.sun_radiance, p.direct_aov_gain, settings.sun_cube_size);
+  }
 
   const BoundsSoA bounds = object_bounds(scene);
   std::vector<uint8_t> keep;

@@ -15,6 +15,7 @@
 #include "core/sh/sh.hpp"
 #include "core/shadows/shadow_plan.hpp"
 #include "core/sh/sphere_lut.hpp"
+#include "core/sh/sun_cube.hpp"
 #include "core/ssao/ssao_plan.hpp"
 
 namespace twinlight::core {
@@ -33,6 +34,7 @@ struct PlanSettings {
   int width = 640;
   int height = 480;
   int sphere_lut_size = 64;  // the legacy path's SH texture, texels a side
+  int sun_cube_size = 32;    // the legacy path's per-pixel sun table, texels a cube face side
   RigBlend light_blend;
   bool volumes = true;  // false: plan as if the scene had no ambient volume
   SsaoMethod ssao = SsaoMethod::kOff;
@@ -111,7 +113,12 @@ struct FramePlan {
   SphereLut dark_lut_aov;
   SphereLut dark_lut_color;
   float color_lut_gain = 0.5f;   // exposure / 2
-  float direct_aov_gain = 1.0f;  // 1 / max channel of the sun radiance: keeps vertex colour <= 1
+  float direct_aov_gain = 1.0f;  // 1 / max channel of the sun radiance: keeps the AOV table <= 1
+  // The per-pixel sun (core/sh/sun_cube.hpp): the colour table at exposure / sun_combiner_scale,
+  // which the combiner multiplies back with the albedo, and the AOV table at direct_aov_gain.
+  SunCube sun_cube_color;
+  SunCube sun_cube_aov;
+  int sun_combiner_scale = 1;
 
   std::vector<DrawItem> draws;
   MainCulling main_culling;

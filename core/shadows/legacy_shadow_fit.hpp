@@ -5,10 +5,12 @@
 // moves, and its origin snapped to whole texels so shadows do not swim. GL 1.4 has no depth
 // clamp, so instead of pancaking the depth range spans every caster of the scene along the sun.
 // The backend gets the matrix it renders the map with and the four eye-linear texgen planes
-// that look it up (GL_EYE_PLANE, given with an identity modelview: eye-space planes).
+// that look it up (GL_EYE_PLANE, given with an identity modelview: eye-space planes), one set per
+// PCF tap.
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -23,6 +25,11 @@ struct LegacyShadowSettings {
   float max_distance = 60.0f;  // metres of view depth covered (less when the camera's far is)
   float polygon_offset_factor = 1.5f;  // glPolygonOffset while rendering the map (slope bias)
   float polygon_offset_units = 4.0f;
+  // Percentage-closer filtering in one pass: the map is looked up on this many texture units
+  // (1 or 4), each a 2x2 filtered compare, the four offset by (+-offset, +-offset) texels, and the
+  // combiners average them. 4 taps at 1 texel cover a 4x4 texel tent, as the modern path's PCF.
+  int pcf_taps = 4;
+  float pcf_offset_texels = 1.0f;
 };
 
 struct LegacyShadowPlan {
@@ -31,6 +38,8 @@ struct LegacyShadowPlan {
   glm::mat4 world_to_light{1.0f};   // world -> the map's clip space (ortho, GL z in [-1, 1])
   glm::mat4 view_to_texture{1.0f};  // eye space -> [0, 1]^3 map coordinates
   std::array<glm::vec4, 4> texgen_planes{};  // rows of view_to_texture: S, T, R, Q
+  // One set of planes per PCF tap: texgen_planes with S and T moved by the tap's offset.
+  std::vector<std::array<glm::vec4, 4>> tap_planes;
   float texel_world = 0.0f;                  // metres per texel
   float depth_range = 0.0f;                  // metres the map's depth spans
   float polygon_offset_factor = 1.5f, polygon_offset_units = 4.0f;

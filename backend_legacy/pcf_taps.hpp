@@ -1,0 +1,18 @@
+// pcf_taps.hpp: percentage-closer filtering of the sun map in one fixed-function pass. The same
+// depth texture sits on units 0 .. n-1, each under its own eye-linear texgen planes from core
+// (LegacyShadowPlan::tap_planes: the map's coordinates moved by the tap's offset), each a 2x2
+// filtered hardware compare. The combiners keep a running mean in RGB and alpha both:
+//   unit 0: the first compare;  unit k: INTERPOLATE(compare k, previous, 1 / (k + 1)).
+// After unit n - 1, RGB and alpha hold the mean of the n taps: the sun's visibility.
+#pragma once
+
+#include "backend_legacy/shadow_map_pass.hpp"
+#include "core/plan/frame_plan.hpp"
+
+namespace twinlight::legacy {
+
+// Sets up the taps on units [0, n) and returns n (0 when the plan has no sun map).
+int bind_pcf_taps(Gl14Device& d, const core::FramePlan& plan, const ShadowMaps& maps);
+void unbind_pcf_taps(Gl14Device& d, int taps);
+
+}  // namespace twinlight::legacy

@@ -1,0 +1,42 @@
+#include "core/sh/sun_cube.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/sh/normal_cube.hpp"
+
+namespace twinlight::core {
+
+SunCube bake_sun_cube(const glm::vec3& sun_dir_view, const glm::vec3& radiance, float gain,
+                      int size) {
+  SunCube cube;
+  cube.size = size;
+  cube.gain = gain;
+  const glm::vec3 l = glm::normalize(sun_dir_view);
+  const glm::vec3 c = radiance * gain;
+  for (int f = 0; f < 6; ++f) {
+    std::vector<uint8_t>& face = cube.rgba[f];
+    face.resize(static_cast<size_t>(size) * size * 4);
+    for (int j = 0; j < size; ++j) {
+      for (int i = 0; i < size; ++i) {
+        const glm::vec3 n = cube_face_direction(f, (i + 0.5f) / size, (j + 0.5f) / size);
+        const float ndl = std::max(0.0f, glm::dot(n, l));
+        uint8_t* texel = &face[4 * (static_cast<size_t>(j) * size + i)];
+        for (int k = 0; k < 3; ++k)
+          texel[k] = static_cast<uint8_t>(std::lround(std::clamp(c[k] * ndl, 0.0f, 1.0f) * 255.0f));
+        texel[3] = 255;
+      }
+    }
+  }
+  return cube;
+}
+
+int sun_combiner_scale(const glm::vec3& radiance, float exposure) {
+  const float peak = exposure * std::max({radiance.r, radiance.g, radiance.b});
+  for (int scale : {1, 2}) {
+    if (peak <= float(scale)) return scale;
+  }
+  return 4;
+}
+
+}  // namespace twinlight::core

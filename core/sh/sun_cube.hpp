@@ -1,0 +1,38 @@
+// sun_cube.hpp: the legacy path's per-pixel sun. The sun's lobe I c max(0, n.l) is baked on the
+// CPU each frame into a cube map over view-space normals and looked up through GL_NORMAL_MAP
+// texgen, as the ambient is through the sphere table: the fixed-function path then lights the sun
+// per pixel with no shader.
+//
+// Why a cube map and not another sphere table: the cube lookup divides by the major axis per pixel,
+// so it reads the direction of the interpolated normal whatever its length, which is what the modern
+// shader's normalize() does. The sphere table's stereographic divide by (1 + n.z) is not scale
+// invariant, and across the long triangles of a coarse mesh the interpolated normal is short.
+//
+// Texel = clamp(gain * I c max(0, n.l)), RGB8, alpha 255. The colour encoding takes
+// gain = exposure / combiner_scale, and the combiner multiplies back by combiner_scale (1, 2 or 4,
+// GL_RGB_SCALE's values) together with the albedo; the AOV encoding takes 1 / max channel of I c.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace twinlight::core {
+
+struct SunCube {
+  int size = 0;
+  std::array<std::vector<uint8_t>, 6> rgba;  // faces +X, -X, +Y, -Y, +Z, -Z; row 0 = t = 0
+  float gain = 1.0f;
+  // The value a texel at the centre of (face, i, j) stands for, before encoding.
+  glm::vec3 decode(const uint8_t* rgb) const { return glm::vec3(rgb[0], rgb[1], rgb[2]) / (255.0f * gain); }
+};
+
+SunCube bake_sun_cube(const glm::vec3& sun_dir_view, const glm::vec3& radiance, float gain, int size);
+
+// The smallest of GL_RGB_SCALE's 1, 2, 4 that holds exposure * (the sun's largest channel), so
+// the 8-bit table keeps as many of its steps as the sun needs; 4 when nothing does (clipped).
+int sun_combiner_scale(const glm::vec3& radiance, float exposure);
+
+}  // namespace twinlight::core
