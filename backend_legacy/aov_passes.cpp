@@ -109,6 +109,14 @@ std::vector<uint8_t> read_rgba8(Gl14Device& d, int width, int height) {
   return flip_rows(std::move(raw), width, height, 4);
 }
 
+const std::vector<uint16_t>& read_rgba16_bottom_up(Gl14Device& d, int width, int height,
+                                                   std::vector<uint16_t>& buffer) {
+  buffer.resize(static_cast<size_t>(width) * height * 4);
+  d.gl.PixelStorei(GL_PACK_ALIGNMENT, 2);
+  d.gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_SHORT, buffer.data());
+  return buffer;
+}
+
 std::vector<float> read_depth(Gl14Device& d, int width, int height) {
   std::vector<float> raw(static_cast<size_t>(width) * height);
   d.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);

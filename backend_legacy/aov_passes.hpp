@@ -25,6 +25,11 @@ void normal_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists&
 
 // Readback of the default framebuffer, rows flipped so row 0 is the top.
 std::vector<uint8_t> read_rgba8(Gl14Device& d, int width, int height);
+// At 16 bits a channel, the legacy colour buffer's own type (a memcpy in Mesa; a float read
+// converts every pixel and took 28 ms at 640x480), into `buffer`, kept across frames; GL's row
+// order (row 0 at the bottom). An 8-bit buffer's values come back widened exactly.
+const std::vector<uint16_t>& read_rgba16_bottom_up(Gl14Device& d, int width, int height,
+                                                   std::vector<uint16_t>& buffer);
 std::vector<float> read_depth(Gl14Device& d, int width, int height);
 
 // Decoders from the 8-bit framebuffer to float AOVs; `depth` (window depth, top row first) marks

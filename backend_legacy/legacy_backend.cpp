@@ -108,11 +108,18 @@ class LegacyBackend final : public core::Backend {
       return core::Error{*e, core::ErrorKind::kNoGl};
     if (req.read_color) {
       PassTimer t(d_, &frame, core::Pass::kReadback, req.time_passes);
-      frame.color = read_rgba8(d_, plan.width, plan.height);
-      const auto& table = core::linear8_to_srgb8_table();
-      for (size_t i = 0; i < frame.color.size(); i += 4) {
-        for (int c = 0; c < 3; ++c) frame.color[i + c] = table[frame.color[i + c]];
-        frame.color[i + 3] = 255;
+      const std::vector<uint16_t>& linear =
+          read_rgba16_bottom_up(d_, plan.width, plan.height, readback_);
+      const auto& table = core::linear16_to_srgb8_table();
+      const size_t row = static_cast<size_t>(plan.width) * 4;
+      frame.color.resize(linear.size());
+      for (int y = 0; y < plan.height; ++y) {
+        const uint16_t* src = &linear[(plan.height - 1 - y) * row];
+        uint8_t* dst = &frame.color[y * row];
+        for (size_t i = 0; i < row; i += 4) {
+          for (int c = 0; c < 3; ++c) dst[i + c] = table[src[i + c]];
+          dst[i + 3] = 255;
+        }
       }
     }
     if (!req.aovs.empty()) render_aovs(plan, req, frame);
@@ -173,6 +180,7 @@ class LegacyBackend final : public core::Backend {
   BaseColorTextures base_colors_;
   ShadowMaps shadows_;
   int fb_width_ = 0, fb_height_ = 0;
+  std::vector<uint16_t> readback_;  // the colour readback's buffer, kept across frames
 };
 
 }  // namespace

@@ -3,6 +3,8 @@
 // (LegacyShadowPlan::tap_planes: the map's coordinates moved by the tap's offset), each a 2x2
 // filtered hardware compare. The combiners keep a running mean in RGB and alpha both:
 //   unit 0: the first compare;  unit k: INTERPOLATE(compare k, previous, 1 / (k + 1)).
+// Two taps by default (core's LegacyShadowSettings::pcf_taps says why: on llvmpipe a third
+// shadow unit made the sun pass 5 ms dearer).
 // After unit n - 1, RGB and alpha hold the mean of the n taps: the sun's visibility.
 #pragma once
 

@@ -28,6 +28,49 @@ layout(location = 20) uniform mat4 u_view_to_shadow[8];
 // filter tests (1e30: background), as ssao.frag writes it, for frames without SSAO.
 layout(location = 0) out vec4 o_mask;
 
+vec3 view_position(ivec2 pix, vec2 size) {
+  pix = clamp(pix, ivec2(0), ivec2(size) - 1);
+  float d = texelFetch(u_depth, pix, 0).r;
+  vec4 v = u_inverse_projection * vec4((vec2(pix) + 0.5) / size * 2.0 - 1.0, 2.0 * d - 1.0, 1.0);
+  return v.xyz / v.w;
+}
+
+// The step in shadow coordinates to the next pixel along `axis`, taken on the side that lies on
+// the pixel's own surface: window depth is affine in screen space across a plane, so the side
+// whose second difference is smaller is the same plane. The quad derivatives cannot tell: at a
+// crease (a wall standing on the floor) or a silhouette the 2x2 quad spans two surfaces, and the
+// slope it gives makes the taps compare against neither (acne along the crease).
+float depth_at(ivec2 pix, vec2 size) {
+  return texelFetch(u_depth, clamp(pix, ivec2(0), ivec2(size) - 1), 0).r;
+}
+
+vec3 surface_step(ivec2 pix, ivec2 axis, vec3 s, vec2 size, int ci) {
+  float d0 = depth_at(pix, size);
+  float p1 = depth_at(pix + axis, size), p2 = depth_at(pix + 2 * axis, size);
+  float m1 = depth_at(pix - axis, size), m2 = depth_at(pix - 2 * axis, size);
+  bool forward = abs(p2 - 2.0 * p1 + d0) <= abs(m2 - 2.0 * m1 + d0);
+  ivec2 q = forward ? pix + axis : pix - axis;
+  vec3 sq = (u_view_to_shadow[ci] * vec4(view_position(q, size), 1.0)).xyz;
+  return forward ? sq - s : s - sq;
+}
+
+// The bias for the texel quantisation under `slope`; a slope too steep to trust (a depth edge)
+// is held to the maximum bias.
+float slope_bias(inout vec2 slope, vec3 b) {
+  float per_texel = (abs(slope.x) + abs(slope.y)) * u_texel;
+  if (per_texel > b.y) slope *= b.y / per_texel;
+  return clamp(b.x + (abs(slope.x) + abs(slope.y)) * u_texel, b.x, b.y);
+}
+
+// Receiver-plane slope dz/d(u, v) from two steps in shadow coordinates (0 where degenerate).
+bool plane_slope(vec3 dx, vec3 dy, out vec2 slope) {
+  float det = dx.x * dy.y - dx.y * dy.x;
+  slope = vec2(0.0);
+  if (abs(det) <= 1e-12) return false;
+  slope = vec2(dy.y * dx.z - dx.y * dy.z, dx.x * dy.z - dy.x * dx.z) / det;
+  return true;
+}
+
 void main() {
   ivec2 pix = ivec2(gl_FragCoord.xy);
   vec2 size = vec2(textureSize(u_depth, 0));
@@ -45,17 +88,10 @@ void main() {
   vec3 dx = dFdx(s), dy = dFdy(s);
   float fc = float(c);
   bool border = abs(dFdx(fc)) + abs(dFdy(fc)) > 0.0;
-  float det = dx.x * dy.y - dx.y * dy.x;
   vec3 b = u_bias[ci];
   vec2 slope = vec2(0.0);
   float bias = b.z;
-  if (!border && abs(det) > 1e-12) {
-    slope = vec2(dy.y * dx.z - dx.y * dy.z, dx.x * dy.z - dy.x * dx.z) / det;
-    float per_texel = (abs(slope.x) + abs(slope.y)) * u_texel;
-    // A slope too steep to trust (a depth edge inside the quad) is held to the maximum bias.
-    if (per_texel > b.y) slope *= b.y / per_texel;
-    bias = clamp(b.x + (abs(slope.x) + abs(slope.y)) * u_texel, b.x, b.y);
-  }
+  if (!border && plane_slope(dx, dy, slope)) bias = slope_bias(slope, b);
   float lit = 1.0;  // the sky, and beyond the last cascade
   if (d < 1.0 && c < u_cascades) {
     // The 4 corner taps first: where all four agree fully (lit or shadowed, most pixels), the
@@ -67,6 +103,13 @@ void main() {
     }
     lit = corners * 0.25;
     if (corners > 0.0 && corners < 4.0) {
+      // A penumbra, or a quad across two surfaces: the slope again, from this pixel's own surface.
+      vec2 own;
+      if (plane_slope(surface_step(pix, ivec2(1, 0), s, size, ci),
+                      surface_step(pix, ivec2(0, 1), s, size, ci), own)) {
+        slope = own;
+        bias = slope_bias(slope, b);
+      }
       lit = 0.0;
       for (int j = 0; j < 4; ++j) {
         for (int i = 0; i < 4; ++i) {

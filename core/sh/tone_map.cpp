@@ -29,6 +29,15 @@ const std::array<uint8_t, 256>& linear8_to_srgb8_table() {
   return table;
 }
 
+const std::array<uint8_t, 65536>& linear16_to_srgb8_table() {
+  static const std::array<uint8_t, 65536> table = [] {
+    std::array<uint8_t, 65536> t{};
+    for (int i = 0; i < 65536; ++i) t[i] = tone_map_to_srgb8(i / 65535.0f, 1.0f);
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace twinlight::core
 
 namespace twinlight::core {

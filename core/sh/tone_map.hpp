@@ -5,7 +5,8 @@
 //
 // A plain exposure-and-clip: the fixed-function path can apply the exposure and the clip in its
 // combiners, so both backends give the same picture; only the sRGB curve is applied after the
-// legacy path's 8-bit readback, by a 256-entry table (the role of the GameCube/Wii copy-out gamma).
+// legacy path's readback, by a table (the role of the GameCube/Wii copy-out gamma): 65536 entries
+// from its 16-bit colour buffer, 256 where a platform gives it 8 bits.
 #pragma once
 
 #include <array>
@@ -18,6 +19,8 @@ float srgb_eotf(float encoded01);
 uint8_t tone_map_to_srgb8(float linear, float exposure);
 // linear 8-bit value (already exposed and clipped) -> sRGB 8-bit
 const std::array<uint8_t, 256>& linear8_to_srgb8_table();
+// The same from 16 bits: the legacy path's deeper colour buffer, whose darks do not band.
+const std::array<uint8_t, 65536>& linear16_to_srgb8_table();
 
 }  // namespace twinlight::core
 

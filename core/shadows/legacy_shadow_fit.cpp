@@ -77,10 +77,10 @@ LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, flo
   p.texgen_planes = matrix_rows(p.view_to_texture);
   // s' = s + dx q moves the lookup by dx in map coordinates after the projective divide.
   const float d = settings.pcf_offset_texels / float(p.resolution);
-  const glm::vec2 offsets[4] = {{-d, -d}, {d, -d}, {-d, d}, {d, d}};
-  const int taps = settings.pcf_taps >= 4 ? 4 : 1;
+  const glm::vec2 offsets[4] = {{-d, -d}, {d, d}, {d, -d}, {-d, d}};
+  const int taps = settings.pcf_taps >= 4 ? 4 : settings.pcf_taps >= 2 ? 2 : 1;
   for (int k = 0; k < taps; ++k) {
-    const glm::vec2 o = taps == 1 ? glm::vec2(0.0f) : offsets[k];
+    const glm::vec2 o = taps == 1 ? glm::vec2(0.0f) : offsets[k];  // 2 taps: the diagonal
     std::array<glm::vec4, 4> planes = p.texgen_planes;
     planes[0] += o.x * planes[3];
     planes[1] += o.y * planes[3];

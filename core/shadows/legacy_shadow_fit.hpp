@@ -26,9 +26,11 @@ struct LegacyShadowSettings {
   float polygon_offset_factor = 1.5f;  // glPolygonOffset while rendering the map (slope bias)
   float polygon_offset_units = 4.0f;
   // Percentage-closer filtering in one pass: the map is looked up on this many texture units
-  // (1 or 4), each a 2x2 filtered compare, the four offset by (+-offset, +-offset) texels, and the
-  // combiners average them. 4 taps at 1 texel cover a 4x4 texel tent, as the modern path's PCF.
-  int pcf_taps = 4;
+  // (1, 2 or 4; other counts round down to one of these), each a 2x2 filtered compare, offset by
+  // (+-offset, +-offset) texels (2 taps: the diagonal pair), and the combiners average them.
+  // 2 by measurement on llvmpipe (builtin:default 640x480, against modern's colour): 1 tap 1.90 %
+  // of pixels off by more than 5/255, 2 taps 1.78 % for +0.5 ms, 4 taps 1.62 % for +5.9 ms.
+  int pcf_taps = 2;
   float pcf_offset_texels = 1.0f;
 };
 

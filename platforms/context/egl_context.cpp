@@ -118,7 +118,8 @@ class EglContext final : public GlContext {
   }
   bool make_current() override { return api_.MakeCurrent(display_, surface_, surface_, context_); }
   std::string describe() const override {
-    return "EGL " + platform_name_ + ", " + to_string(desc_.profile);
+    return "EGL " + platform_name_ + ", " + to_string(desc_.profile) +
+           (color_bits_ == 16 ? ", 16-bit colour" : "");
   }
 
  private:
@@ -130,25 +131,8 @@ class EglContext final : public GlContext {
       display_ = EGL_NO_DISPLAY;
       return false;
     }
-    const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
-                                     EGL_PBUFFER_BIT,
-                                     EGL_RENDERABLE_TYPE,
-                                     EGL_OPENGL_BIT,
-                                     EGL_RED_SIZE,
-                                     8,
-                                     EGL_GREEN_SIZE,
-                                     8,
-                                     EGL_BLUE_SIZE,
-                                     8,
-                                     EGL_ALPHA_SIZE,
-                                     8,
-                                     EGL_DEPTH_SIZE,
-                                     24,
-                                     EGL_NONE};
     EGLConfig config;
-    EGLint n = 0;
-    if (!api_.ChooseConfig(display_, config_attribs, &config, 1, &n) || n < 1 ||
-        !api_.BindAPI(EGL_OPENGL_API)) {
+    if (!choose_config(&config) || !api_.BindAPI(EGL_OPENGL_API)) {
       *why = name + ": no RGBA8/depth24 pbuffer config for desktop GL";
       return fail();
     }
@@ -176,6 +160,24 @@ class EglContext final : public GlContext {
     platform_name_ = name;
     return true;
   }
+  // The desc's colour depth where a config has it, else RGBA8 (describe() says which).
+  bool choose_config(EGLConfig* config) {
+    std::vector<EGLint> depths = {8};
+    if (desc_.color_bits == 16) depths.insert(depths.begin(), 16);
+    for (EGLint bits : depths) {
+      const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                EGL_OPENGL_BIT,   EGL_RED_SIZE,    bits,
+                                EGL_GREEN_SIZE,   bits,            EGL_BLUE_SIZE,
+                                bits,             EGL_ALPHA_SIZE,  8,
+                                EGL_DEPTH_SIZE,   24,              EGL_NONE};
+      EGLint n = 0;
+      if (api_.ChooseConfig(display_, attribs, config, 1, &n) && n > 0) {
+        color_bits_ = bits;
+        return true;
+      }
+    }
+    return false;
+  }
   bool fail() {
     if (context_ != EGL_NO_CONTEXT) api_.DestroyContext(display_, context_);
     context_ = EGL_NO_CONTEXT;
@@ -192,6 +194,7 @@ class EglContext final : public GlContext {
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext context_ = EGL_NO_CONTEXT;
   EGLSurface surface_ = EGL_NO_SURFACE;
+  EGLint color_bits_ = 8;
   std::string platform_name_;
 };
 

@@ -23,6 +23,9 @@ struct ContextDesc {
   int width = 640;  // size of the default framebuffer (pbuffer or OSMesa buffer)
   int height = 480;
   bool debug = true;  // a debug context, so KHR_debug reports every GL error
+  // Bits a channel of the default framebuffer: 8, or 16 (unsigned normalised) where the platform
+  // has it; the legacy path asks 16 so that its dark tones do not band before the sRGB curve.
+  int color_bits = 8;
 };
 
 class GlContext {

@@ -77,7 +77,8 @@ class OsmesaContext final : public GlContext {
           std::string("OSMesa: cannot create a ") + to_string(desc_.profile) + " context",
           core::ErrorKind::kNoGl};
     }
-    buffer_.assign(static_cast<size_t>(desc_.width) * desc_.height * 4, 0);
+    // OSMesa renders into this buffer: RGBA of GL_UNSIGNED_BYTE or GL_UNSIGNED_SHORT.
+    buffer_.assign(static_cast<size_t>(desc_.width) * desc_.height * 4 * bytes_per_channel(), 0);
     if (!make_current()) {
       return core::Error{"OSMesa: cannot make the context current", core::ErrorKind::kNoGl};
     }
@@ -88,13 +89,17 @@ class OsmesaContext final : public GlContext {
     return [](const char* name) { return reinterpret_cast<void*>(g_api->GetProcAddress(name)); };
   }
   bool make_current() override {
-    return g_api->MakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, desc_.width, desc_.height);
+    return g_api->MakeCurrent(ctx_, buffer_.data(),
+                              desc_.color_bits == 16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE,
+                              desc_.width, desc_.height);
   }
   std::string describe() const override {
-    return std::string("OSMesa, ") + to_string(desc_.profile);
+    return std::string("OSMesa, ") + to_string(desc_.profile) +
+           (desc_.color_bits == 16 ? ", 16-bit colour" : "");
   }
 
  private:
+  size_t bytes_per_channel() const { return desc_.color_bits == 16 ? 2 : 1; }
   OSMesaContext ctx_ = nullptr;
   std::vector<uint8_t> buffer_;
 };

@@ -17,6 +17,7 @@ Attempt try_pair(bool modern, PlatformKind kind, const SessionDesc& d) {
   cd.profile = modern ? Profile::kCore45 : Profile::kCompatibility;
   cd.width = d.width;
   cd.height = d.height;
+  cd.color_bits = modern ? 8 : 16;
   auto ctx = create_context(cd);
   if (!ctx) return ctx.error();
   const core::GetProcAddress gpa = (*ctx)->get_proc_address();

@@ -1,6 +1,7 @@
 // Every model of tests/assets/models renders on both backends from its scene file in
 // tests/scenes/assets/: the model fills a real share of the picture, the two backends' lighting
-// AOVs agree to docs/consistency.md's 40 dB, and their colours (base-colour textures included) agree too.
+// AOVs agree (ambient >= 50 dB, the per-pixel sun >= 45 dB), and their sRGB colours (base-colour
+// textures included) agree to 42 dB over the pixels both saw as the same surface.
 // Shadows are planned off here: each backend's shadow has its own test and tolerance.
 #include <cmath>
 #include <cstdio>
@@ -19,16 +20,12 @@ using namespace testing_gl;
 constexpr int kW = 320, kH = 240;
 
 struct AssetCase {
-  const char* scene;            // file in tests/scenes/assets
-  bool textured;                // the model samples a base-colour texture
-  double min_direct_db = 35.0;  // the sun term: per pixel on modern, per vertex on legacy
+  const char* scene;  // file in tests/scenes/assets
+  bool textured;      // the model samples a base-colour texture
 };
 
-// CesiumMan's 4.7k triangles stretch across a limb; the legacy path's per-vertex sun (Gouraud, as
-// the Wii's) differs there from the modern path's per-pixel n.l: 30.3 dB over its 4.2k front-band
-// pixels, 39.4 dB over all. That is the method's difference, measured, not an error to hide.
 const AssetCase kCases[] = {
-    {"box", false}, {"cesium_man", true, 28.0}, {"cornell_box", false},    {"duck", true},
+    {"box", false}, {"cesium_man", true},       {"cornell_box", false},    {"duck", true},
     {"fox", true},  {"japanese_temple", false}, {"stanford_bunny", false},
 };
 
@@ -51,18 +48,7 @@ core::Frame render(const std::string& backend, const core::FramePlan& plan) {
   return render_or_fail(s, plan, {"ambient", "direct", "normal", "depth"});
 }
 
-// The sRGB colour as a 3-channel AOV in [0, 1], for the masked comparison.
-core::Aov color_aov(const core::Frame& f) {
-  core::Aov a;
-  a.channels = 3;
-  a.data.resize(size_t(f.width) * f.height * 3);
-  for (size_t i = 0; i < size_t(f.width) * f.height; ++i) {
-    for (int c = 0; c < 3; ++c) a.data[3 * i + c] = f.color[4 * i + c] / 255.0f;
-  }
-  return a;
-}
-
-// Pixels both backends saw at the same depth (0.5%): where the colour comparison is meaningful.
+// Pixels both backends saw as the same surface (core::compare_backends' covered pixels).
 std::vector<uint8_t> covered_mask(const core::Frame& a, const core::Frame& b) {
   const auto& da = a.aovs.at(core::AovId::kDepth).data;
   const auto& db = b.aovs.at(core::AovId::kDepth).data;
@@ -100,13 +86,12 @@ TEST_P(AssetScenes, renders_on_both_backends_and_they_agree) {
   ASSERT_FALSE(l.color.empty());
   const core::ConsistencyReport r = core::compare_backends(m, l);
   const std::vector<uint8_t> mask = covered_mask(m, l);
-  const core::CompareStats color = core::compare_masked(color_aov(m), color_aov(l), kW, kH, mask);
-  std::printf("[asset %s %dx%d] %s | colour %.1f dB over %zu px\n", c.scene, kW, kH,
-              r.summary().c_str(), color.psnr_db, color.pixels);
+  std::printf("[asset %s %dx%d] %s\n", c.scene, kW, kH, r.summary().c_str());
   EXPECT_GT(r.covered, size_t(kW * kH) / 8) << "the scene file's camera misses the model";
-  EXPECT_GE(r.ambient_front.psnr_db, 40.0);
-  EXPECT_GE(r.direct_front.psnr_db, c.min_direct_db);
-  EXPECT_GE(color.psnr_db, 30.0);
+  EXPECT_GE(r.ambient_front.psnr_db, 50.0);
+  EXPECT_GE(r.direct_front.psnr_db, 45.0);  // per pixel on both: the legacy sun cube
+  EXPECT_GE(r.direct_all.psnr_db, 45.0);
+  EXPECT_GE(r.color.psnr_db, 42.0);
   EXPECT_LT(r.coverage_mismatch, r.covered / 50);  // silhouettes only: under 2%
   if (!c.textured) return;
   // The texture is really sampled, on each backend: without it the picture changes.

@@ -32,22 +32,54 @@ core::ConsistencyReport compare_at(int w, int h, const std::string& modern_platf
   return r;
 }
 
-TEST(Consistency, default_scene_ambient_and_direct_agree_to_40_db_at_640x480) {
+// The whole frame, shadows and drop shadow included (the modern path without SSAO, which the
+// legacy one has not): the lighting AOVs and the colour. The colour's target in Filament's golden
+// terms (<= 0.5 % of pixels over 5/255) is met without shadows (next test) and missed with them:
+// every differing pixel lies at a shadow edge, where modern's three cascades, 4x4 PCF and
+// screen-space bilateral filter and legacy's one map with four taps draw different penumbrae
+// (docs/known-defects.md). The figure measured is held here so that it cannot grow unnoticed.
+TEST(Consistency, default_scene_agrees_at_640x480_in_aovs_and_colour) {
   const core::ConsistencyReport r = compare_at(640, 480, "egl", "osmesa");
   EXPECT_GT(r.ambient_front.pixels, 40000u);  // a real share of the picture, not a corner
-  EXPECT_GE(r.ambient_front.psnr_db, 40.0);
-  // Not required by docs/consistency.md, but held: the stereographic table keeps the steep band (the floor
-  // at a grazing angle) above 40 dB too; the orthographic sphere map measured 35.4 dB there.
-  EXPECT_GE(r.ambient_steep.psnr_db, 40.0);
-  EXPECT_GE(r.direct_front.psnr_db, 40.0);
-  EXPECT_GE(r.direct_all.psnr_db, 40.0);
+  EXPECT_GE(r.ambient_front.psnr_db, 50.0);
+  // The stereographic table keeps the steep band (the floor at a grazing angle) near the front
+  // band's figure; the orthographic sphere map measured 35.4 dB there.
+  EXPECT_GE(r.ambient_steep.psnr_db, 48.0);
+  EXPECT_GE(r.direct_front.psnr_db, 45.0);
+  EXPECT_GE(r.direct_all.psnr_db, 45.0);
+  EXPECT_GE(r.color.psnr_db, 35.0);           // measured 36.0 dB
+  EXPECT_LE(r.color_over_5_share, 0.019);     // measured 1.78 %; 2.27 % with the per-vertex sun
   EXPECT_LT(r.coverage_mismatch, r.covered / 200);  // silhouettes only: under 0.5%
+}
+
+// Shadows planned off: the lighting alone, per pixel on both, the colour in 16 bits on legacy.
+TEST(Consistency, default_scene_colour_meets_the_golden_bar_without_shadows) {
+  core::PlanSettings ps;
+  ps.width = 640;
+  ps.height = 480;
+  ps.shadows.enabled = false;
+  ps.legacy_shadow.enabled = false;
+  ps.drop_shadow = false;
+  const core::FramePlan plan = core::plan_frame(default_scene(), default_scene().camera, ps);
+  core::Frame m, l;
+  {
+    platform::Session s = open_or_fail("modern", "egl", 640, 480);
+    m = render_or_fail(s, plan, kAovs);
+  }
+  {
+    platform::Session s = open_or_fail("legacy", "osmesa", 640, 480);
+    l = render_or_fail(s, plan, kAovs);
+  }
+  const core::ConsistencyReport r = core::compare_backends(m, l);
+  std::printf("[consistency 640x480, no shadows] %s\n", r.summary().c_str());
+  EXPECT_GE(r.color.psnr_db, 42.0);
+  EXPECT_LE(r.color_over_5_share, 0.005);
 }
 
 TEST(Consistency, agreement_holds_with_the_platforms_swapped_at_320x240) {
   const core::ConsistencyReport r = compare_at(320, 240, "osmesa", "egl");
-  EXPECT_GE(r.ambient_front.psnr_db, 40.0);
-  EXPECT_GE(r.direct_front.psnr_db, 40.0);
+  EXPECT_GE(r.ambient_front.psnr_db, 50.0);
+  EXPECT_GE(r.direct_front.psnr_db, 45.0);
 }
 
 TEST(Consistency, a_real_gltf_model_agrees_too) {
@@ -55,8 +87,8 @@ TEST(Consistency, a_real_gltf_model_agrees_too) {
   ASSERT_TRUE(duck.ok()) << duck.error().message;
   const core::ConsistencyReport r = compare_at(320, 240, "egl", "osmesa", *duck);
   EXPECT_GT(r.covered, 10000u);
-  EXPECT_GE(r.ambient_front.psnr_db, 40.0);
-  EXPECT_GE(r.direct_front.psnr_db, 40.0);
+  EXPECT_GE(r.ambient_front.psnr_db, 50.0);
+  EXPECT_GE(r.direct_front.psnr_db, 45.0);
 }
 
 }  // namespace

@@ -1,0 +1,97 @@
+// The legacy path's per-pixel sun table (core/sh/sun_cube.hpp) against I c max(0, n.l) at every
+// texel centre, its combiner scale, and the frame plan's two encodings.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/plan/frame_plan.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+#include "core/sh/normal_cube.hpp"
+#include "core/sh/sun_cube.hpp"
+
+using namespace twinlight::core;
+
+TEST(SunCube, every_texel_holds_the_clamped_lobe_at_its_direction) {
+  const glm::vec3 l = glm::normalize(glm::vec3(0.3f, 0.8f, 0.5f));
+  const glm::vec3 radiance(1.2f, 1.0f, 0.6f);
+  const float gain = 0.7f;
+  const SunCube cube = bake_sun_cube(l, radiance, gain, 16);
+  ASSERT_EQ(cube.size, 16);
+  double worst = 0.0;
+  int lit = 0;
+  for (int f = 0; f < 6; ++f) {
+    ASSERT_EQ(cube.rgba[f].size(), 16u * 16u * 4u);
+    for (int j = 0; j < 16; ++j) {
+      for (int i = 0; i < 16; ++i) {
+        const glm::vec3 n = cube_face_direction(f, (i + 0.5f) / 16, (j + 0.5f) / 16);
+        const uint8_t* t = &cube.rgba[f][4 * (j * 16 + i)];
+        const glm::vec3 want = radiance * std::max(0.0f, glm::dot(n, l));
+        const glm::vec3 got = cube.decode(t);
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(got[c] - want[c])));
+        EXPECT_EQ(t[3], 255);
+        lit += t[0] > 0;
+      }
+    }
+  }
+  EXPECT_LE(worst, 0.5 / (255.0 * gain) + 1e-6);  // half an 8-bit step of the encoding
+  EXPECT_GT(lit, 6 * 16 * 16 / 3);                 // about half the sphere faces the sun
+  EXPECT_LT(lit, 6 * 16 * 16 * 2 / 3);
+}
+
+TEST(SunCube, the_encoding_clips_above_one_and_the_combiner_scale_holds_the_peak) {
+  const SunCube cube = bake_sun_cube(glm::vec3(0, 0, 1), glm::vec3(3.0f), 1.0f, 8);
+  const uint8_t* centre = &cube.rgba[4][4 * (4 * 8 + 4)];  // +Z face, toward the sun
+  EXPECT_EQ(centre[0], 255);
+  EXPECT_EQ(sun_combiner_scale(glm::vec3(0.9f), 1.0f), 1);
+  EXPECT_EQ(sun_combiner_scale(glm::vec3(1.5f, 1.0f, 0.5f), 1.0f), 2);
+  EXPECT_EQ(sun_combiner_scale(glm::vec3(2.0f), 0.7f), 2);
+  EXPECT_EQ(sun_combiner_scale(glm::vec3(3.0f), 1.0f), 4);
+  EXPECT_EQ(sun_combiner_scale(glm::vec3(9.0f), 1.0f), 4);  // beyond GL_RGB_SCALE: clipped
+}
+
+TEST(SunCube, the_plan_bakes_both_encodings_for_legacy_only) {
+  const Scene scene = make_builtin_scene("default").value();
+  PlanSettings ps;
+  ps.target = PlanTarget::kLegacy;
+  const FramePlan p = plan_frame(scene, scene.camera, ps);
+  EXPECT_EQ(p.sun_cube_color.size, ps.sun_cube_size);
+  EXPECT_EQ(p.sun_cube_aov.size, ps.sun_cube_size);
+  EXPECT_FLOAT_EQ(p.sun_cube_color.gain, p.exposure / float(p.sun_combiner_scale));
+  EXPECT_FLOAT_EQ(p.sun_cube_aov.gain, p.direct_aov_gain);
+  ps.target = PlanTarget::kModern;
+  EXPECT_EQ(plan_frame(scene, scene.camera, ps).sun_cube_color.size, 0);
+}
+
+TEST(LegacyShadowTaps, taps_move_the_lookup_a_texel_each_way_symmetrically) {
+  const Scene scene = make_builtin_scene("default").value();
+  PlanSettings ps;
+  ps.target = PlanTarget::kLegacy;
+  EXPECT_EQ(plan_frame(scene, scene.camera, ps).legacy_shadow.tap_planes.size(), 2u);  // default
+  ps.legacy_shadow.pcf_taps = 3;  // rounds down
+  EXPECT_EQ(plan_frame(scene, scene.camera, ps).legacy_shadow.tap_planes.size(), 2u);
+  for (int taps : {2, 4}) {
+  ps.legacy_shadow.pcf_taps = taps;
+  const LegacyShadowPlan s = plan_frame(scene, scene.camera, ps).legacy_shadow;
+  ASSERT_TRUE(s.enabled);
+  ASSERT_EQ(s.tap_planes.size(), size_t(taps));
+  const float d = ps.legacy_shadow.pcf_offset_texels / float(s.resolution);
+  const glm::vec4 eye(0.3f, -0.2f, -5.0f, 1.0f);  // a view-space point
+  const float q = glm::dot(s.texgen_planes[3], eye);
+  const glm::vec2 uv(glm::dot(s.texgen_planes[0], eye) / q, glm::dot(s.texgen_planes[1], eye) / q);
+  glm::vec2 sum(0.0f);
+  for (const auto& planes : s.tap_planes) {
+    const float tq = glm::dot(planes[3], eye);
+    const glm::vec2 t(glm::dot(planes[0], eye) / tq, glm::dot(planes[1], eye) / tq);
+    EXPECT_NEAR(std::abs(t.x - uv.x), d, 1e-5f);
+    EXPECT_NEAR(std::abs(t.y - uv.y), d, 1e-5f);
+    EXPECT_EQ(planes[2], s.texgen_planes[2]);
+    sum += t - uv;
+  }
+  EXPECT_NEAR(sum.x, 0.0f, 1e-5f);  // symmetric about the pixel
+  EXPECT_NEAR(sum.y, 0.0f, 1e-5f);
+  }
+  ps.legacy_shadow.pcf_taps = 1;
+  const LegacyShadowPlan one = plan_frame(scene, scene.camera, ps).legacy_shadow;
+  ASSERT_EQ(one.tap_planes.size(), 1u);
+  EXPECT_EQ(one.tap_planes[0], one.texgen_planes);
+}
