@@ -68,6 +68,21 @@ struct Camera {
   float far = 200.0f;
 };
 
+// One keyframe of the scene file's `camera_path`: where the camera is and looks at `time` seconds.
+struct CameraKey {
+  glm::vec3 position{0.0f};
+  glm::vec3 target{0.0f};
+  float time = 0.0f;
+};
+
+// A flythrough (core/base/camera_path.hpp evaluates it). Keys are in time order, times strictly
+// increasing and >= 0; none at all means the scene has no path. Only the pose is keyed: fov, near,
+// far and up stay the scene camera's.
+struct CameraPath {
+  std::vector<CameraKey> keys;
+  bool empty() const { return keys.empty(); }
+};
+
 // A directional light; `from` points toward the light (unit), colour is linear RGB.
 struct DirectionalLight {
   glm::vec3 from{0.0f, 1.0f, 0.0f};
@@ -150,6 +165,7 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<Object> objects;
   Camera camera;
+  CameraPath camera_path;  // scene file `camera_path`; empty: none
   DirectionalLight sun{glm::normalize(glm::vec3(0.4f, 0.8f, 0.3f)), glm::vec3(1.0f), 2.0f};
   RigDesc light_rig;
   RigDesc dark_rig;

@@ -29,12 +29,13 @@ namespace {
 using Json = nlohmann::json;
 
 // The format in one place (docs/scene-file.md): the keys each object may hold.
-constexpr std::string_view kTopKeys[] = {"gltf",          "transform", "floor",   "camera",
-                                         "sun",           "rigs",      "volumes", "drop_shadow",
-                                         "shadow_cookie", "settings"};
+constexpr std::string_view kTopKeys[] = {"gltf",        "transform",     "floor",   "camera",
+                                         "camera_path", "sun",           "rigs",    "volumes",
+                                         "drop_shadow", "shadow_cookie", "settings"};
 constexpr std::string_view kTransformKeys[] = {"scale", "rotation_deg", "translate"};
 constexpr std::string_view kFloorKeys[] = {"y", "center", "size", "thickness", "color"};
 constexpr std::string_view kCameraKeys[] = {"position", "target", "up", "fov_y_deg", "near", "far"};
+constexpr std::string_view kCameraKeyKeys[] = {"position", "target", "time"};
 constexpr std::string_view kLightKeys[] = {"from", "color", "intensity"};
 constexpr std::string_view kRigsKeys[] = {"light", "dark"};
 constexpr std::string_view kRigKeys[] = {"axes", "lights", "sh9_radiance", "environment"};
@@ -276,6 +277,49 @@ void read_camera(const Json& j, const std::string& path, Camera& cam) {
   if (const Json* v = find(j, "near")) cam.near = read_positive(*v, child(path, "near"));
   if (const Json* v = find(j, "far")) cam.far = read_positive(*v, child(path, "far"));
   check_camera(cam, j, path);
+}
+
+const Json& require(const Json& obj, const std::string& path, std::string_view key) {
+  const Json* v = find(obj, key);
+  if (!v) fail(child(path, key), "required key is missing");
+  return *v;
+}
+
+// Every field of a keyframe is required: a key that kept the previous one's value would hide a
+// typo. The pose must be a usable view with the scene camera's `up`.
+CameraKey read_camera_key(const Json& j, const std::string& path, const Camera& cam) {
+  expect_object(j, path);
+  check_keys(j, path, kCameraKeyKeys);
+  CameraKey key;
+  key.position = read_vec3(require(j, path, "position"), child(path, "position"));
+  key.target = read_vec3(require(j, path, "target"), child(path, "target"));
+  key.time = read_non_negative(require(j, path, "time"), child(path, "time"));
+  const glm::vec3 view = key.target - key.position;
+  if (!(glm::length(view) > 0.0f)) fail(child(path, "target"), "equals the keyframe's position");
+  if (!(glm::length(glm::cross(view, cam.up)) > 1e-6f * glm::length(view))) {
+    fail(child(path, "target"), "the view from position is parallel to camera.up");
+  }
+  return key;
+}
+
+// The flythrough the headless demo and `bench --path` follow; the scene camera stays the still
+// view that `render` draws.
+CameraPath read_camera_path(const Json& j, const std::string& path, const Camera& cam) {
+  expect(j, path, j.is_array(), "an array of keyframes");
+  if (j.size() < 2) {
+    fail(path, "needs at least 2 keyframes, got " + std::to_string(j.size()));
+  }
+  CameraPath out;
+  for (size_t i = 0; i < j.size(); ++i) {
+    const std::string at = element(path, i);
+    CameraKey key = read_camera_key(j[i], at, cam);
+    if (i > 0 && !(key.time > out.keys.back().time)) {
+      fail(child(at, "time"), "must be greater than " + child(element(path, i - 1), "time") + " (" +
+                                  number(out.keys.back().time) + "), got " + number(key.time));
+    }
+    out.keys.push_back(key);
+  }
+  return out;
 }
 
 void read_sun(const Json& j, const std::string& path, DirectionalLight& sun) {
@@ -589,6 +633,8 @@ Scene read_scene(const Json& root, const std::string& file, const std::string& b
   }
   if (const Json* v = find(root, "floor")) add_floor(scene, read_floor(*v, "floor"));
   if (const Json* v = find(root, "camera")) read_camera(*v, "camera", scene.camera);
+  if (const Json* v = find(root, "camera_path"))
+    scene.camera_path = read_camera_path(*v, "camera_path", scene.camera);
   if (const Json* v = find(root, "sun")) read_sun(*v, "sun", scene.sun);
   if (const Json* v = find(root, "rigs")) read_rigs(*v, "rigs", scene, base_dir, options);
   if (const Json* v = find(root, "volumes")) scene.volumes = read_volumes(*v, "volumes");

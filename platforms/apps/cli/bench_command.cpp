@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/camera_path.hpp"
 #include "core/reference/ao_truth.hpp"
 #include "core/reference/ssao_error.hpp"
 #include "core/reference/stats.hpp"
@@ -36,6 +37,7 @@ struct BenchOptions : SessionOptions {
   int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
   bool shadow_compare = false;  // 512 against 2048 cascades (platforms/apps/cli/shadow_compare.hpp)
   bool no_occlusion_queries = false;  // core::PlanSettings::occlusion_queries off
+  bool path = false;  // timed frame i of n on the scene's camera_path (core/base/camera_path.hpp)
 };
 
 struct Stats {
@@ -53,7 +55,7 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 int run_bench(const BenchOptions& o) {
-  auto opened = open_bench_session(o, o.frames);
+  auto opened = open_bench_session(o, o.frames, nullptr, o.path);
   if (!opened) return report(opened.error());
   const auto* size = &opened->size;
   const core::SsaoMethod* ssao = &opened->ssao;
@@ -75,9 +77,18 @@ int run_bench(const BenchOptions& o) {
   std::map<core::Pass, std::vector<double>> pass_ms;
   std::map<std::string, std::vector<double>> counters;
   const int warmup = 3;
+  // With --path, timed frame i of n is at the path's core::camera_path_frame_time and the warm-up
+  // frames at its start; without, every frame is the scene camera's.
+  const auto camera_of = [&](int timed) {
+    return o.path ? core::camera_on_path(scene->camera_path, scene->camera,
+                                         core::camera_path_frame_time(scene->camera_path,
+                                                                      std::max(timed, 0), o.frames))
+                  : scene->camera;
+  };
   for (int i = 0; i < warmup + o.frames; ++i) {
+    const core::Camera camera = camera_of(i - warmup);
     const auto t0 = std::chrono::steady_clock::now();
-    const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps, &shadow_cache);
+    const core::FramePlan plan = core::plan_frame(*scene, camera, ps, &shadow_cache);
     const double p = ms_since(t0);
     if (i >= warmup) {
       counters["main_drawn"].push_back(plan.main_culling.drawn);
@@ -113,7 +124,17 @@ int run_bench(const BenchOptions& o) {
   j["fps_median"] = fs.median > 0 ? 1000.0 / fs.median : 0.0;
   j["plan_ms"] = stats_of(plan_ms).median;
   j["timing"] = session->backend->timing_method();
-  const core::FramePlan error_plan = core::plan_frame(*scene, scene->camera, ps);
+  if (o.path) {
+    const core::CameraPath& path = scene->camera_path;
+    j["camera_path"] = {{"keys", path.keys.size()},
+                        {"start_s", path.keys.front().time},
+                        {"end_s", path.keys.back().time}};
+  } else {
+    j["camera_path"] = nullptr;
+  }
+  // The error frame and the shadow resolution are the first timed frame's view.
+  const core::Camera first = camera_of(0);
+  const core::FramePlan error_plan = core::plan_frame(*scene, first, ps);
   if (error_plan.ssao.method != core::SsaoMethod::kOff) {  // the legacy path plans none
     // Error beside cost: one more frame's ao_raw and ao against the ray-cast truth, in ao and in
     // the visibility v = clamp(2 (1 - ao), 0, 1) the final colour uses.
@@ -150,7 +171,7 @@ int run_bench(const BenchOptions& o) {
   // 2 and 3 differ frame to frame); the mask pass's time.
   if (!cascade_counts.empty()) {
     nlohmann::json sj;
-    sj["resolution"] = core::plan_frame(*scene, scene->camera, ps).shadows.resolution;
+    sj["resolution"] = core::plan_frame(*scene, first, ps).shadows.resolution;
     for (size_t c = 0; c < cascade_counts.size(); ++c) {
       nlohmann::json cj;
       const core::Pass pass = core::shadow_cascade_pass(int(c));
@@ -196,6 +217,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   cmd->add_flag("--shadow-compare", o->shadow_compare,
                 "512x512 against 2048x2048 cascades in one run: cost and error against "
                 "shadow_reference");
+  cmd->add_flag("--path", o->path,
+                "timed frame i of --frames follows the scene's camera_path (a scene file key)");
   cmd->callback([o, exit_code] {
     if (!std::isfinite(o->ssao_connect)) {  // CLI11's range lets NaN through
       *exit_code = report(core::bad_input("--ssao-connect must be a number in 0..10"));
@@ -207,6 +230,11 @@ void add_bench_command(CLI::App& app, int* exit_code) {
     }
     if (o->shadow_resolution != 0 && (o->shadow_resolution < 16 || o->shadow_resolution > 8192)) {
       *exit_code = report(core::bad_input("--shadow-resolution must be 16..8192"));
+      return;
+    }
+    if (o->path && (o->ssao_compare || o->shadow_compare)) {
+      *exit_code = report(core::bad_input(
+          "--path times the plain bench: not with --ssao-compare or --shadow-compare"));
       return;
     }
     if (o->shadow_compare) {

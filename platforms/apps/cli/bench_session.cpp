@@ -8,7 +8,7 @@
 namespace twinlight::cli {
 
 core::Result<BenchSession> open_bench_session(const SessionOptions& o, int frames,
-                                              const char* modern_only) {
+                                              const char* modern_only, bool camera_path) {
   BenchSession b;
   auto desc = parse_session(o);
   if (!desc) return desc.error();
@@ -16,6 +16,8 @@ core::Result<BenchSession> open_bench_session(const SessionOptions& o, int frame
   if (frames < 1 || frames > 100000) return core::bad_input("--frames must be 1..100000");
   auto scene = core::load_scene(o.scene, core::LoadOptions{o.allow_outside_files});
   if (!scene) return scene.error();
+  if (camera_path && scene->camera_path.empty())
+    return core::bad_input("--path: " + o.scene + " has no camera_path (a scene file key)");
   auto ssao = parse_ssao(o.ssao, scene->settings.ssao_method);
   if (!ssao) return ssao.error();
   b.ssao = *ssao;

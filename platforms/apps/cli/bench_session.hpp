@@ -21,7 +21,9 @@ struct BenchSession {
 };
 
 // `modern_only`: null, or the error's text when the backend opened is not the modern one.
+// `camera_path`: the scene must have a camera_path (bench --path), checked before a session opens.
 core::Result<BenchSession> open_bench_session(const SessionOptions& o, int frames,
-                                              const char* modern_only = nullptr);
+                                              const char* modern_only = nullptr,
+                                              bool camera_path = false);
 
 }  // namespace twinlight::cli

@@ -2,6 +2,7 @@
 // or, with --headless, a camera path to numbered PNGs and a contact sheet
 // (platforms/apps/demo/headless).
 #include <cstdio>
+#include <string>
 
 #include "platforms/apps/cli/commands.hpp"
 #include "platforms/apps/cli/common.hpp"
@@ -42,9 +43,14 @@ int run_demo(const DemoOptions& o) {
     auto r = demo::run_headless(d);
     if (!r) return report(r.error());
     std::printf("twinlight: backend %s\n", r->reason.c_str());
-    std::printf("twinlight: demo wrote %zu frames and %s; median frame %.1f ms (plan %.2f ms)\n",
-                r->frame_files.size(), r->contact_sheet.c_str(), r->median_frame_ms,
-                r->median_plan_ms);
+    const std::string along =
+        r->camera_path_keys > 0
+            ? "the scene's camera_path (" + std::to_string(r->camera_path_keys) + " keys)"
+            : std::string("the builtin orbit");
+    std::printf(
+        "twinlight: demo wrote %zu frames along %s and %s; median frame %.1f ms (plan %.2f ms)\n",
+        r->frame_files.size(), along.c_str(), r->contact_sheet.c_str(), r->median_frame_ms,
+        r->median_plan_ms);
     return 0;
   }
   demo::WindowDesc d;
@@ -68,7 +74,9 @@ void add_demo_command(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "demo", "a window: fly, Tab switches backend, 1-4 rigs, a panel edits the rigs");
   add_session_options(cmd, *o);
-  cmd->add_flag("--headless", o->headless, "no window: a camera path to PNGs and a contact sheet");
+  cmd->add_flag("--headless", o->headless,
+                "no window: the scene's camera_path (else the builtin orbit) to PNGs and a contact "
+                "sheet");
   cmd->add_option("--frames", o->frames, "--headless: frames on the path")->capture_default_str();
   cmd->add_option("--out-dir", o->out_dir, "--headless: folder for frame_NNNN.png")
       ->capture_default_str();

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/base/camera_path.hpp"
 #include "core/sh/rig_presets.hpp"
 
 namespace twinlight::demo {
@@ -174,6 +175,12 @@ core::Camera orbit_camera(const core::Camera& start, int i, int n) {
   const glm::mat4 r = glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0.0f, 1.0f, 0.0f));
   c.position = start.target + glm::vec3(r * glm::vec4(start.position - start.target, 0.0f));
   return c;
+}
+
+core::Camera headless_camera(const core::Camera& start, const core::CameraPath& path, int i,
+                             int n) {
+  if (path.empty()) return orbit_camera(start, i, n);
+  return core::camera_on_path(path, start, core::camera_path_frame_time(path, i, n));
 }
 
 }  // namespace twinlight::demo

@@ -99,4 +99,9 @@ int axis_from_name(const std::string& name);  // -1 when unknown
 inline constexpr float kOrbitSwingDeg = 35.0f;
 core::Camera orbit_camera(const core::Camera& start, int i, int n);
 
+// The headless path's frame i of n: on `path` at core::camera_path_frame_time (the first frame at
+// its first key, the last at its last) with `start`'s fov, near, far and up; with no path, the
+// builtin orbit about `start`.
+core::Camera headless_camera(const core::Camera& start, const core::CameraPath& path, int i, int n);
+
 }  // namespace twinlight::demo

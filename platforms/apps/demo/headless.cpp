@@ -51,16 +51,18 @@ core::Result<HeadlessResult> run_headless(const HeadlessDesc& d) {
   DemoState state(std::move(*scene));
   state.set_toggle("ssao", d.ssao);
   const core::Camera start = state.camera();
+  const core::CameraPath& path = state.scene().camera_path;
   const bool tty = isatty(2) == 1;
   HeadlessResult out;
   out.reason = session->reason;
+  out.camera_path_keys = static_cast<int>(path.keys.size());
   constexpr int kSheetFrames = 64;
   const int sheet_step = (d.frames + kSheetFrames - 1) / kSheetFrames;
   std::vector<core::Frame> frames;
   std::vector<int> labels;
   std::vector<double> frame_ms, plan_ms;
   for (int i = 0; i < d.frames; ++i) {
-    if (i > 0) state.set_camera(orbit_camera(start, i, d.frames));
+    state.set_camera(headless_camera(start, path, i, d.frames));
     const auto t0 = std::chrono::steady_clock::now();
     const core::FramePlan plan = state.plan(d.width, d.height);
     plan_ms.push_back(ms_since(t0));

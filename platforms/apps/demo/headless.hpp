@@ -1,7 +1,8 @@
-// headless.hpp: `twinlight demo --headless`: the demo's state (demo_state.hpp) along a scripted
-// camera path, the builtin orbit (orbit_camera), rendered on one backend exactly as `twinlight
-// render` does, to numbered PNGs (frame_0000.png ...) and contact_sheet.png. A progress bar goes
-// to stderr only when stderr is a terminal. The same path gives the same bytes.
+// headless.hpp: `twinlight demo --headless`: the demo's state (demo_state.hpp) along a camera
+// path, the scene file's `camera_path` when it has one, else the builtin orbit (headless_camera),
+// rendered on one backend exactly as `twinlight render` does, to numbered PNGs (frame_0000.png
+// ...) and contact_sheet.png. A progress bar goes to stderr only when stderr is a terminal. The
+// same path gives the same bytes.
 #pragma once
 
 #include <string>
@@ -25,7 +26,8 @@ struct HeadlessDesc {
 };
 
 struct HeadlessResult {
-  std::string reason;  // backend and platform, and why
+  std::string reason;        // backend and platform, and why
+  int camera_path_keys = 0;  // the scene's camera_path that was followed; 0: the builtin orbit
   std::vector<std::string> frame_files;
   std::string contact_sheet;
   double median_frame_ms = 0.0;  // plan + render + readback, per frame

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "core/base/aov.hpp"
+#include "core/base/camera_path.hpp"
 #include "core/base/error.hpp"
 #include "core/base/frame.hpp"
 #include "core/base/scene.hpp"
