@@ -135,11 +135,34 @@ std::vector<float> read_attribute(const GltfModel& g, int index, int type, const
                              name, cap);
 }
 
-// A triangle primitive as a Mesh; nullopt for other modes and for primitives without POSITION,
-// which glTF says to skip.
+bool draws_triangles(int mode) {
+  return mode == -1 || mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
+         mode == TINYGLTF_MODE_TRIANGLE_FAN;
+}
+
+// A strip's or a fan's vertex order as a triangle list, with glTF's winding (3.7.2.1):
+// strip p_i = {v_i, v_{i + 1 + i % 2}, v_{i + 2 - i % 2}}, fan p_i = {v_{i+1}, v_{i+2}, v_0}.
+std::vector<uint32_t> triangle_list(int mode, const std::vector<uint32_t>& v) {
+  if (mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) return v;
+  std::vector<uint32_t> out;
+  if (v.size() < 3) return out;
+  out.reserve(3 * (v.size() - 2));
+  for (size_t i = 0; i + 2 < v.size(); ++i) {
+    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
+    } else {
+      out.insert(out.end(), {v[i + 1], v[i + 2], v[0]});
+    }
+  }
+  return out;
+}
+
+// A triangle primitive (a list, strip or fan) as a Mesh of triangle lists; nullopt for points and
+// lines, which the renderer does not draw, and for primitives without POSITION, which glTF says to
+// skip.
 std::optional<Mesh> convert_primitive(const GltfModel& g, const tinygltf::Primitive& p,
                                       const std::string& what, uint64_t cap) {
-  if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES) return std::nullopt;
+  if (!draws_triangles(p.mode)) return std::nullopt;
   auto position = p.attributes.find("POSITION");
   if (position == p.attributes.end()) return std::nullopt;
   Mesh mesh;
@@ -151,6 +174,7 @@ std::optional<Mesh> convert_primitive(const GltfModel& g, const tinygltf::Primit
     mesh.indices.resize(mesh.positions.size());
     std::iota(mesh.indices.begin(), mesh.indices.end(), 0u);
   }
+  mesh.indices = triangle_list(p.mode, mesh.indices);
   check_triangles(mesh.indices, mesh.positions.size(), what);
   auto uv = p.attributes.find("TEXCOORD_0");
   if (uv != p.attributes.end()) {
@@ -463,6 +487,10 @@ class SceneBuilder {
       std::optional<Mesh> converted =
           convert_primitive(g_, gm.primitives[k], what, options_.memory_cap_bytes);
       if (!converted) {
+        if (!draws_triangles(gm.primitives[k].mode)) {
+          scene_.notes.push_back(what + " skipped: mode " + str(gm.primitives[k].mode) +
+                                 " (points or lines) is not drawn");
+        }
         out.push_back(-1);
         continue;
       }

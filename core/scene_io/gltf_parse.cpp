@@ -1,7 +1,9 @@
 #include "core/scene_io/gltf_parse.hpp"
 #include "core/base/error.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -95,10 +97,16 @@ uint64_t byte_count(const Json& j, const std::string& what) {
 // descriptor before allocating (the file cannot grow between the check and the read).
 std::vector<unsigned char> read_exact(const std::string& file, uint64_t expected,
                                       const std::string& what) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "rb"), &std::fclose);
-  if (!f) gltf_fail(what + ": cannot open " + file + ": " + std::strerror(errno));
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer, forever.
+  const int fd = open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) gltf_fail(what + ": cannot open " + file + ": " + std::strerror(errno));
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(fdopen(fd, "rb"), &std::fclose);
+  if (!f) {
+    close(fd);
+    gltf_fail(what + ": cannot open " + file + ": " + std::strerror(errno));
+  }
   struct stat st {};
-  if (fstat(fileno(f.get()), &st) != 0) gltf_fail(what + ": cannot stat " + file);
+  if (fstat(fd, &st) != 0) gltf_fail(what + ": cannot stat " + file);
   if (!S_ISREG(st.st_mode)) gltf_fail(what + ": " + file + " is not a regular file");
   const uint64_t size = static_cast<uint64_t>(st.st_size);
   if (size != expected) {

@@ -3,13 +3,17 @@
 // glTFs written here, and broken files that must give one-line errors and never crash.
 #include "core/scene_io/gltf_loader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <sstream>
 #include <string>
 
@@ -471,6 +475,65 @@ TEST(SceneLoader, scene_bounds_of_a_scene_without_objects_is_empty_at_origin) {
   EXPECT_EQ(b.min, glm::vec3(0));
   EXPECT_EQ(b.max, glm::vec3(0));
   EXPECT_GT(s.camera.far, s.camera.near);
+}
+
+}  // namespace
+
+namespace {
+
+using namespace gltf_test;
+
+// A FIFO named as a buffer's URI inside the model's folder: refused at once, not waited on (an
+// open for reading would block until some writer came).
+TEST_F(SmallGltf, a_fifo_as_a_buffer_uri_is_refused_without_waiting) {
+  const fs::path fifo = dir_ / "small.bin";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  model_["buffers"][0]["uri"] = "small.bin";
+  const std::string path = write();
+  auto pending = std::async(std::launch::async, [&] { return core::load_gltf(path); });
+  if (pending.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+    // Release the blocked reader so the test can end, then fail.
+    const int fd = open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd >= 0) close(fd);
+    pending.wait();
+    FAIL() << "loading waited on the FIFO for 10 s";
+  }
+  const core::Result<core::Scene> r = pending.get();
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("small.bin is not a regular file"), std::string::npos)
+      << r.error().message;
+  EXPECT_EQ(r.error().message.find('\n'), std::string::npos);
+}
+
+// Strips and fans are valid glTF: drawn as the triangle lists glTF defines (3.7.2.1). The model
+// has no normals, so the loader unwelds each triangle for flat normals: the corners are compared
+// by position.
+TEST_F(SmallGltf, strips_and_fans_become_triangle_lists_with_gltf_winding) {
+  prim()["indices"] = 3;  // u32: 0 1 2 0 3 1
+  auto corners = [&](int mode) {
+    prim()["mode"] = mode;
+    core::Scene s = load_ok(write());
+    std::vector<glm::vec3> out;
+    if (s.meshes.size() != 1u) return out;
+    for (uint32_t i : s.meshes[0].indices) out.push_back(s.meshes[0].positions[i]);
+    return out;
+  };
+  auto expect_corners = [&](const std::vector<glm::vec3>& got, const std::vector<int>& want) {
+    ASSERT_EQ(got.size(), want.size());
+    for (size_t i = 0; i < want.size(); ++i) expect_near3(got[i], kP[want[i]]);
+  };
+  expect_corners(corners(5), {0, 1, 2, 1, 0, 2, 2, 0, 3, 0, 1, 3});  // TRIANGLE_STRIP
+  expect_corners(corners(6), {1, 2, 0, 2, 0, 0, 0, 3, 0, 3, 1, 0});  // TRIANGLE_FAN
+}
+
+TEST_F(SmallGltf, points_and_lines_are_skipped_with_a_note) {
+  prim()["mode"] = 1;  // LINES
+  core::Scene s = load_ok(write());
+  EXPECT_EQ(s.meshes.size(), 0u);
+  ASSERT_EQ(s.notes.size(), 1u);
+  EXPECT_NE(s.notes[0].find("mesh 0 primitive 0 skipped: mode 1 (points or lines) is not drawn"),
+            std::string::npos)
+      << s.notes[0];
 }
 
 }  // namespace
