@@ -386,13 +386,16 @@ class SceneBuilder {
     std::string what = "node " + std::to_string(node_index) + ": mesh";
     size_t mesh = checked_index(node.mesh, m_.meshes.size(), what);
     const std::vector<int>& prims = meshes_of(mesh);
+    // glTF 3.7.4: a node whose world matrix has a negative determinant mirrors its mesh, and the
+    // winding flips with it, or the mesh is drawn inside out.
+    const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
     for (size_t k = 0; k < prims.size(); ++k) {
       if (prims[k] < 0) continue;
       Object o;
       o.name = !node.name.empty()              ? node.name
                : !m_.meshes[mesh].name.empty() ? m_.meshes[mesh].name
                                                : "node " + std::to_string(node_index);
-      o.mesh = prims[k];
+      o.mesh = mirrored ? mirrored_mesh(prims[k]) : prims[k];
       o.material = material_of(m_.meshes[mesh].primitives[k].material, mesh, k);
       o.world = world;
       scene_.objects.push_back(std::move(o));
@@ -474,6 +477,17 @@ class SceneBuilder {
     scene_.sun = {from / len, color, static_cast<float>(light.intensity)};
     scene_.sun_from_file = true;
     has_sun_ = true;
+  }
+
+  // The Mesh `mesh` with every triangle's winding reversed, made once, for mirrored nodes.
+  int mirrored_mesh(int mesh) {
+    auto found = mirrored_cache_.find(mesh);
+    if (found != mirrored_cache_.end()) return found->second;
+    Mesh copy = scene_.meshes[mesh];
+    for (size_t t = 0; t + 2 < copy.indices.size(); t += 3) std::swap(copy.indices[t + 1], copy.indices[t + 2]);
+    copy.name += " (mirrored)";
+    scene_.meshes.push_back(std::move(copy));
+    return mirrored_cache_[mesh] = static_cast<int>(scene_.meshes.size()) - 1;
   }
 
   // The Mesh index of each primitive of glTF mesh `mesh`, -1 for skipped primitives.
@@ -574,6 +588,7 @@ class SceneBuilder {
   Scene& scene_;
   LoadOptions options_;
   std::map<size_t, std::vector<int>> mesh_cache_;
+  std::map<int, int> mirrored_cache_;
   std::map<size_t, int> material_cache_;
   std::map<size_t, int> texture_cache_;
   int default_material_ = -1;

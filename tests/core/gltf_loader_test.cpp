@@ -536,4 +536,24 @@ TEST_F(SmallGltf, points_and_lines_are_skipped_with_a_note) {
       << s.notes[0];
 }
 
+// A mirrored node (negative determinant) flips the winding (glTF 3.7.4): in world space every
+// triangle's winding must still agree with its normal, or back-face culling draws it inside out.
+TEST_F(SmallGltf, a_mirrored_node_keeps_its_front_faces_outward) {
+  for (float sx : {2.0f, -2.0f}) {
+    model_["nodes"][0]["scale"] = {sx, 2, 2};
+    core::Scene s = load_ok(write());
+    ASSERT_EQ(s.objects.size(), 1u);
+    const core::Object& o = s.objects[0];
+    const core::Mesh& m = s.meshes[o.mesh];
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(o.world)));
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      const glm::vec3 a = glm::vec3(o.world * glm::vec4(m.positions[m.indices[t]], 1.0f));
+      const glm::vec3 b = glm::vec3(o.world * glm::vec4(m.positions[m.indices[t + 1]], 1.0f));
+      const glm::vec3 c = glm::vec3(o.world * glm::vec4(m.positions[m.indices[t + 2]], 1.0f));
+      const glm::vec3 n = normal_matrix * m.normals[m.indices[t]];
+      EXPECT_GT(glm::dot(glm::cross(b - a, c - a), n), 0.0f) << "scale x " << sx << ", triangle " << t / 3;
+    }
+  }
+}
+
 }  // namespace
