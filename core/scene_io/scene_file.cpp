@@ -242,21 +242,34 @@ glm::vec3 read_color(const Json& j, const std::string& path) {
 }
 
 // A unit vector toward the light.
+// The length in double: components near float's limit square past it.
 glm::vec3 read_direction(const Json& j, const std::string& path) {
-  glm::vec3 v = read_vec3(j, path);
-  float len = glm::length(v);
-  if (!(len > 1e-12f) || !std::isfinite(len)) fail(path, "direction has zero length");
-  return v / len;
+  const glm::dvec3 v(read_vec3(j, path));
+  const double len = glm::length(v);
+  if (!(len > 1e-12)) fail(path, "direction has zero length");
+  return glm::vec3(v / len);
 }
+
+constexpr float kMaxCoordinate = 1e9f;  // metres: a camera further out is refused
 
 void check_camera(const Camera& cam, const Json& j, const std::string& path) {
   if (!(cam.far > cam.near)) {
     fail(child(path, find(j, "far") ? "far" : "near"),
          "far (" + number(cam.far) + ") must be greater than near (" + number(cam.near) + ")");
   }
-  glm::vec3 view = cam.target - cam.position;
-  if (!(glm::length(view) > 0.0f)) fail(child(path, "target"), "equals the camera position");
-  if (!(glm::length(glm::cross(view, cam.up)) > 1e-6f * glm::length(view))) {
+  // A bound on where a camera may stand, so that the view and projection stay in float range.
+  for (const char* key : {"position", "target"}) {
+    const glm::vec3 p = std::string(key) == "position" ? cam.position : cam.target;
+    for (int c = 0; c < 3; ++c) {
+      if (std::abs(p[c]) > kMaxCoordinate) {
+        fail(child(path, key), "component " + number(p[c]) + " is beyond +-" +
+                                   number(kMaxCoordinate) + " m");
+      }
+    }
+  }
+  const glm::dvec3 view = glm::dvec3(cam.target) - glm::dvec3(cam.position);
+  if (!(glm::length(view) > 0.0)) fail(child(path, "target"), "equals the camera position");
+  if (!(glm::length(glm::cross(view, glm::dvec3(cam.up))) > 1e-6 * glm::length(view))) {
     fail(child(path, "up"), "is zero or parallel to the view direction");
   }
 }

@@ -240,6 +240,17 @@ TEST(SceneFile, zero_length_direction_is_rejected) {
             std::string::npos);
 }
 
+// A direction near float's limit is a direction: its length is taken in double, not squared past
+// float range into "zero length".
+TEST(SceneFile, a_direction_of_huge_components_is_normalised_not_refused) {
+  const core::Result<core::Scene> r = parse(box_scene(R"("sun": {"from": [3e38, 3e38, 0]})"));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const core::Scene& s = *r;
+  EXPECT_NEAR(s.sun.from.x, 0.70710678f, 1e-6f);
+  EXPECT_NEAR(s.sun.from.y, 0.70710678f, 1e-6f);
+  EXPECT_EQ(s.sun.from.z, 0.0f);
+}
+
 TEST(SceneFile, camera_out_of_range_values_are_rejected) {
   struct Case {
     const char* camera;
@@ -257,6 +268,9 @@ TEST(SceneFile, camera_out_of_range_values_are_rejected) {
        "camera.target: equals the camera position"},
       {R"({"position": [0, 5, 0], "target": [0, 0, 0], "up": [0, 1, 0]})",
        "camera.up: is zero or parallel to the view direction"},
+      // Far past float-safe view maths: named as the position, not blamed on `up`.
+      {R"({"position": [3e38, 0, 0]})", "camera.position: component 3e+38 is beyond +-1e+09 m"},
+      {R"({"target": [0, -2e9, 0]})", "camera.target: component -2e+09 is beyond +-1e+09 m"},
   };
   for (const Case& c : cases) {
     std::string m = error_of(box_scene(std::string(R"("camera": )") + c.camera));

@@ -144,6 +144,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"render --ssao horizon --aov ao_reference", 2, "not horizon's"},
         BadInput{"render --out /tmp", 2, "is a folder"},
         BadInput{"render --aov depth --aov-dir /dev/null", 2, "is not a folder"},
+        BadInput{"render --scene " TWINLIGHT_TEST_SCENES "/ortho_camera.gltf --camera Top", 2,
+                 "camera 'Top' (orthographic) skipped: only perspective cameras are supported"},
         BadInput{"sh --normal 0,0,0", 2, "--normal"},
         BadInput{"sh --normal 1,nan,0", 2, "--normal"},
         BadInput{"render --backend modern --platform egl", 3, "EGL", "TWINLIGHT_DISABLE_EGL=1"}),

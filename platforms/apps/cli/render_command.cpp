@@ -37,6 +37,11 @@ core::Result<core::Camera> pick_camera(const core::Scene& scene, const std::stri
     if (n == name) return cam;
     known += (known.empty() ? "" : ", ") + n;
   }
+  // A camera the loader skipped has a note that says why: give that, not "no such camera".
+  for (const std::string& note : scene.notes) {
+    if (note.rfind("camera '" + name + "'", 0) == 0)
+      return core::bad_input("--camera " + name + ": " + scene.source + ": " + note);
+  }
   return core::bad_input("--camera " + name + ": " + scene.source +
                          " has no camera of that name (" +
                          (known.empty() ? "it has no cameras" : "known: " + known) + ")");
