@@ -2,6 +2,7 @@
 #include "core/base/error.hpp"
 
 #include <string_view>
+#include <utility>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -35,6 +36,19 @@ std::string png_structure_problem(std::span<const uint8_t> b) {
   }
 }
 
+// The size its IHDR chunk (the first, 13 bytes) declares, or {0, 0} when there is none. Read here
+// so that a size past the limit is refused in our words: libpng prints its own "Invalid IHDR
+// data" to stderr for sizes past its limits, before OpenImageIO's open returns.
+std::pair<uint32_t, uint32_t> png_declared_size(std::span<const uint8_t> b) {
+  auto be32 = [&](size_t at) {
+    return (uint32_t{b[at]} << 24) | (uint32_t{b[at + 1]} << 16) | (uint32_t{b[at + 2]} << 8) |
+           uint32_t{b[at + 3]};
+  };
+  if (b.size() < 24 || be32(8) != 13 || b[12] != 'I' || b[13] != 'H' || b[14] != 'D' || b[15] != 'R')
+    return {0, 0};
+  return {be32(16), be32(20)};
+}
+
 }  // namespace
 
 Result<Texture> decode_texture(std::span<const uint8_t> encoded, const std::string& name,
@@ -44,6 +58,11 @@ Result<Texture> decode_texture(std::span<const uint8_t> encoded, const std::stri
   if (format == std::string_view("png")) {
     const std::string problem = png_structure_problem(encoded);
     if (!problem.empty()) return bad_input(name + ": cannot decode: " + problem);
+    const auto [w, h] = png_declared_size(encoded);
+    if (w > uint32_t(max_side) || h > uint32_t(max_side)) {
+      return bad_input(name + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                       " is over the limit of " + std::to_string(max_side) + " a side");
+    }
   }
   OIIO::Filesystem::IOMemReader proxy(encoded.data(), encoded.size());
   auto in = OIIO::ImageInput::create(format, false, nullptr, &proxy);

@@ -327,6 +327,31 @@ TEST(TextureDecode, the_budget_refuses_before_decoding_and_shrinks_by_what_was_d
   EXPECT_EQ(r.error().message, "t: 16x16 is over the limit of 15 a side");
 }
 
+// A PNG whose header claims 1 x 2^31-1: refused in one line of ours, with nothing from libpng on
+// stderr (it prints "Invalid IHDR data" itself when it gets to read such a header).
+TEST(TextureDecode, a_png_header_past_the_side_limit_is_refused_before_libpng_sees_it) {
+  std::string png = png_bytes(fs::temp_directory_path(), 4, 4);
+  const uint32_t tall = 0x7FFFFFFF;
+  for (int i = 0; i < 4; ++i) png[20 + i] = static_cast<char>((tall >> (24 - 8 * i)) & 0xFF);
+  // The chunk's CRC (PNG's CRC-32 over type and data, bytes 12..28), so only the size is wrong.
+  uint32_t crc = 0xFFFFFFFFu;
+  for (int i = 12; i < 29; ++i) {
+    crc ^= static_cast<uint8_t>(png[i]);
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  crc ^= 0xFFFFFFFFu;
+  for (int i = 0; i < 4; ++i) png[29 + i] = static_cast<char>((crc >> (24 - 8 * i)) & 0xFF);
+  std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(png.data()), png.size());
+  uint64_t budget = core::kMaxTextureBytes;
+  testing::internal::CaptureStderr();
+  const core::Result<core::Texture> r =
+      core::decode_texture(bytes, "t", core::kMaxTextureSide, &budget);
+  const std::string err = testing::internal::GetCapturedStderr();
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "t: 4x2147483647 is over the limit of 4096 a side");
+  EXPECT_EQ(err, "");
+}
+
 TEST_F(SmallGltf, directional_light_is_the_sun_and_other_lights_are_noted) {
   model_["extensionsUsed"] = {"KHR_lights_punctual"};
   model_["extensions"] = Json::parse(R"({"KHR_lights_punctual": {"lights": [
