@@ -204,12 +204,21 @@ void check_keys(const Json& obj, const std::string& path,
   }
 }
 
+constexpr double kMaxNumber = 1e9;
+
 float read_float(const Json& j, const std::string& path) {
   expect(j, path, j.is_number(), "a number");
   double v = j.get<double>();
   if (!std::isfinite(v)) fail(path, "number is not finite");
   if (std::abs(v) > std::numeric_limits<float>::max()) {
     fail(path, "number " + number(v) + " is out of range for a 32-bit float");
+  }
+  // One bound for every number of the format: no key needs more, and products of two such numbers
+  // (a colour times an intensity, a position less another) stay far inside float range, so no
+  // NaN or infinity can come of a finite value in the file.
+  if (std::abs(v) > kMaxNumber) {
+    fail(path, "number " + number(v) + " is beyond the scene file's bound of +-" +
+                   number(kMaxNumber));
   }
   return static_cast<float>(v);
 }
@@ -250,22 +259,10 @@ glm::vec3 read_direction(const Json& j, const std::string& path) {
   return glm::vec3(v / len);
 }
 
-constexpr float kMaxCoordinate = 1e9f;  // metres: a camera further out is refused
-
 void check_camera(const Camera& cam, const Json& j, const std::string& path) {
   if (!(cam.far > cam.near)) {
     fail(child(path, find(j, "far") ? "far" : "near"),
          "far (" + number(cam.far) + ") must be greater than near (" + number(cam.near) + ")");
-  }
-  // A bound on where a camera may stand, so that the view and projection stay in float range.
-  for (const char* key : {"position", "target"}) {
-    const glm::vec3 p = std::string(key) == "position" ? cam.position : cam.target;
-    for (int c = 0; c < 3; ++c) {
-      if (std::abs(p[c]) > kMaxCoordinate) {
-        fail(child(path, key), "component " + number(p[c]) + " is beyond +-" +
-                                   number(kMaxCoordinate) + " m");
-      }
-    }
   }
   const glm::dvec3 view = glm::dvec3(cam.target) - glm::dvec3(cam.position);
   if (!(glm::length(view) > 0.0)) fail(child(path, "target"), "equals the camera position");

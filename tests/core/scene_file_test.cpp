@@ -240,15 +240,29 @@ TEST(SceneFile, zero_length_direction_is_rejected) {
             std::string::npos);
 }
 
-// A direction near float's limit is a direction: its length is taken in double, not squared past
-// float range into "zero length".
-TEST(SceneFile, a_direction_of_huge_components_is_normalised_not_refused) {
-  const core::Result<core::Scene> r = parse(box_scene(R"("sun": {"from": [3e38, 3e38, 0]})"));
-  ASSERT_TRUE(r.ok()) << r.error().message;
-  const core::Scene& s = *r;
-  EXPECT_NEAR(s.sun.from.x, 0.70710678f, 1e-6f);
-  EXPECT_NEAR(s.sun.from.y, 0.70710678f, 1e-6f);
-  EXPECT_EQ(s.sun.from.z, 0.0f);
+// Every number of a scene file is bounded by 1e9: the overflow cases named by the key, not by the
+// maths they would break (a huge direction once read as "zero length", a far camera blamed `up`).
+TEST(SceneFile, numbers_beyond_the_format_bound_are_refused_by_key) {
+  struct Case {
+    const char* body;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {R"("sun": {"from": [3e38, 3e38, 0]})", "sun.from[0]: number 3e+38 is beyond"},
+      {R"("sun": {"intensity": 2e9})", "sun.intensity: number 2e+09 is beyond"},
+      {R"("rigs": {"light": {"lights": [{"from": [0, 1, 0], "color": [1, 1, 1], "intensity": 3e38}]}})",
+       "rigs.light.lights[0].intensity: number 3e+38 is beyond"},
+      {R"("transform": {"translate": [1e30, 0, 0]})", "transform.translate[0]: number 1e+30 is beyond"},
+      {R"("camera": {"position": [3e38, 0, 0]})", "camera.position[0]: number 3e+38 is beyond"},
+  };
+  for (const Case& c : cases) {
+    const std::string m = error_of(box_scene(c.body));
+    EXPECT_NE(m.find(kFile + ": " + c.expected + " the scene file's bound of +-1e+09"),
+              std::string::npos)
+        << c.body << " -> " << m;
+  }
+  // 1e9 itself is inside.
+  EXPECT_TRUE(parse(box_scene(R"("sun": {"intensity": 1e9})")).ok());
 }
 
 TEST(SceneFile, camera_out_of_range_values_are_rejected) {
@@ -268,9 +282,6 @@ TEST(SceneFile, camera_out_of_range_values_are_rejected) {
        "camera.target: equals the camera position"},
       {R"({"position": [0, 5, 0], "target": [0, 0, 0], "up": [0, 1, 0]})",
        "camera.up: is zero or parallel to the view direction"},
-      // Far past float-safe view maths: named as the position, not blamed on `up`.
-      {R"({"position": [3e38, 0, 0]})", "camera.position: component 3e+38 is beyond +-1e+09 m"},
-      {R"({"target": [0, -2e9, 0]})", "camera.target: component -2e+09 is beyond +-1e+09 m"},
   };
   for (const Case& c : cases) {
     std::string m = error_of(box_scene(std::string(R"("camera": )") + c.camera));
