@@ -59,6 +59,10 @@ struct Object {
   bool shadow_cookie = false;
 };
 
+// Beyond this far / near ratio the float projection leaves depth no precision: measured on both
+// backends, 1e7 renders and 1e8 draws nothing (near 1e-4 m, far 1e4 m).
+inline constexpr double kMaxFarNearRatio = 1e7;
+
 struct Camera {
   glm::vec3 position{0.0f, 1.6f, 6.0f};
   glm::vec3 target{0.0f, 1.0f, 0.0f};

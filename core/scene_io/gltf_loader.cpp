@@ -425,6 +425,8 @@ class SceneBuilder {
     if (!(p.yfov > 0.0 && p.yfov < 3.1415)) problem = "yfov is not in (0, pi)";
     if (!(p.znear > 0.0 && p.znear < 1e30)) problem = "znear is not positive";
     if (p.zfar != 0.0 && !(p.zfar > p.znear && p.zfar < 1e30)) problem = "zfar is not beyond znear";
+    if (problem.empty() && p.zfar != 0.0 && p.zfar / p.znear > kMaxFarNearRatio)
+      problem = "zfar / znear is over 1e7: the projection has no depth precision left";
     if (!(fl > 1e-12f && ul > 1e-12f) || !std::isfinite(fl) || !std::isfinite(ul) ||
         glm::length(glm::cross(forward / fl, up / ul)) < 1e-6f) {
       problem = "its node's transform is degenerate";

@@ -264,6 +264,11 @@ void check_camera(const Camera& cam, const Json& j, const std::string& path) {
     fail(child(path, find(j, "far") ? "far" : "near"),
          "far (" + number(cam.far) + ") must be greater than near (" + number(cam.near) + ")");
   }
+  if (double(cam.far) / double(cam.near) > kMaxFarNearRatio) {
+    fail(child(path, find(j, "far") ? "far" : "near"),
+         "far / near is " + number(double(cam.far) / double(cam.near)) + ", over " +
+             number(kMaxFarNearRatio) + ": the projection has no depth precision left (raise near)");
+  }
   const glm::dvec3 view = glm::dvec3(cam.target) - glm::dvec3(cam.position);
   if (!(glm::length(view) > 0.0)) fail(child(path, "target"), "equals the camera position");
   if (!(glm::length(glm::cross(view, glm::dvec3(cam.up))) > 1e-6 * glm::length(view))) {

@@ -278,6 +278,8 @@ TEST(SceneFile, camera_out_of_range_values_are_rejected) {
       {R"({"fov_y_deg": -5})", "camera.fov_y_deg: must be in (0, 180), got -5"},
       {R"({"near": 1, "far": 1})", "camera.far: far (1) must be greater than near (1)"},
       {R"({"near": 5000})", "camera.near: far ("},
+      {R"({"near": 0.0001, "far": 10000})",
+       "camera.far: far / near is 1e+08, over 1e+07: the projection has no depth precision left"},
       {R"({"position": [1, 1, 1], "target": [1, 1, 1]})",
        "camera.target: equals the camera position"},
       {R"({"position": [0, 5, 0], "target": [0, 0, 0], "up": [0, 1, 0]})",
