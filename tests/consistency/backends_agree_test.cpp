@@ -1,6 +1,9 @@
 // The two backends light builtin:default the same way: docs/consistency.md's figures.
 #include <cstdio>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/base/mesh_builder.hpp"
 #include "core/reference/consistency.hpp"
 #include "core/scene_io/scene_loader.hpp"
 #include "gl_test_support.hpp"
@@ -74,6 +77,43 @@ TEST(Consistency, default_scene_colour_meets_the_golden_bar_without_shadows) {
   std::printf("[consistency 640x480, no shadows] %s\n", r.summary().c_str());
   EXPECT_GE(r.color.psnr_db, 42.0);
   EXPECT_LE(r.color_over_5_share, 0.005);
+}
+
+// The held-out case of the per-pixel sun: a 10-sided ball (10 segments, 6 rings) under a sun
+// 8 degrees above its horizon, where the per-vertex sun read 29 dB. Shadows off: the sun term.
+TEST(Consistency, a_coarse_ball_under_a_grazing_sun_agrees_per_pixel) {
+  core::Scene s = default_scene();
+  s.meshes = {core::make_uv_sphere(1.0f, 10, 6)};
+  s.objects = {{"ball", 0, 0, glm::translate(glm::mat4(1.0f), {0.0f, 0.0f, -4.0f})}};
+  s.materials = {{"grey", glm::vec3(0.6f)}};
+  s.volumes.clear();
+  s.drop_shadow.reset();
+  s.camera.position = {0, 0, 0};
+  s.camera.target = {0, 0, -1};
+  s.camera.up = {0, 1, 0};
+  s.sun.from = glm::normalize(glm::vec3(1.0f, std::tan(glm::radians(8.0f)), 0.0f));
+  ++s.geometry_revision;
+  core::PlanSettings ps;
+  ps.width = 320;
+  ps.height = 240;
+  ps.shadows.enabled = false;
+  ps.legacy_shadow.enabled = false;
+  const core::FramePlan plan = core::plan_frame(s, s.camera, ps);
+  core::Frame m, l;
+  {
+    platform::Session ms = open_or_fail("modern", "egl", 320, 240);
+    m = render_or_fail(ms, plan, kAovs);
+  }
+  {
+    platform::Session ls = open_or_fail("legacy", "osmesa", 320, 240);
+    l = render_or_fail(ls, plan, kAovs);
+  }
+  const core::ConsistencyReport r = core::compare_backends(m, l);
+  std::printf("[consistency 320x240, 10-sided ball, sun 8 deg up] %s\n", r.summary().c_str());
+  EXPECT_GT(r.covered, 5000u);
+  EXPECT_GE(r.direct_front.psnr_db, 45.0);
+  EXPECT_GE(r.direct_all.psnr_db, 45.0);
+  EXPECT_GE(r.color.psnr_db, 42.0);
 }
 
 TEST(Consistency, agreement_holds_with_the_platforms_swapped_at_320x240) {
