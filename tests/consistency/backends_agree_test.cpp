@@ -16,23 +16,30 @@ using namespace testing_gl;
 
 const std::vector<std::string> kAovs = {"ambient", "direct", "normal", "depth"};
 
-core::ConsistencyReport compare_at(int w, int h, const std::string& modern_platform,
-                                   const std::string& legacy_platform,
-                                   const core::Scene& scene = default_scene()) {
-  const core::FramePlan plan = plan_for(scene, w, h);
+// One plan drawn by both backends, compared, the figures printed under `label`.
+core::ConsistencyReport compare_plan(const core::FramePlan& plan, const std::string& label,
+                                     const std::string& modern_platform = "egl",
+                                     const std::string& legacy_platform = "osmesa") {
   core::Frame m, l;
   {
-    platform::Session s = open_or_fail("modern", modern_platform, w, h);
+    platform::Session s = open_or_fail("modern", modern_platform, plan.width, plan.height);
     m = render_or_fail(s, plan, kAovs);
   }
   {
-    platform::Session s = open_or_fail("legacy", legacy_platform, w, h);
+    platform::Session s = open_or_fail("legacy", legacy_platform, plan.width, plan.height);
     l = render_or_fail(s, plan, kAovs);
   }
   const core::ConsistencyReport r = core::compare_backends(m, l);
-  std::printf("[consistency %dx%d modern/%s vs legacy/%s] %s\n", w, h, modern_platform.c_str(),
-              legacy_platform.c_str(), r.summary().c_str());
+  std::printf("[consistency %dx%d %s, modern/%s vs legacy/%s] %s\n", plan.width, plan.height,
+              label.c_str(), modern_platform.c_str(), legacy_platform.c_str(),
+              r.summary().c_str());
   return r;
+}
+
+core::ConsistencyReport compare_at(int w, int h, const std::string& modern_platform,
+                                   const std::string& legacy_platform,
+                                   const core::Scene& scene = default_scene()) {
+  return compare_plan(plan_for(scene, w, h), scene.source, modern_platform, legacy_platform);
 }
 
 // The whole frame, shadows and drop shadow included (the modern path without SSAO, which the
@@ -63,18 +70,8 @@ TEST(Consistency, default_scene_colour_meets_the_golden_bar_without_shadows) {
   ps.shadows.enabled = false;
   ps.legacy_shadow.enabled = false;
   ps.drop_shadow = false;
-  const core::FramePlan plan = core::plan_frame(default_scene(), default_scene().camera, ps);
-  core::Frame m, l;
-  {
-    platform::Session s = open_or_fail("modern", "egl", 640, 480);
-    m = render_or_fail(s, plan, kAovs);
-  }
-  {
-    platform::Session s = open_or_fail("legacy", "osmesa", 640, 480);
-    l = render_or_fail(s, plan, kAovs);
-  }
-  const core::ConsistencyReport r = core::compare_backends(m, l);
-  std::printf("[consistency 640x480, no shadows] %s\n", r.summary().c_str());
+  const core::ConsistencyReport r = compare_plan(
+      core::plan_frame(default_scene(), default_scene().camera, ps), "builtin:default, no shadows");
   EXPECT_GE(r.color.psnr_db, 42.0);
   EXPECT_LE(r.color_over_5_share, 0.005);
 }
@@ -98,18 +95,8 @@ TEST(Consistency, a_coarse_ball_under_a_grazing_sun_agrees_per_pixel) {
   ps.height = 240;
   ps.shadows.enabled = false;
   ps.legacy_shadow.enabled = false;
-  const core::FramePlan plan = core::plan_frame(s, s.camera, ps);
-  core::Frame m, l;
-  {
-    platform::Session ms = open_or_fail("modern", "egl", 320, 240);
-    m = render_or_fail(ms, plan, kAovs);
-  }
-  {
-    platform::Session ls = open_or_fail("legacy", "osmesa", 320, 240);
-    l = render_or_fail(ls, plan, kAovs);
-  }
-  const core::ConsistencyReport r = core::compare_backends(m, l);
-  std::printf("[consistency 320x240, 10-sided ball, sun 8 deg up] %s\n", r.summary().c_str());
+  const core::ConsistencyReport r =
+      compare_plan(core::plan_frame(s, s.camera, ps), "10-sided ball, sun 8 deg up");
   EXPECT_GT(r.covered, 5000u);
   EXPECT_GE(r.direct_front.psnr_db, 45.0);
   EXPECT_GE(r.direct_all.psnr_db, 45.0);
