@@ -48,7 +48,8 @@ core::Frame render(const std::string& backend, const core::FramePlan& plan) {
   return render_or_fail(s, plan, {"ambient", "direct", "normal", "depth"});
 }
 
-// Pixels both backends saw as the same surface (core::compare_backends' covered pixels).
+// Pixels both backends saw at the same depth (0.5 %), for the textured-versus-untextured means.
+// Looser than core::compare_backends' covered pixels, which also need the normals to agree.
 std::vector<uint8_t> covered_mask(const core::Frame& a, const core::Frame& b) {
   const auto& da = a.aovs.at(core::AovId::kDepth).data;
   const auto& db = b.aovs.at(core::AovId::kDepth).data;
