@@ -54,9 +54,13 @@ class Result<void> {
 };
 using Status = Result<void>;
 
-// A message as one line: newlines become spaces, trailing spaces go, and a JSON library's
+// A message as one line: newlines become spaces, other control bytes (a NUL) become \xNN,
+// trailing spaces go, and a JSON library's
 // "[json.exception.parse_error.101] " id is dropped (tinygltf and nlohmann both emit them).
 std::string one_line(std::string s);
+
+// A number for a message, as %g prints it: 1e+30, not thirty-one digits.
+std::string format_number(double v);
 
 inline Error bad_input(std::string message) {
   return Error{std::move(message), ErrorKind::kBadInput};

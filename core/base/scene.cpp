@@ -1,6 +1,13 @@
 #include "core/base/scene.hpp"
 
+#include <atomic>
+
 namespace twinlight::core {
+
+uint64_t next_geometry_revision() {
+  static std::atomic<uint64_t> scenes{1};
+  return scenes.fetch_add(1) << 32;
+}
 
 int Scene::find_object(const std::string& name) const {
   for (size_t i = 0; i < objects.size(); ++i) {

@@ -63,6 +63,11 @@ struct Object {
 // backends, 1e7 renders and 1e8 draws nothing (near 1e-4 m, far 1e4 m).
 inline constexpr double kMaxFarNearRatio = 1e7;
 
+// No world-space coordinate may lie beyond +-1e9 (a mesh's vertices as placed, a camera, a
+// translate): then a product of two stays far inside float range, and no NaN or Inf can reach an
+// AOV through the lighting or shadow maths.
+inline constexpr double kMaxCoordinate = 1e9;
+
 struct Camera {
   glm::vec3 position{0.0f, 1.6f, 6.0f};
   glm::vec3 target{0.0f, 1.0f, 0.0f};
@@ -151,6 +156,10 @@ struct RenderSettings {
   int shadow_resolution = 0;
   Pancake shadow_pancake = Pancake::kUnset;  // settings.shadows.pancake
   float shadow_max_distance = 0.0f;          // settings.shadows.max_distance; 0 = unset (80 m)
+  // True where the value was not set by the scene but follows its size (fit_settings_to_scene_size
+  // in core/scene_io/scene_loader.hpp), so `info` can say where each came from.
+  bool ssao_radius_from_size = false;
+  bool shadow_max_distance_from_size = false;
 };
 
 // A decoded base-colour image: RGBA8, rows top first, sRGB-encoded bytes as the file stored them
@@ -162,6 +171,10 @@ struct Texture {
   int height = 0;
   std::vector<uint8_t> rgba;
 };
+
+// A revision no Scene has had in this process: a counter in the upper 32 bits, so that bumping
+// one scene's revision (++) cannot reach another's.
+uint64_t next_geometry_revision();
 
 struct Scene {
   std::string source;  // file path or builtin:NAME, for messages
@@ -176,7 +189,10 @@ struct Scene {
   std::vector<Volume> volumes;
   std::optional<DropShadowDesc> drop_shadow;  // none: no drop shadow
   RenderSettings settings;
-  uint64_t geometry_revision = 1;  // bumped when meshes change, so backends re-upload
+  // Backends keep uploaded meshes and textures while this stays the same: bumped (++) when the
+  // meshes change. Each Scene made starts at its own (next_geometry_revision), so one backend
+  // given two scenes in turn never draws the first one's meshes for the second.
+  uint64_t geometry_revision = next_geometry_revision();
 
   std::vector<Texture> textures;                        // Material::base_color_texture
   std::vector<std::pair<std::string, Camera>> cameras;  // a glTF's cameras by name, world placed

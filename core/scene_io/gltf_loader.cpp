@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
 #include <map>
+#include <set>
 #include <numeric>
 #include <optional>
 #include <span>
@@ -16,11 +18,16 @@
 
 #include "core/scene_io/gltf_accessors.hpp"
 #include "core/scene_io/gltf_parse.hpp"
+#include "core/scene_io/gltf_primitive.hpp"
+#include "core/scene_io/gltf_texture_transform.hpp"
 #include "core/scene_io/input_file.hpp"
 #include "core/scene_io/texture_decode.hpp"
 
 namespace twinlight::core {
 namespace {
+
+// A light's colour and intensity, at most: the scene file's bound on every number.
+constexpr double kMaxLightValue = 1e9;
 
 std::string str(size_t n) {
   return std::to_string(n);
@@ -32,173 +39,6 @@ size_t checked_index(int i, size_t n, const std::string& what) {
     gltf_fail(what + " " + std::to_string(i) + " does not exist (" + str(n) + " defined)");
   }
   return static_cast<size_t>(i);
-}
-
-constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
-constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
-constexpr int kUByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT;
-constexpr int kUShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-
-template <class Vec>
-std::vector<Vec> as_vectors(const std::vector<float>& f) {
-  constexpr size_t n = sizeof(Vec) / sizeof(float);
-  std::vector<Vec> out(f.size() / n);
-  for (size_t i = 0; i < out.size(); ++i) {
-    for (size_t c = 0; c < n; ++c) out[i][static_cast<int>(c)] = f[i * n + c];
-  }
-  return out;
-}
-
-void check_triangles(const std::vector<uint32_t>& indices, size_t vertex_count,
-                     const std::string& what) {
-  if (indices.size() % 3 != 0) {
-    gltf_fail(what + ": " + str(indices.size()) + " indices do not make whole triangles");
-  }
-  for (size_t i = 0; i < indices.size(); ++i) {
-    if (indices[i] >= vertex_count) {
-      gltf_fail(what + ": index " + str(i) + " is " + std::to_string(indices[i]) +
-                ", out of range for " + str(vertex_count) + " vertices");
-    }
-  }
-}
-
-void normalize_normals(std::vector<glm::vec3>& normals, const std::string& what) {
-  for (size_t i = 0; i < normals.size(); ++i) {
-    float len = glm::length(normals[i]);
-    if (!(len > 1e-20f)) gltf_fail(what + " element " + str(i) + " has zero length");
-    normals[i] /= len;
-  }
-}
-
-// Un-indexes the triangles (positions and uvs alike) and gives each its face normal, for
-// primitives without NORMAL.
-void make_flat_normals(Mesh& mesh) {
-  std::vector<glm::vec3> positions;
-  positions.reserve(mesh.indices.size());
-  for (uint32_t i : mesh.indices) positions.push_back(mesh.positions[i]);
-  if (!mesh.uvs.empty()) {
-    std::vector<glm::vec2> uvs;
-    uvs.reserve(mesh.indices.size());
-    for (uint32_t i : mesh.indices) uvs.push_back(mesh.uvs[i]);
-    mesh.uvs = std::move(uvs);
-  }
-  mesh.normals.assign(positions.size(), glm::vec3(0.0f, 1.0f, 0.0f));
-  for (size_t t = 0; t + 2 < positions.size(); t += 3) {
-    glm::vec3 n = glm::cross(positions[t + 1] - positions[t], positions[t + 2] - positions[t]);
-    float len = glm::length(n);
-    if (len > 0.0f) mesh.normals[t] = mesh.normals[t + 1] = mesh.normals[t + 2] = n / len;
-  }
-  mesh.positions = std::move(positions);
-  mesh.indices.resize(mesh.positions.size());
-  std::iota(mesh.indices.begin(), mesh.indices.end(), 0u);
-}
-
-Bounds bounds_of(const std::vector<glm::vec3>& positions) {
-  if (positions.empty()) return Bounds{};
-  Bounds b{positions[0], positions[0]};
-  for (const glm::vec3& p : positions) {
-    b.min = glm::min(b.min, p);
-    b.max = glm::max(b.max, p);
-  }
-  return b;
-}
-
-// An attribute in the component formats glTF 2.0 allows it, widened by KHR_mesh_quantization
-// (integer positions and texture coordinates, normalised or not; normalised byte/short normals).
-std::vector<float> read_attribute(const GltfModel& g, int index, int type, const char* semantic,
-                                  const std::string& what, uint64_t cap) {
-  const tinygltf::Model& m = g.model;
-  const std::string name = what + " " + semantic;
-  const std::string s = semantic;
-  if (!g.quantized) {
-    if (s == "TEXCOORD_0") {
-      return read_float_elements(m, index, type, {{kFloat, false}, {kUByte, true}, {kUShort, true}},
-                                 name, cap);
-    }
-    return read_float_elements(m, index, type, {{kFloat, false}}, name, cap);
-  }
-  if (s == "NORMAL") {
-    return read_float_elements(m, index, type, {{kFloat, false}, {kByte, true}, {kShort, true}},
-                               name, cap);
-  }
-  return read_float_elements(m, index, type,
-                             {{kFloat, false},
-                              {kByte, true},
-                              {kByte, false},
-                              {kUByte, true},
-                              {kUByte, false},
-                              {kShort, true},
-                              {kShort, false},
-                              {kUShort, true},
-                              {kUShort, false}},
-                             name, cap);
-}
-
-bool draws_triangles(int mode) {
-  return mode == -1 || mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
-         mode == TINYGLTF_MODE_TRIANGLE_FAN;
-}
-
-// A strip's or a fan's vertex order as a triangle list, with glTF's winding (3.7.2.1):
-// strip p_i = {v_i, v_{i + 1 + i % 2}, v_{i + 2 - i % 2}}, fan p_i = {v_{i+1}, v_{i+2}, v_0}.
-std::vector<uint32_t> triangle_list(int mode, const std::vector<uint32_t>& v) {
-  if (mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) return v;
-  std::vector<uint32_t> out;
-  if (v.size() < 3) return out;
-  out.reserve(3 * (v.size() - 2));
-  for (size_t i = 0; i + 2 < v.size(); ++i) {
-    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-      out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
-    } else {
-      out.insert(out.end(), {v[i + 1], v[i + 2], v[0]});
-    }
-  }
-  return out;
-}
-
-// A triangle primitive (a list, strip or fan) as a Mesh of triangle lists; nullopt for points and
-// lines, which the renderer does not draw, and for primitives without POSITION, which glTF says to
-// skip.
-std::optional<Mesh> convert_primitive(const GltfModel& g, const tinygltf::Primitive& p,
-                                      const std::string& what, uint64_t cap) {
-  if (!draws_triangles(p.mode)) return std::nullopt;
-  auto position = p.attributes.find("POSITION");
-  if (position == p.attributes.end()) return std::nullopt;
-  Mesh mesh;
-  mesh.positions = as_vectors<glm::vec3>(
-      read_attribute(g, position->second, TINYGLTF_TYPE_VEC3, "POSITION", what, cap));
-  if (p.indices >= 0) {
-    mesh.indices = read_index_elements(g.model, p.indices, what + " indices", cap);
-  } else {
-    mesh.indices.resize(mesh.positions.size());
-    std::iota(mesh.indices.begin(), mesh.indices.end(), 0u);
-  }
-  mesh.indices = triangle_list(p.mode, mesh.indices);
-  check_triangles(mesh.indices, mesh.positions.size(), what);
-  auto uv = p.attributes.find("TEXCOORD_0");
-  if (uv != p.attributes.end()) {
-    mesh.uvs = as_vectors<glm::vec2>(
-        read_attribute(g, uv->second, TINYGLTF_TYPE_VEC2, "TEXCOORD_0", what, cap));
-    if (mesh.uvs.size() != mesh.positions.size()) {
-      gltf_fail(what + ": TEXCOORD_0 has " + str(mesh.uvs.size()) + " elements, POSITION has " +
-                str(mesh.positions.size()));
-    }
-  }
-  auto normal = p.attributes.find("NORMAL");
-  if (normal == p.attributes.end()) {
-    make_flat_normals(mesh);
-  } else {
-    mesh.normals = as_vectors<glm::vec3>(
-        read_attribute(g, normal->second, TINYGLTF_TYPE_VEC3, "NORMAL", what, cap));
-    if (mesh.normals.size() != mesh.positions.size()) {
-      gltf_fail(what + ": NORMAL has " + str(mesh.normals.size()) + " elements, POSITION has " +
-                str(mesh.positions.size()));
-    }
-    normalize_normals(mesh.normals, what + " NORMAL");
-  }
-  mesh.bounds = bounds_of(mesh.positions);
-  return mesh;
 }
 
 void check_finite(const std::vector<double>& v, size_t expected_size, const std::string& what) {
@@ -338,11 +178,12 @@ class SceneBuilder {
   // a file is refused as a whole whether or not its broken part is drawn.
   void check_unused_meshes() {
     for (size_t mesh = 0; mesh < m_.meshes.size(); ++mesh) {
-      if (mesh_cache_.count(mesh)) continue;
+      if (placed_meshes_.count(mesh)) continue;
       const tinygltf::Mesh& gm = m_.meshes[mesh];
+      const std::vector<double> weights = weights_of(gm.weights, gm, "mesh " + str(mesh));
       for (size_t k = 0; k < gm.primitives.size(); ++k) {
-        convert_primitive(g_, gm.primitives[k], "mesh " + str(mesh) + " primitive " + str(k),
-                          options_.memory_cap_bytes);
+        convert_primitive(g_, gm.primitives[k], weights,
+                          "mesh " + str(mesh) + " primitive " + str(k), options_.memory_cap_bytes);
       }
     }
   }
@@ -385,7 +226,12 @@ class SceneBuilder {
     const tinygltf::Node& node = m_.nodes[node_index];
     std::string what = "node " + std::to_string(node_index) + ": mesh";
     size_t mesh = checked_index(node.mesh, m_.meshes.size(), what);
-    const std::vector<int>& prims = meshes_of(mesh);
+    const tinygltf::Mesh& gm = m_.meshes[mesh];
+    // The node's default morph weights override the mesh's (glTF 3.7.2.2).
+    const std::vector<double> weights =
+        node.weights.empty() ? weights_of(gm.weights, gm, "mesh " + str(mesh))
+                             : weights_of(node.weights, gm, node_label(m_, node_index));
+    const std::vector<int>& prims = meshes_of(mesh, weights);
     // glTF 3.7.4: a node whose world matrix has a negative determinant mirrors its mesh, and the
     // winding flips with it, or the mesh is drawn inside out.
     const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
@@ -395,9 +241,10 @@ class SceneBuilder {
       o.name = !node.name.empty()              ? node.name
                : !m_.meshes[mesh].name.empty() ? m_.meshes[mesh].name
                                                : "node " + std::to_string(node_index);
-      o.mesh = mirrored ? mirrored_mesh(prims[k]) : prims[k];
       o.material = material_of(m_.meshes[mesh].primitives[k].material, mesh, k);
+      o.mesh = mirrored ? mirrored_mesh(prims[k]) : prims[k];
       o.world = world;
+      check_placement(scene_.meshes[o.mesh].bounds, world, node_index);
       scene_.objects.push_back(std::move(o));
     }
   }
@@ -431,6 +278,9 @@ class SceneBuilder {
         glm::length(glm::cross(forward / fl, up / ul)) < 1e-6f) {
       problem = "its node's transform is degenerate";
     }
+    const glm::vec3 at(world[3]);
+    if (!(glm::max(glm::abs(at.x), glm::max(glm::abs(at.y), glm::abs(at.z))) <= kMaxCoordinate))
+      problem = "its node places it beyond the renderer's bound of +-1e9";
     if (!problem.empty()) {
       scene_.notes.push_back("camera '" + c.name + "' skipped: " + problem);
       return;
@@ -467,8 +317,12 @@ class SceneBuilder {
       color = glm::vec3(light.color[0], light.color[1], light.color[2]);
     }
     if (color.r < 0 || color.g < 0 || color.b < 0) gltf_fail(what + " color is negative");
-    if (!std::isfinite(light.intensity) || light.intensity < 0 || light.intensity > 3.4e38) {
-      gltf_fail(what + " intensity is not a finite non-negative number");
+    // Bounded as a scene file's sun is, so that intensity x colour x albedo x exposure stays a
+    // float: a sun of 3e38 made `direct` infinite.
+    if (glm::max(color.r, glm::max(color.g, color.b)) > kMaxLightValue)
+      gltf_fail(what + " color is beyond +-1e9");
+    if (!std::isfinite(light.intensity) || light.intensity < 0 || light.intensity > kMaxLightValue) {
+      gltf_fail(what + " intensity is not a number in [0, 1e9]");
     }
     const glm::vec3 from = glm::vec3(world * glm::vec4(0, 0, 1, 0));
     const float len = glm::length(from);
@@ -479,6 +333,36 @@ class SceneBuilder {
     scene_.sun = {from / len, color, static_cast<float>(light.intensity)};
     scene_.sun_from_file = true;
     has_sun_ = true;
+  }
+
+  // A mesh placed beyond kMaxCoordinate (a translate of 1e30, a scale of 1e35) would take the
+  // camera and the shadow maths out of float range: refused, naming the node.
+  void check_placement(const Bounds& local, const glm::mat4& world, int node_index) {
+    const Bounds b = transform_bounds(local, world);
+    for (int c = 0; c < 3; ++c) {
+      const float reach = std::max(std::abs(b.min[c]), std::abs(b.max[c]));
+      if (!(reach <= kMaxCoordinate)) {
+        gltf_fail(node_label(m_, node_index) + " places its mesh at a coordinate of " +
+                  format_number(reach) + ", beyond the renderer's bound of +-1e9");
+      }
+    }
+  }
+
+  // A glTF mesh's or node's default morph weights, checked against the mesh's targets.
+  std::vector<double> weights_of(const std::vector<double>& weights, const tinygltf::Mesh& gm,
+                                 const std::string& what) {
+    if (weights.empty()) return {};
+    for (const tinygltf::Primitive& p : gm.primitives) {
+      if (p.targets.size() != weights.size()) {
+        gltf_fail(what + ": " + str(weights.size()) + " morph weights for a primitive of " +
+                  str(p.targets.size()) + " morph targets");
+      }
+    }
+    check_finite(weights, weights.size(), what + " weights");
+    for (double w : weights) {
+      if (std::abs(w) > 1e9) gltf_fail(what + " weights: a weight is beyond +-1e9");
+    }
+    return weights;
   }
 
   // The Mesh `mesh` with every triangle's winding reversed, made once, for mirrored nodes.
@@ -492,16 +376,19 @@ class SceneBuilder {
     return mirrored_cache_[mesh] = static_cast<int>(scene_.meshes.size()) - 1;
   }
 
-  // The Mesh index of each primitive of glTF mesh `mesh`, -1 for skipped primitives.
-  const std::vector<int>& meshes_of(size_t mesh) {
-    auto found = mesh_cache_.find(mesh);
+  // The Mesh index of each primitive of glTF mesh `mesh` posed by morph `weights`, -1 for skipped
+  // primitives.
+  const std::vector<int>& meshes_of(size_t mesh, const std::vector<double>& weights) {
+    placed_meshes_.insert(mesh);
+    const auto key = std::make_pair(mesh, weights);
+    auto found = mesh_cache_.find(key);
     if (found != mesh_cache_.end()) return found->second;
     const tinygltf::Mesh& gm = m_.meshes[mesh];
     std::vector<int> out;
     for (size_t k = 0; k < gm.primitives.size(); ++k) {
       std::string what = "mesh " + str(mesh) + " primitive " + str(k);
       std::optional<Mesh> converted =
-          convert_primitive(g_, gm.primitives[k], what, options_.memory_cap_bytes);
+          convert_primitive(g_, gm.primitives[k], weights, what, options_.memory_cap_bytes);
       if (!converted) {
         if (!draws_triangles(gm.primitives[k].mode)) {
           scene_.notes.push_back(what + " skipped: mode " + str(gm.primitives[k].mode) +
@@ -510,12 +397,17 @@ class SceneBuilder {
         out.push_back(-1);
         continue;
       }
+      // A primitive has one material: its texture transform is applied to its coordinates here.
+      const auto t = uv_transforms_.find(material_of(gm.primitives[k].material, mesh, k));
+      if (t != uv_transforms_.end()) {
+        for (glm::vec2& uv : converted->uvs) uv = glm::vec2(t->second * glm::vec3(uv, 1.0f));
+      }
       converted->name = gm.name.empty() ? "mesh " + str(mesh) : gm.name;
       if (gm.primitives.size() > 1) converted->name += "#" + str(k);
       out.push_back(static_cast<int>(scene_.meshes.size()));
       scene_.meshes.push_back(std::move(*converted));
     }
-    return mesh_cache_[mesh] = std::move(out);
+    return mesh_cache_[key] = std::move(out);
   }
 
   int material_of(int material, size_t mesh, size_t k) {
@@ -528,16 +420,24 @@ class SceneBuilder {
     const std::string label = "material " + str(index);
     const std::vector<double>& f = gm.pbrMetallicRoughness.baseColorFactor;
     check_finite(f, 4, label + " baseColorFactor");
+    // glTF 5.22: each in [0, 1]. A factor of 3e38 would make the colour infinite.
+    for (double c : f) {
+      if (c < 0.0 || c > 1.0) gltf_fail(label + " baseColorFactor " + format_number(c) + " is outside [0, 1]");
+    }
     Material mat;
     mat.name = gm.name;
     mat.base_color = glm::vec3(f[0], f[1], f[2]);
     const tinygltf::TextureInfo& tex = gm.pbrMetallicRoughness.baseColorTexture;
     if (tex.index >= 0) {
       mat.base_color_texture = texture_of(tex.index, label + " baseColorTexture");
-      if (tex.texCoord != 0) {
+      const std::optional<UvTransform> t =
+          texture_transform(tex.extensions, label + " baseColorTexture");
+      const int tex_coord = t && t->tex_coord >= 0 ? t->tex_coord : tex.texCoord;
+      if (tex_coord != 0) {
         scene_.notes.push_back(label + " samples its base colour with TEXCOORD_" +
-                               std::to_string(tex.texCoord) + "; only TEXCOORD_0 is read");
+                               std::to_string(tex_coord) + "; only TEXCOORD_0 is read");
       }
+      if (t) uv_transforms_[static_cast<int>(scene_.materials.size())] = t->matrix;
     }
     scene_.materials.push_back(std::move(mat));
     return material_cache_[index] = static_cast<int>(scene_.materials.size() - 1);
@@ -589,8 +489,10 @@ class SceneBuilder {
   const tinygltf::Model& m_;
   Scene& scene_;
   LoadOptions options_;
-  std::map<size_t, std::vector<int>> mesh_cache_;
+  std::map<std::pair<size_t, std::vector<double>>, std::vector<int>> mesh_cache_;
+  std::set<size_t> placed_meshes_;
   std::map<int, int> mirrored_cache_;
+  std::map<int, glm::mat3> uv_transforms_;  // KHR_texture_transform, by Material index
   std::map<size_t, int> material_cache_;
   std::map<size_t, int> texture_cache_;
   int default_material_ = -1;

@@ -39,21 +39,13 @@ using Json = nlohmann::json;
 // JSON parsers (ours and tinygltf's) build and destroy documents recursively.
 constexpr int kMaxJsonDepth = 128;
 
-// Extensions whose absence from this loader changes nothing that must be refused: the rest, when
-// listed in extensionsRequired (Draco, meshopt, ...), mean geometry this loader cannot read.
-constexpr std::string_view kKnownExtensions[] = {"KHR_mesh_quantization",
-                                                 "KHR_lights_punctual",
-                                                 "KHR_materials_unlit",
-                                                 "KHR_texture_transform",
-                                                 "KHR_materials_emissive_strength",
-                                                 "KHR_materials_ior",
-                                                 "KHR_materials_specular",
-                                                 "KHR_materials_transmission",
-                                                 "KHR_materials_volume",
-                                                 "KHR_materials_clearcoat",
-                                                 "KHR_materials_sheen",
-                                                 "KHR_materials_variants",
-                                                 "KHR_materials_pbrSpecularGlossiness"};
+// The extensions this loader implements, and so the only ones a file may list in
+// extensionsRequired: quantized attributes, the sun from a directional light, texture coordinate
+// transforms. Any other (Draco, meshopt, basisu, the KHR_materials_* family, whose looks a diffuse
+// renderer does not draw) is refused when required, and ignored when only used.
+constexpr std::string_view kImplementedExtensions[] = {"KHR_mesh_quantization",
+                                                       "KHR_lights_punctual",
+                                                       "KHR_texture_transform"};
 
 std::string str(uint64_t n) {
   return std::to_string(n);
@@ -266,8 +258,8 @@ void check_required_extensions(const Json& root, bool* quantized) {
       if (name == "KHR_mesh_quantization") *quantized = true;
       if (std::string_view(key) != "extensionsRequired") continue;
       bool known = false;
-      for (std::string_view k : kKnownExtensions) known = known || name == k;
-      if (!known) gltf_fail("requires extension " + name + ", which twinlight does not support");
+      for (std::string_view k : kImplementedExtensions) known = known || name == k;
+      if (!known) gltf_fail("requires extension " + name + ", which twinlight does not implement");
     }
   }
 }

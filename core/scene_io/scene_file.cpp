@@ -67,12 +67,6 @@ std::string element(const std::string& path, size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 // "[json.exception.parse_error.101] parse error at ..." -> "parse error at ...".
 std::string without_exception_id(const std::string& what) {
   if (what.rfind("[json.exception.", 0) != 0) return what;
@@ -211,27 +205,27 @@ float read_float(const Json& j, const std::string& path) {
   double v = j.get<double>();
   if (!std::isfinite(v)) fail(path, "number is not finite");
   if (std::abs(v) > std::numeric_limits<float>::max()) {
-    fail(path, "number " + number(v) + " is out of range for a 32-bit float");
+    fail(path, "number " + format_number(v) + " is out of range for a 32-bit float");
   }
   // One bound for every number of the format: no key needs more, and products of two such numbers
   // (a colour times an intensity, a position less another) stay far inside float range, so no
   // NaN or infinity can come of a finite value in the file.
   if (std::abs(v) > kMaxNumber) {
-    fail(path, "number " + number(v) + " is beyond the scene file's bound of +-" +
-                   number(kMaxNumber));
+    fail(path, "number " + format_number(v) + " is beyond the scene file's bound of +-" +
+                   format_number(kMaxNumber));
   }
   return static_cast<float>(v);
 }
 
 float read_positive(const Json& j, const std::string& path) {
   float v = read_float(j, path);
-  if (!(v > 0.0f)) fail(path, "must be > 0, got " + number(v));
+  if (!(v > 0.0f)) fail(path, "must be > 0, got " + format_number(v));
   return v;
 }
 
 float read_non_negative(const Json& j, const std::string& path) {
   float v = read_float(j, path);
-  if (!(v >= 0.0f)) fail(path, "must be >= 0, got " + number(v));
+  if (!(v >= 0.0f)) fail(path, "must be >= 0, got " + format_number(v));
   return v;
 }
 
@@ -262,12 +256,12 @@ glm::vec3 read_direction(const Json& j, const std::string& path) {
 void check_camera(const Camera& cam, const Json& j, const std::string& path) {
   if (!(cam.far > cam.near)) {
     fail(child(path, find(j, "far") ? "far" : "near"),
-         "far (" + number(cam.far) + ") must be greater than near (" + number(cam.near) + ")");
+         "far (" + format_number(cam.far) + ") must be greater than near (" + format_number(cam.near) + ")");
   }
   if (double(cam.far) / double(cam.near) > kMaxFarNearRatio) {
     fail(child(path, find(j, "far") ? "far" : "near"),
-         "far / near is " + number(double(cam.far) / double(cam.near)) + ", over " +
-             number(kMaxFarNearRatio) + ": the projection has no depth precision left (raise near)");
+         "far / near is " + format_number(double(cam.far) / double(cam.near)) + ", over " +
+             format_number(kMaxFarNearRatio) + ": the projection has no depth precision left (raise near)");
   }
   const glm::dvec3 view = glm::dvec3(cam.target) - glm::dvec3(cam.position);
   if (!(glm::length(view) > 0.0)) fail(child(path, "target"), "equals the camera position");
@@ -286,7 +280,7 @@ void read_camera(const Json& j, const std::string& path, Camera& cam) {
   if (const Json* v = find(j, "fov_y_deg")) {
     cam.fov_y_deg = read_float(*v, child(path, "fov_y_deg"));
     if (!(cam.fov_y_deg > 0.0f && cam.fov_y_deg < 180.0f)) {
-      fail(child(path, "fov_y_deg"), "must be in (0, 180), got " + number(cam.fov_y_deg));
+      fail(child(path, "fov_y_deg"), "must be in (0, 180), got " + format_number(cam.fov_y_deg));
     }
   }
   if (const Json* v = find(j, "near")) cam.near = read_positive(*v, child(path, "near"));
@@ -330,7 +324,7 @@ CameraPath read_camera_path(const Json& j, const std::string& path, const Camera
     CameraKey key = read_camera_key(j[i], at, cam);
     if (i > 0 && !(key.time > out.keys.back().time)) {
       fail(child(at, "time"), "must be greater than " + child(element(path, i - 1), "time") + " (" +
-                                  number(out.keys.back().time) + "), got " + number(key.time));
+                                  format_number(out.keys.back().time) + "), got " + format_number(key.time));
     }
     out.keys.push_back(key);
   }
@@ -494,13 +488,13 @@ Volume read_volume(const Json& j, const std::string& path) {
     const std::string at = child(path, "falloff_start");
     vol.falloff_start = read_float(*v, at);
     if (!(vol.falloff_start >= 0.0f && vol.falloff_start < 1.0f)) {
-      fail(at, "must be in [0, 1), got " + number(vol.falloff_start));
+      fail(at, "must be in [0, 1), got " + format_number(vol.falloff_start));
     }
   }
   if (const Json* v = find(j, "scale_bias")) {
     const std::string at = child(path, "scale_bias");
     vol.scale_bias = read_float(*v, at);
-    if (!(vol.scale_bias >= 1.0f)) fail(at, "must be >= 1, got " + number(vol.scale_bias));
+    if (!(vol.scale_bias >= 1.0f)) fail(at, "must be >= 1, got " + format_number(vol.scale_bias));
   }
   return vol;
 }
@@ -590,6 +584,17 @@ void read_settings(const Json& j, const std::string& path, RenderSettings& setti
   if (const Json* v = find(j, "shadows")) read_shadows(*v, child(path, "shadows"), settings);
 }
 
+// True where the file sets settings.GROUP.KEY (read_settings has checked the shapes).
+bool has_setting(const Json& root, const char* group, const char* key) {
+  const Json* settings = find(root, "settings");
+  const Json* g = settings ? find(*settings, group) : nullptr;
+  return g && find(*g, key);
+}
+
+bool is_builtin(const Json& root) {
+  return find(root, "gltf")->get_ref<const std::string&>().rfind(kBuiltinPrefix, 0) == 0;
+}
+
 // `gltf` is `builtin:NAME` or a glTF path relative to the scene file's folder.
 Scene load_base_scene(const Json& root, const std::string& base_dir, const LoadOptions& options) {
   const Json* gltf = find(root, "gltf");
@@ -646,6 +651,7 @@ Scene read_scene(const Json& root, const std::string& file, const std::string& b
     if (!find(root, "camera"))
       scene.camera = frame_bounds(scene_bounds(scene), scene.camera.fov_y_deg);
   }
+  const Bounds model_bounds = scene_bounds(scene);  // the model's own size, before any floor
   if (const Json* v = find(root, "floor")) add_floor(scene, read_floor(*v, "floor"));
   if (const Json* v = find(root, "camera")) read_camera(*v, "camera", scene.camera);
   if (const Json* v = find(root, "camera_path"))
@@ -657,6 +663,11 @@ Scene read_scene(const Json& root, const std::string& file, const std::string& b
     scene.drop_shadow = read_drop_shadow(*v, "drop_shadow", scene);
   if (const Json* v = find(root, "shadow_cookie")) read_shadow_cookie(*v, "shadow_cookie", scene);
   if (const Json* v = find(root, "settings")) read_settings(*v, "settings", scene.settings);
+  // A builtin scene sets its own; a glTF's follow its size where the file leaves them unset.
+  if (!is_builtin(root)) {
+    fit_settings_to_scene_size(scene, model_bounds, !has_setting(root, "ssao", "radius"),
+                               !has_setting(root, "shadows", "max_distance"));
+  }
   scene.source = file;
   return scene;
 }

@@ -32,6 +32,21 @@ void apply_default_lighting(Scene& scene) {
   scene.settings = lit.settings;
 }
 
+void fit_settings_to_scene_size(Scene& scene, const Bounds& bounds, bool fit_radius,
+                                bool fit_max_distance) {
+  const float diagonal = glm::length(bounds.max - bounds.min);
+  if (!(diagonal > 0.0f) || !std::isfinite(diagonal)) return;  // nothing drawn: keep the defaults
+  RenderSettings& s = scene.settings;
+  if (fit_radius) {
+    s.ssao_radius = diagonal * kSsaoRadiusPerDiagonal;
+    s.ssao_radius_from_size = true;
+  }
+  if (fit_max_distance) {
+    s.shadow_max_distance = diagonal * kShadowReachPerDiagonal;
+    s.shadow_max_distance_from_size = true;
+  }
+}
+
 Result<Scene> load_scene(const std::string& spec) {
   return load_scene(spec, LoadOptions{});
 }
@@ -42,7 +57,10 @@ Result<Scene> load_scene(const std::string& spec, const LoadOptions& options) {
   if (ends_with_ci(spec, ".json")) return load_scene_file(spec, options);
   if (ends_with_ci(spec, ".gltf") || ends_with_ci(spec, ".glb")) {
     auto scene = load_gltf(spec, options);
-    if (scene) apply_default_lighting(*scene);
+    if (scene) {
+      apply_default_lighting(*scene);
+      fit_settings_to_scene_size(*scene, scene_bounds(*scene), true, true);
+    }
     return scene;
   }
   return bad_input(spec +
@@ -68,7 +86,9 @@ Bounds scene_bounds(const Scene& scene) {
 // bracket the sphere with room to spare (far / near stays below ~100 for any fov).
 Camera frame_bounds(const Bounds& b, float fov_y_deg) {
   const float fov = std::clamp(fov_y_deg, 1.0f, 179.0f);
-  const float radius = std::max(0.5f * glm::length(b.max - b.min), 1e-3f);
+  // Any size frames the same way (a millimetre model as a kilometre one); a single point gets 1 mm.
+  float radius = 0.5f * glm::length(b.max - b.min);
+  if (!(radius > 0.0f)) radius = 1e-3f;
   const float dist = 1.1f * radius / std::sin(glm::radians(0.5f * fov));
   Camera cam;
   cam.target = b.center();

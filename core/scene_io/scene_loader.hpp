@@ -29,4 +29,14 @@ Bounds scene_bounds(const Scene& scene);
 // until a scene file says otherwise.
 void apply_default_lighting(Scene& scene);
 
+// A model's units are its author's: millimetres, metres or kilometres. Where a file leaves
+// settings.ssao.radius or settings.shadows.max_distance unset, they follow the diagonal of `bounds`
+// (the model's, before any floor) in builtin:default's own proportions: its 0.5 m and 80 m over
+// its bounds' diagonal of sqrt(825) m (20 x 5 x 20).
+inline constexpr float kDefaultSceneDiagonal = 28.7228f;
+inline constexpr float kSsaoRadiusPerDiagonal = 0.5f / kDefaultSceneDiagonal;
+inline constexpr float kShadowReachPerDiagonal = 80.0f / kDefaultSceneDiagonal;
+void fit_settings_to_scene_size(Scene& scene, const Bounds& bounds, bool fit_radius,
+                                bool fit_max_distance);
+
 }  // namespace twinlight::core

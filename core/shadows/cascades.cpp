@@ -61,8 +61,13 @@ CascadeFit fit_cascade(const Camera& camera, float aspect, const glm::vec3& sun_
   c.near_split = near_split;
   c.far_split = far_split;
   const glm::vec2 zs = slice_sphere(glm::radians(camera.fov_y_deg), aspect, near_split, far_split);
-  // Rounded up to 1/64 m so that float noise in the split depths cannot change the map's scale.
-  c.radius = std::ceil(zs.y * 64.0f) / 64.0f;
+  // Rounded up so that float noise in the split depths cannot change the map's scale: to 1/64 m,
+  // finer below a metre (a millimetre model's cascades would otherwise all be 1/64 m wide) and
+  // coarser where 1/64 m is below float resolution.
+  const float octave = std::exp2(std::floor(std::log2(std::max(zs.y, 1e-30f))));
+  float step = octave < 1.0f ? octave / 64.0f : 1.0f / 64.0f;
+  step = std::max(step, octave * 0x1p-16f);
+  c.radius = std::ceil(zs.y / step) * step;
   const glm::vec3 forward = glm::normalize(camera.target - camera.position);
   const glm::vec3 center_world = camera.position + forward * zs.x;
   const glm::mat3 rot = light_rotation(sun_from);

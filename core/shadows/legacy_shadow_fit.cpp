@@ -56,8 +56,11 @@ LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, flo
   if (!p.enabled) return p;
   const glm::mat4 light = light_basis(scene.sun.from);
   const Box3 all = scene_box(scene, light);
-  const Box3 seen = frustum_box(camera, aspect, light * glm::inverse(view),
-                                std::min(camera.far, settings.max_distance));
+  const float reach = settings.max_distance > 0.0f              ? settings.max_distance
+                      : scene.settings.shadow_max_distance > 0.0f ? scene.settings.shadow_max_distance
+                                                                  : 60.0f;
+  const Box3 seen =
+      frustum_box(camera, aspect, light * glm::inverse(view), std::min(camera.far, reach));
   glm::vec2 lo = glm::max(glm::vec2(all.min), glm::vec2(seen.min));
   glm::vec2 hi = glm::min(glm::vec2(all.max), glm::vec2(seen.max));
   if (lo.x >= hi.x || lo.y >= hi.y) lo = glm::vec2(all.min), hi = glm::vec2(all.max);
@@ -67,7 +70,8 @@ LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, flo
   const float side = std::ceil(span / step) * step;
   p.texel_world = side / float(p.resolution);
   const glm::vec2 centre = glm::floor(0.5f * (lo + hi) / p.texel_world) * p.texel_world;
-  const float pad = 0.5f;
+  // Room beyond the casters along the sun, in proportion to their depth so any size fits alike.
+  const float pad = 0.02f * (all.max.z - all.min.z);
   const float near = -all.max.z - pad, far = -all.min.z + pad;
   p.depth_range = far - near;
   const float h = 0.5f * side;

@@ -22,7 +22,9 @@ struct LegacyShadowSettings {
   bool enabled = true;
   int resolution = 512;  // texels a side, a power of two (GL 1.4 textures); one tile at 640x480 is
                          // 512x480, so the map costs two scene draws
-  float max_distance = 60.0f;  // metres of view depth covered (less when the camera's far is)
+  // View depth covered (less when the camera's far is); 0: the scene's
+  // settings.shadows.max_distance where it has one (set, or from its size), else 60 m.
+  float max_distance = 0.0f;
   float polygon_offset_factor = 1.5f;  // glPolygonOffset while rendering the map (slope bias)
   float polygon_offset_units = 4.0f;
   // Percentage-closer filtering in one pass: the map is looked up on this many texture units

@@ -425,7 +425,7 @@ TEST_F(SmallGltf, required_extensions_this_loader_cannot_read_are_refused) {
   EXPECT_EQ(load_ok(write()).triangle_count(), 2u) << "used but not required: the plain data";
   model_["extensionsRequired"] = {"KHR_draco_mesh_compression"};
   EXPECT_NE(load_error(write()).find(
-                "requires extension KHR_draco_mesh_compression, which twinlight does not support"),
+                "requires extension KHR_draco_mesh_compression, which twinlight does not implement"),
             std::string::npos);
 }
 
