@@ -37,7 +37,6 @@ void ShadowCascadePass::release() {
 void ShadowCascadePass::ensure(int resolution, int layers) {
   if (tex_ && resolution == resolution_ && layers == layers_) return;
   release();
-  auto& gl = d_.gl;
   // Hardware 2x2 compare per tap; outside a cascade's square the border is the far plane, so a
   // lookup there reads lit.
   tex_ = d_.create_texture({.format = GL_DEPTH_COMPONENT32F,

@@ -1,10 +1,12 @@
 #include "platforms/context/session.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "backend_legacy/legacy_backend.hpp"
 #include "backend_modern/modern_backend.hpp"
 #include "core/plan/null_backend.hpp"
+#include "platforms/context/frame_memory.hpp"
 
 namespace twinlight::platform {
 namespace {
@@ -15,8 +17,8 @@ Attempt try_pair(bool modern, PlatformKind kind, const SessionDesc& d) {
   ContextDesc cd;
   cd.platform = kind;
   cd.profile = modern ? Profile::kCore45 : Profile::kCompatibility;
-  cd.width = d.width;
-  cd.height = d.height;
+  cd.width = modern ? d.width : std::max(d.width, legacy::kMinFramebufferSide);
+  cd.height = modern ? d.height : std::max(d.height, legacy::kMinFramebufferSide);
   cd.color_bits = modern ? 8 : 16;
   auto ctx = create_context(cd);
   if (!ctx) return ctx.error();
@@ -99,6 +101,12 @@ core::Result<Session> open_session(const SessionDesc& desc) {
     s.reason = "null, no GL context (asked for null: it records what it would draw)";
     return s;
   }
+  // Auto is checked at modern's cost: that is the backend it tries first.
+  const bool legacy = desc.backend == BackendChoice::kLegacy;
+  auto fits = check_frame_memory(desc.width, desc.height,
+                                 legacy ? kLegacyBytesPerPixel : kModernBytesPerPixel,
+                                 legacy ? "legacy" : "modern");
+  if (!fits) return fits.error();
   std::string why;
   if (desc.backend != BackendChoice::kAuto) {
     const bool modern = desc.backend == BackendChoice::kModern;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Runs one libFuzzer target of build/fuzz with a seed corpus taken from the assets at run time.
+# Runs one libFuzzer target of build/fuzz with a seed corpus: the minimised corpus kept in
+# tests/fuzz/corpus/NAME (what earlier long runs grew, merged with -merge=1) and the assets.
 #   tests/fuzz/run.sh gltf|scene_file [libFuzzer flags...]
-# The corpus grows in build/fuzz/corpus/NAME (seeds copied there first, the assets untouched);
+# The corpus grows in build/fuzz/corpus/NAME (seeds copied there first, the repository untouched);
 # crashes land in build/fuzz/artifacts/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -10,6 +11,9 @@ shift
 assets=${TWINLIGHT_ASSETS:-$PWD/tests/assets}
 corpus=build/fuzz/corpus/$name
 mkdir -p "$corpus" build/fuzz/artifacts
+if [ -d "tests/fuzz/corpus/$name" ]; then
+  cp -n tests/fuzz/corpus/"$name"/* "$corpus/" 2>/dev/null || true
+fi
 if [ "$name" = gltf ]; then
   # Every model and malformed file under 1 MiB (the large scans only slow each execution).
   find "$assets/models" "$assets/malformed" -type f \( -name '*.gltf' -o -name '*.glb' \) -size -1024k \

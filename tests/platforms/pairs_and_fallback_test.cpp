@@ -146,6 +146,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"render --aov depth --aov-dir /dev/null", 2, "is not a folder"},
         BadInput{"render --scene " TWINLIGHT_TEST_SCENES "/ortho_camera.gltf --camera Top", 2,
                  "camera 'Top' (orthographic) skipped: only perspective cameras are supported"},
+        // A frame larger than the memory left to the process: refused before a context exists.
+        BadInput{"render --size 8192x8192", 2, "modern frame needs about 14.8 GB of memory",
+                 "prlimit --data=2000000000"},
+        BadInput{"render --backend legacy --size 8192x8192", 2,
+                 "legacy frame needs about 6.0 GB of memory", "prlimit --data=2000000000"},
+        BadInput{"bench --size 8192x8192", 2, "frame needs about", "prlimit --data=2000000000"},
         BadInput{"sh --normal 0,0,0", 2, "--normal"},
         BadInput{"sh --normal 1,nan,0", 2, "--normal"},
         BadInput{"render --backend modern --platform egl", 3, "EGL", "TWINLIGHT_DISABLE_EGL=1"}),

@@ -27,10 +27,7 @@ void add_allow_outside_files(CLI::App* cmd, bool& allow) {
 }
 
 int report(const core::Error& e) {
-  std::string line = e.message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
+  const std::string line = core::one_line(e.message);
   std::fprintf(stderr, "twinlight: %s\n", line.c_str());
   return exit_code(e.kind);
 }

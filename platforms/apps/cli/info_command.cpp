@@ -1,9 +1,10 @@
 // twinlight info: what a scene holds once loaded: objects, triangles, world bounds, textures, the
-// camera and the loader's notes. It is how a scene file's `transform`, `floor` and `camera` are
+// camera, the settings that follow the scene's size, and the loader's notes. It is how a scene file's `transform`, `floor` and `camera` are
 // chosen for a model made elsewhere.
 #include <cstdio>
 
 #include "core/scene_io/scene_loader.hpp"
+#include "core/shadows/cascades.hpp"
 #include "platforms/apps/cli/commands.hpp"
 #include "platforms/apps/cli/common.hpp"
 
@@ -29,6 +30,16 @@ int run_info(const InfoOptions& o) {
   std::printf("camera position %.4g %.4g %.4g target %.4g %.4g %.4g fov %.4g near %.4g far %.4g\n",
               c.position.x, c.position.y, c.position.z, c.target.x, c.target.y, c.target.z,
               c.fov_y_deg, c.near, c.far);
+  // The size-dependent settings as this scene resolves them, and where each came from.
+  const core::RenderSettings& rs = scene->settings;
+  const core::ShadowSettings shadows = core::resolve_shadow_settings({}, rs);
+  const auto source = [](bool from_size, bool set) {
+    return from_size ? "from the scene's size" : set ? "set" : "default";
+  };
+  std::printf("ssao radius %.4g (%s)\n", rs.ssao_radius,
+              source(rs.ssao_radius_from_size, rs.ssao_radius != core::RenderSettings{}.ssao_radius));
+  std::printf("shadows max_distance %.4g (%s)\n", shadows.max_distance,
+              source(rs.shadow_max_distance_from_size, rs.shadow_max_distance > 0.0f));
   for (const core::Texture& t : scene->textures)
     std::printf("texture %s %dx%d\n", t.name.c_str(), t.width, t.height);
   for (const auto& [name, cam] : scene->cameras) std::printf("gltf camera %s\n", name.c_str());
