@@ -20,8 +20,29 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   return 0;
 }
 
+namespace {
+
+// A builtin town of many blocks is valid input that takes up to a second to build (116k objects
+// at 4,000 blocks): once the fuzzer finds one, most of its executions go there and the run
+// crawls. The town's own tests cover its size; here it stays at most kMaxFuzzTownBlocks.
+constexpr long kMaxFuzzTownBlocks = 64;
+
+bool names_a_large_town(const std::string& text) {
+  for (size_t at = text.find("blocks="); at != std::string::npos; at = text.find("blocks=", at + 1)) {
+    long n = 0;
+    for (size_t i = at + 7; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i) {
+      n = 10 * n + (text[i] - '0');
+      if (n > kMaxFuzzTownBlocks) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
+  if (names_a_large_town(text)) return 0;
   core::LoadOptions options;
   options.memory_cap_bytes = 256ull << 20;
   core::Result<core::Scene> r =
