@@ -12,6 +12,7 @@
 #include "core/plan/frame_plan.hpp"
 #include "core/scene_io/scene_loader.hpp"
 #include "core/shadows/shadow_caster_cache.hpp"
+#include "core/reference/shadow_error.hpp"
 #include "core/reference/shadow_truth.hpp"
 #include "core/reference/stats.hpp"
 #include "platforms/context/session.hpp"
@@ -23,8 +24,9 @@ struct Run {
   int resolution = 0;
   core::ShadowCasterCache cache;
   std::map<core::Pass, std::vector<double>> pass_ms;
-  double cost_ms = 0, mean_abs_pct = NAN, wrong_pct = NAN;
+  double cost_ms = 0, mean_abs_pct = NAN, wrong_pct = NAN;  // over surfaces facing the sun
   size_t pixels = 0;
+  core::ShadowError error;
 };
 
 bool is_shadow_pass(core::Pass p) {
@@ -79,26 +81,17 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
     ps.shadows.resolution = r.resolution;
     const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
     core::FrameRequest aov_req;
-    aov_req.aovs = {core::AovId::kShadow, core::AovId::kDepth};
+    aov_req.aovs = {core::AovId::kShadow, core::AovId::kDepth, core::AovId::kDirect};
     aov_req.read_color = false;
     auto frame = session->backend->render(plan, aov_req);
     if (!frame) return report(frame.error());
-    const core::Aov& s = frame->aovs.at(core::AovId::kShadow);
-    const core::Aov& d = frame->aovs.at(core::AovId::kDepth);
-    double abs_sum = 0;
-    size_t wrong = 0;
-    for (size_t q = 0; q < d.data.size(); ++q) {
-      const float zr = ref.depth.data[q], zb = d.data[q];
-      if (zr <= 0.0f || zb <= 0.0f || std::abs(zr - zb) > 0.005f * zr) continue;
-      const float e = std::abs(s.data[q] - ref.visibility.data[q]);
-      abs_sum += e;
-      wrong += e > 0.5f;
-      ++r.pixels;
-    }
-    if (r.pixels) {
-      r.mean_abs_pct = 100.0 * abs_sum / double(r.pixels);
-      r.wrong_pct = 100.0 * double(wrong) / double(r.pixels);
-    }
+    // Measured where it shows, on surfaces facing the sun; every covered pixel kept beside it.
+    r.error = core::shadow_error(frame->aovs.at(core::AovId::kShadow),
+                                 frame->aovs.at(core::AovId::kDepth),
+                                 frame->aovs.at(core::AovId::kDirect), ref);
+    r.pixels = r.error.lit_facing.pixels;
+    r.mean_abs_pct = 100.0 * r.error.lit_facing.mean_abs;
+    r.wrong_pct = 100.0 * r.error.lit_facing.wrong_share;
     nlohmann::json rj;
     rj["cost_ms"] = r.cost_ms;
     for (const auto& [name, v] : r.pass_ms) {
@@ -107,6 +100,10 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
     rj["mean_abs_error_pct"] = r.mean_abs_pct;
     rj["wrong_pct"] = r.wrong_pct;
     rj["pixels"] = r.pixels;
+    rj["over"] = "covered pixels facing the sun (direct > 0)";
+    rj["all_covered"] = {{"mean_abs_error_pct", 100.0 * r.error.all.mean_abs},
+                         {"wrong_pct", 100.0 * r.error.all.wrong_share},
+                         {"pixels", r.error.all.pixels}};
     j["resolutions"][std::to_string(r.resolution)] = rj;
   }
   const double ratio = runs[1].cost_ms > 0 ? runs[0].cost_ms / runs[1].cost_ms : NAN;
@@ -116,10 +113,12 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
   j["wrong_512_minus_2048_points"] = runs[0].wrong_pct - runs[1].wrong_pct;
   j["targets"] = {{"cost_ratio_max", 0.25}, {"error_points_max", 0.5}};
   std::printf(
-      "resolution  shadow ms (cascades + mask)  mean |shadow - reference|  wrong side of 0.5\n");
+      "resolution  shadow ms (cascades + mask)  mean |shadow - reference|  wrong side of 0.5"
+      "  (surfaces facing the sun; every covered pixel)\n");
   for (const Run& r : runs) {
-    std::printf("%4d x %-4d %12.3f %24.3f %% %18.3f %%\n", r.resolution, r.resolution, r.cost_ms,
-                r.mean_abs_pct, r.wrong_pct);
+    std::printf("%4d x %-4d %12.3f %18.3f %% (%.3f %%) %12.3f %% (%.3f %%)\n", r.resolution,
+                r.resolution, r.cost_ms, r.mean_abs_pct, 100.0 * r.error.all.mean_abs, r.wrong_pct,
+                100.0 * r.error.all.wrong_share);
   }
   std::printf(
       "512 / 2048 cost: %.3fx (target <= 0.25x); error 512 - 2048: %+.3f points "

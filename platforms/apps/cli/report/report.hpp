@@ -81,8 +81,9 @@ struct VolumeRow {
 
 struct ShadowRow {
   std::string backend;
-  double error = 0, added_ms = 0;  // error NaN when no pixel counts
+  double error = 0, added_ms = 0;  // error: over surfaces facing the sun; NaN when none counts
   size_t pixels = 0;
+  double error_all = 0;  // over every covered pixel, back faces included (raw)
 };
 
 // Every figure, each against its truth.

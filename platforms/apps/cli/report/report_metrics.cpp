@@ -6,6 +6,7 @@
 
 #include "core/reference/ao_cosine_truth.hpp"
 #include "core/reference/ao_truth.hpp"
+#include "core/reference/shadow_error.hpp"
 #include "core/reference/ssao_error.hpp"
 #include "core/reference/stats.hpp"
 #include "core/sh/volume.hpp"
@@ -73,18 +74,14 @@ std::vector<SsaoRow> ssao_rows(const Collected& c, const core::Aov* volumetric,
 }
 
 // The shadow AOV against shadow_reference over pixels where the backend and the rays hit a
-// surface at the same depth (0.5%).
+// surface at the same depth (0.5%): on surfaces facing the sun, and over all of them (raw).
 ShadowRow shadow_row(const BackendRun& r, const core::ShadowReference& sref) {
-  const core::Aov& s = r.aov_frame.aovs.at(core::AovId::kShadow);
-  const core::Aov& d = r.aov_frame.aovs.at(core::AovId::kDepth);
-  ShadowRow row{r.name, 0.0, r.timed.frame_ms - r.timed_no_shadows.frame_ms, 0};
-  for (size_t q = 0; q < d.data.size(); ++q) {
-    const float zr = sref.depth.data[q], zb = d.data[q];
-    if (zr <= 0.0f || zb <= 0.0f || std::abs(zr - zb) > 0.005f * zr) continue;
-    row.error += std::abs(s.data[q] - sref.visibility.data[q]);
-    ++row.pixels;
-  }
-  row.error = row.pixels ? row.error / row.pixels : kNaN;
+  const auto& a = r.aov_frame.aovs;
+  const core::ShadowError e = core::shadow_error(a.at(core::AovId::kShadow), a.at(core::AovId::kDepth),
+                                                 a.at(core::AovId::kDirect), sref);
+  ShadowRow row{r.name, e.lit_facing.mean_abs, r.timed.frame_ms - r.timed_no_shadows.frame_ms,
+                e.lit_facing.pixels};
+  row.error_all = e.all.mean_abs;
   return row;
 }
 
@@ -118,7 +115,7 @@ Metrics metrics(const ReportOptions& o, const Collected& c) {
   }
   m.shadow_ref = core::shadow_reference(c.scene, c.plan);
   for (const BackendRun& r : c.runs) {
-    if (has(r, core::AovId::kShadow) && has(r, core::AovId::kDepth))
+    if (has(r, core::AovId::kShadow) && has(r, core::AovId::kDepth) && has(r, core::AovId::kDirect))
       m.shadow_rows.push_back(shadow_row(r, m.shadow_ref));
   }
   return m;
