@@ -115,6 +115,18 @@ std::vector<float> read_attribute(const GltfModel& g, int index, int type, const
                              name, cap);
 }
 
+// An attribute other than POSITION, which must have one element per vertex.
+template <class Vec>
+std::vector<Vec> vertex_attribute(const GltfModel& g, int index, int type, const char* semantic,
+                                  size_t vertices, const std::string& what, uint64_t cap) {
+  std::vector<Vec> v = as_vectors<Vec>(read_attribute(g, index, type, semantic, what, cap));
+  if (v.size() != vertices) {
+    gltf_fail(what + ": " + semantic + " has " + str(v.size()) + " elements, POSITION has " +
+              str(vertices));
+  }
+  return v;
+}
+
 // glTF 3.7.2.2: a morph target holds displacements, and a mesh drawn without animation takes the
 // pose base + sum_k w_k * target_k under its default weights (the node's, else the mesh's).
 // `values` is the base attribute, one element a vertex; targets without `semantic` add nothing.
@@ -195,12 +207,8 @@ std::optional<Mesh> convert_primitive(const GltfModel& g, const tinygltf::Primit
   check_triangles(mesh.indices, mesh.positions.size(), what);
   auto uv = p.attributes.find("TEXCOORD_0");
   if (uv != p.attributes.end()) {
-    mesh.uvs = as_vectors<glm::vec2>(
-        read_attribute(g, uv->second, TINYGLTF_TYPE_VEC2, "TEXCOORD_0", what, cap));
-    if (mesh.uvs.size() != mesh.positions.size()) {
-      gltf_fail(what + ": TEXCOORD_0 has " + str(mesh.uvs.size()) + " elements, POSITION has " +
-                str(mesh.positions.size()));
-    }
+    mesh.uvs = vertex_attribute<glm::vec2>(g, uv->second, TINYGLTF_TYPE_VEC2, "TEXCOORD_0",
+                                           mesh.positions.size(), what, cap);
   }
   morph(g, p, weights, "POSITION", TINYGLTF_TYPE_VEC3, mesh.positions, what, cap);
   morph(g, p, weights, "TEXCOORD_0", TINYGLTF_TYPE_VEC2, mesh.uvs, what, cap);
@@ -209,12 +217,8 @@ std::optional<Mesh> convert_primitive(const GltfModel& g, const tinygltf::Primit
   if (normal == p.attributes.end()) {
     make_flat_normals(mesh);
   } else {
-    mesh.normals = as_vectors<glm::vec3>(
-        read_attribute(g, normal->second, TINYGLTF_TYPE_VEC3, "NORMAL", what, cap));
-    if (mesh.normals.size() != mesh.positions.size()) {
-      gltf_fail(what + ": NORMAL has " + str(mesh.normals.size()) + " elements, POSITION has " +
-                str(mesh.positions.size()));
-    }
+    mesh.normals = vertex_attribute<glm::vec3>(g, normal->second, TINYGLTF_TYPE_VEC3, "NORMAL",
+                                               mesh.positions.size(), what, cap);
     morph(g, p, weights, "NORMAL", TINYGLTF_TYPE_VEC3, mesh.normals, what, cap);
     normalize_normals(mesh.normals, what + " NORMAL");
   }
