@@ -1,13 +1,12 @@
 #include "core/scene_io/gltf_loader.hpp"
 #include "core/base/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <algorithm>
 #include <map>
-#include <set>
-#include <numeric>
 #include <optional>
+#include <set>
 #include <span>
 #include <utility>
 #include <vector>
@@ -422,7 +421,8 @@ class SceneBuilder {
     check_finite(f, 4, label + " baseColorFactor");
     // glTF 5.22: each in [0, 1]. A factor of 3e38 would make the colour infinite.
     for (double c : f) {
-      if (c < 0.0 || c > 1.0) gltf_fail(label + " baseColorFactor " + format_number(c) + " is outside [0, 1]");
+      if (c < 0.0 || c > 1.0)
+        gltf_fail(label + " baseColorFactor " + format_number(c) + " is outside [0, 1]");
     }
     Material mat;
     mat.name = gm.name;

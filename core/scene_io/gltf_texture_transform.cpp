@@ -9,7 +9,8 @@ double number(const tinygltf::Value& v, const std::string& what) {
   if (!v.IsNumber()) gltf_fail(what + " is not a number");
   const double d = v.GetNumberAsDouble();
   // Texture coordinates are floats: a value past float range would make them Inf.
-  if (!std::isfinite(d) || std::abs(d) > 1e9) gltf_fail(what + " is not a finite number within +-1e9");
+  if (!std::isfinite(d) || std::abs(d) > 1e9)
+    gltf_fail(what + " is not a finite number within +-1e9");
   return d;
 }
 
@@ -32,7 +33,8 @@ std::optional<UvTransform> texture_transform(const tinygltf::ExtensionMap& exten
   UvTransform t;
   if (ext.Has("offset")) offset = pair(ext.Get("offset"), at + " offset");
   if (ext.Has("scale")) scale = pair(ext.Get("scale"), at + " scale");
-  if (ext.Has("rotation")) rotation = static_cast<float>(number(ext.Get("rotation"), at + " rotation"));
+  if (ext.Has("rotation"))
+    rotation = static_cast<float>(number(ext.Get("rotation"), at + " rotation"));
   if (ext.Has("texCoord")) {
     const tinygltf::Value& tc = ext.Get("texCoord");
     if (!tc.IsInt() || tc.Get<int>() < 0) gltf_fail(at + " texCoord is not a non-negative integer");

@@ -45,7 +45,7 @@ std::optional<uint64_t> available_memory_bytes() {
 }
 
 core::Status check_frame_memory(int width, int height, uint64_t bytes_per_pixel,
-                                      const char* backend) {
+                                const char* backend) {
   const std::optional<uint64_t> avail = available_memory_bytes();
   if (!avail) return {};  // nothing to check against: the allocation itself will say
   const uint64_t need = uint64_t(width) * uint64_t(height) * bytes_per_pixel;

@@ -22,6 +22,6 @@ std::optional<uint64_t> available_memory_bytes();
 
 // Bad input (exit 2) when `width` x `height` at `bytes_per_pixel` needs more than is available.
 core::Status check_frame_memory(int width, int height, uint64_t bytes_per_pixel,
-                                      const char* backend);
+                                const char* backend);
 
 }  // namespace twinlight::platform

@@ -68,7 +68,9 @@ TEST_P(ModelScale, millimetres_and_kilometres_light_as_metres_do) {
     double scale;
     double tolerance;  // of the shadowed share, against the metre's
   };
-  const Case cases[] = {{1.0, 0.0}, {0x1p-10, 0.002}, {0x1p13, 0.002}, {1e-3, 0.02}, {1e4, 0.02}};
+  // Measured: at most 0.0014 apart at powers of two (modern's float noise; legacy is identical),
+  // 0.0025 otherwise (legacy at 1 mm); AO identical to four places.
+  const Case cases[] = {{1.0, 0.0}, {0x1p-10, 0.002}, {0x1p13, 0.002}, {1e-3, 0.005}, {1e4, 0.005}};
   Figures metre;
   for (const Case& c : cases) {
     const core::Scene scene = box_at(c.scale);
@@ -90,7 +92,7 @@ TEST_P(ModelScale, millimetres_and_kilometres_light_as_metres_do) {
     }
     EXPECT_NEAR(f.shadowed, metre.shadowed, c.tolerance) << "scale " << c.scale;
     if (modern) {
-      EXPECT_NEAR(f.ao, metre.ao, 0.005) << "scale " << c.scale;
+      EXPECT_NEAR(f.ao, metre.ao, 0.002) << "scale " << c.scale;
     }
   }
 }

@@ -1,6 +1,6 @@
 // twinlight info: what a scene holds once loaded: objects, triangles, world bounds, textures, the
-// camera, the settings that follow the scene's size, and the loader's notes. It is how a scene file's `transform`, `floor` and `camera` are
-// chosen for a model made elsewhere.
+// camera, the settings that follow the scene's size, and the loader's notes. It is how a scene
+// file's `transform`, `floor` and `camera` are chosen for a model made elsewhere.
 #include <cstdio>
 
 #include "core/scene_io/scene_loader.hpp"

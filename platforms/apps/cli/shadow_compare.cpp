@@ -24,9 +24,8 @@ struct Run {
   int resolution = 0;
   core::ShadowCasterCache cache;
   std::map<core::Pass, std::vector<double>> pass_ms;
-  double cost_ms = 0, mean_abs_pct = NAN, wrong_pct = NAN;  // over surfaces facing the sun
-  size_t pixels = 0;
-  core::ShadowError error;
+  double cost_ms = 0;
+  core::ShadowError error;  // against shadow_reference: facing the sun, and every covered pixel
 };
 
 bool is_shadow_pass(core::Pass p) {
@@ -89,17 +88,14 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
     r.error = core::shadow_error(frame->aovs.at(core::AovId::kShadow),
                                  frame->aovs.at(core::AovId::kDepth),
                                  frame->aovs.at(core::AovId::kDirect), ref);
-    r.pixels = r.error.lit_facing.pixels;
-    r.mean_abs_pct = 100.0 * r.error.lit_facing.mean_abs;
-    r.wrong_pct = 100.0 * r.error.lit_facing.wrong_share;
     nlohmann::json rj;
     rj["cost_ms"] = r.cost_ms;
     for (const auto& [name, v] : r.pass_ms) {
       if (is_shadow_pass(name)) rj["passes"][std::string(core::pass_name(name))] = core::median(v);
     }
-    rj["mean_abs_error_pct"] = r.mean_abs_pct;
-    rj["wrong_pct"] = r.wrong_pct;
-    rj["pixels"] = r.pixels;
+    rj["mean_abs_error_pct"] = 100.0 * r.error.lit_facing.mean_abs;
+    rj["wrong_pct"] = 100.0 * r.error.lit_facing.wrong_share;
+    rj["pixels"] = r.error.lit_facing.pixels;
     rj["over"] = "covered pixels facing the sun (direct > 0)";
     rj["all_covered"] = {{"mean_abs_error_pct", 100.0 * r.error.all.mean_abs},
                          {"wrong_pct", 100.0 * r.error.all.wrong_share},
@@ -107,17 +103,20 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
     j["resolutions"][std::to_string(r.resolution)] = rj;
   }
   const double ratio = runs[1].cost_ms > 0 ? runs[0].cost_ms / runs[1].cost_ms : NAN;
-  const double worse = runs[0].mean_abs_pct - runs[1].mean_abs_pct;
+  const double worse =
+      100.0 * (runs[0].error.lit_facing.mean_abs - runs[1].error.lit_facing.mean_abs);
   j["cost_ratio_512_over_2048"] = ratio;
   j["error_512_minus_2048_points"] = worse;
-  j["wrong_512_minus_2048_points"] = runs[0].wrong_pct - runs[1].wrong_pct;
+  j["wrong_512_minus_2048_points"] =
+      100.0 * (runs[0].error.lit_facing.wrong_share - runs[1].error.lit_facing.wrong_share);
   j["targets"] = {{"cost_ratio_max", 0.25}, {"error_points_max", 0.5}};
   std::printf(
       "resolution  shadow ms (cascades + mask)  mean |shadow - reference|  wrong side of 0.5"
       "  (surfaces facing the sun; every covered pixel)\n");
   for (const Run& r : runs) {
     std::printf("%4d x %-4d %12.3f %18.3f %% (%.3f %%) %12.3f %% (%.3f %%)\n", r.resolution,
-                r.resolution, r.cost_ms, r.mean_abs_pct, 100.0 * r.error.all.mean_abs, r.wrong_pct,
+                r.resolution, r.cost_ms, 100.0 * r.error.lit_facing.mean_abs, 100.0 * r.error.all.mean_abs,
+                100.0 * r.error.lit_facing.wrong_share,
                 100.0 * r.error.all.wrong_share);
   }
   std::printf(

@@ -77,8 +77,8 @@ std::vector<SsaoRow> ssao_rows(const Collected& c, const core::Aov* volumetric,
 // surface at the same depth (0.5%): on surfaces facing the sun, and over all of them (raw).
 ShadowRow shadow_row(const BackendRun& r, const core::ShadowReference& sref) {
   const auto& a = r.aov_frame.aovs;
-  const core::ShadowError e = core::shadow_error(a.at(core::AovId::kShadow), a.at(core::AovId::kDepth),
-                                                 a.at(core::AovId::kDirect), sref);
+  const core::ShadowError e = core::shadow_error(
+      a.at(core::AovId::kShadow), a.at(core::AovId::kDepth), a.at(core::AovId::kDirect), sref);
   ShadowRow row{r.name, e.lit_facing.mean_abs, r.timed.frame_ms - r.timed_no_shadows.frame_ms,
                 e.lit_facing.pixels};
   row.error_all = e.all.mean_abs;
@@ -115,7 +115,8 @@ Metrics metrics(const ReportOptions& o, const Collected& c) {
   }
   m.shadow_ref = core::shadow_reference(c.scene, c.plan);
   for (const BackendRun& r : c.runs) {
-    if (has(r, core::AovId::kShadow) && has(r, core::AovId::kDepth) && has(r, core::AovId::kDirect))
+    if (has(r, core::AovId::kShadow) && has(r, core::AovId::kDepth) &&
+        has(r, core::AovId::kDirect))
       m.shadow_rows.push_back(shadow_row(r, m.shadow_ref));
   }
   return m;

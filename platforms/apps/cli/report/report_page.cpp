@@ -153,8 +153,8 @@ void shadows(Html& p, const Metrics& m) {
   p("<p class=\"note\">Truth: shadow_reference (core/reference/shadow_truth.hpp: a ray from each pixel's "
     "surface toward the sun, Embree). Error: mean |shadow AOV - truth| over pixels where the "
     "backend and the primary ray hit the same depth (0.5%) and the surface faces the sun "
-    "(direct &gt; 0), where a shadow reaches the picture; beside it, raw, over every such pixel, "
-    "back faces included. Cost: frame time with every shadow (cascades or the legacy sun map, "
+    "(direct &gt; 0), where a shadow reaches the picture; beside it, raw, over every covered "
+    "pixel, back faces included. Cost: frame time with every shadow (cascades or the legacy sun map, "
     "and the drop shadow) minus without, median of {} each.</p>\n"
     "<table><tr><th>backend</th><th>pixels facing the sun</th><th>mean abs error</th>"
     "<th>raw: every covered pixel</th><th>added ms</th></tr>\n",
