@@ -11,6 +11,7 @@ namespace {
 
 enum : GLint { kModelView = 0, kProjection = 1 };                    // depth.vert
 enum : GLint { kInverseProjection = 0, kViewToBox = 1, kBias = 2 };  // drop_shadow.frag
+enum : GLint { kBoxModelView = 8, kBoxProjection = 9 };              // drop_shadow_box.vert
 
 }  // namespace
 
@@ -27,7 +28,7 @@ core::Status DropShadowPass::init() {
   auto p = build_program(d_, "depth.vert", "depth.frag", "");
   if (!p) return p.error();
   depth_program_ = *p;
-  auto m = build_program(d_, "fullscreen.vert", "drop_shadow.frag", "");
+  auto m = build_program(d_, "drop_shadow_box.vert", "drop_shadow.frag", "");
   if (!m) return m.error();
   mask_program_ = *m;
   d_.gl.CreateVertexArrays(1, &vao_);
@@ -80,12 +81,20 @@ void DropShadowPass::draw_mask(const core::FramePlan& plan, GLuint depth, GLuint
   PassTimer t(d_, frame, core::Pass::kDropShadow, time_passes);
   const core::DropShadowPlan& p = plan.drop_shadow;
   auto& gl = d_.gl;
+  // The box's back faces: one fragment for each pixel whose surface may lie inside it. The box's
+  // clip space is mirrored (its y is world -Z), so which winding faces away follows the sign.
+  const bool mirrored = glm::determinant(glm::mat3(p.box_model_view)) < 0.0f;
   d_.begin_pass({.framebuffer = target,
                  .width = plan.width,
                  .height = plan.height,
-                 .cull = GL_NONE,
+                 .cull = mirrored ? GLenum(GL_BACK) : GLenum(GL_FRONT),
+                 .depth_clamp = true,
                  .color_mask = {GL_FALSE, GL_FALSE, GL_TRUE, GL_FALSE}});  // b: the drop shadow
   gl.UseProgram(mask_program_);
+  gl.ProgramUniformMatrix4fv(mask_program_, kBoxModelView, 1, GL_FALSE,
+                             glm::value_ptr(p.box_model_view));
+  gl.ProgramUniformMatrix4fv(mask_program_, kBoxProjection, 1, GL_FALSE,
+                             glm::value_ptr(plan.projection));
   gl.BindTextureUnit(0, depth);
   gl.BindTextureUnit(1, tex_);
   gl.ProgramUniformMatrix4fv(mask_program_, kInverseProjection, 1, GL_FALSE,
@@ -94,7 +103,7 @@ void DropShadowPass::draw_mask(const core::FramePlan& plan, GLuint depth, GLuint
   gl.ProgramUniform1f(mask_program_, kBias,
                       p.depth_bias / std::max(p.box.top_y - p.box.bottom_y, 1e-6f));
   gl.BindVertexArray(vao_);
-  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  gl.DrawArrays(GL_TRIANGLES, 0, 36);
   gl.BindVertexArray(0);
   gl.BindTextureUnit(0, 0);
   gl.BindTextureUnit(1, 0);

@@ -1,8 +1,9 @@
 // drop_shadow_pass.hpp: the main character's drop shadow on the modern path (the talk's "render
 // it as geometry into the shadow mask"): the caster's depth rendered straight down through the
 // box core planned (core::DropShadowPlan; the greatest depth is kept, so the map holds the
-// caster's lowest surface and the caster never shadows itself), then a deferred pass
-// (shaders/drop_shadow.frag) writing the b channel of the shared AO/shadow target before the 5x5
+// caster's lowest surface and the caster never shadows itself), then the box itself rasterised
+// (its back faces, shaders/drop_shadow_box.vert) running shaders/drop_shadow.frag on its footprint
+// alone, writing the b channel of the shared AO/shadow target before the 5x5
 // cross-bilateral filter: thickness check, one compare, no PCF. Both parts are timed together as
 // drop_shadow.
 #pragma once

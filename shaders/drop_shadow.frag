@@ -1,7 +1,8 @@
 #version 450 core
 // The drop shadow into the shared AO/shadow target's b channel (backend_modern/drop_shadow_pass.hpp;
-// the box and its projection are core::DropShadowPlan's, core/shadows/drop_shadow.hpp). Per pixel: the view
-// position from the depth pre-pass, carried into the box's clip space (a straight-down ortho);
+// the box and its projection are core::DropShadowPlan's, core/shadows/drop_shadow.hpp). It runs on
+// the box's own footprint (drop_shadow_box.vert rasterises the box) and elsewhere b keeps the
+// SSAO pass's 1. Per pixel: the view position from the depth pre-pass, carried into the box's clip space (a straight-down ortho);
 // outside the box's footprint or its thickness (the talk's thickness check: a pit below, a wall
 // above) it is lit; inside, one compare against the caster's LOWEST surface under that texel (the
 // map keeps the greatest depth, 0 where no caster is), so the character never shadows itself. No
