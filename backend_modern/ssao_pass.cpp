@@ -69,8 +69,13 @@ void SsaoPass::ensure(int width, int height) {
   gl.DeleteFramebuffers(kTargets, fbo_);
   gl.DeleteTextures(kTargets, tex_);
   for (int i = 0; i < kTargets; ++i) {
+    // Half floats hold the three terms in [0, 1] to 1/2048 and the view depth the filter
+    // compares to 1/2048 of itself (its threshold, 1/20 of it, is 100 times coarser): half the
+    // bytes a tap of the 32-bit target fetched. The dense reference, a measuring stick, keeps
+    // full floats.
+    const GLenum format = i == kReference ? GL_RGBA32F : GL_RGBA16F;
     tex_[i] = d_.create_texture(
-        {.format = GL_RGBA32F, .width = width, .height = height, .filter = GL_LINEAR});
+        {.format = format, .width = width, .height = height, .filter = GL_LINEAR});
     fbo_[i] = d_.create_framebuffer(tex_[i], false);
   }
   width_ = width;

@@ -4,8 +4,8 @@
 // the SSAO and shadow-mask passes write). Gaussian weights (sigma 1) from core::kBilateralWeights;
 // a tap whose view depth differs from the centre's by more than u_threshold * z0 is rejected and
 // the weights renormalised. One fetch a tap: its three terms and its depth come together (the
-// talk could not fit depth and three terms in 32 bits; a float target holds them), 5 fetches a
-// pass where the depth texture beside the terms took 8.
+// talk could not fit depth and three terms in 32 bits; a half-float RGBA target holds them in 64),
+// 5 fetches a pass where the depth texture beside the terms took 8.
 layout(binding = 0) uniform sampler2D u_input;
 
 layout(location = 1) uniform vec2 u_direction;  // (1, 0) or (0, 1)
