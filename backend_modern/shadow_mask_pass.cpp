@@ -19,6 +19,9 @@ enum : GLint {
   kFarSplit = 4,
   kBias = 12,
   kViewToShadow = 20,
+  kFilter = 28,
+  kPcfTaps = 29,
+  kPcfTile = 33,
 };
 
 }  // namespace
@@ -63,6 +66,9 @@ void ShadowMaskPass::draw(const core::FramePlan& plan, GLuint depth, GLuint shad
   gl.ProgramUniform1i(program_, kCascades, n);
   gl.ProgramUniform1f(program_, kTexel, 1.0f / float(s.resolution));
   gl.ProgramUniform4fv(program_, kPcfWeights, 1, s.pcf_weights.data());
+  gl.ProgramUniform1i(program_, kFilter, s.filter == core::ShadowFilter::kGrid ? 0 : 1);
+  gl.ProgramUniform2fv(program_, kPcfTaps, GLsizei(s.pcf_taps.size()), glm::value_ptr(s.pcf_taps[0]));
+  gl.ProgramUniform1fv(program_, kPcfTile, GLsizei(s.pcf_tile.size()), s.pcf_tile.data());
   if (n > 0) {
     gl.ProgramUniform1fv(program_, kFarSplit, n, far_split.data());
     gl.ProgramUniform3fv(program_, kBias, n, glm::value_ptr(bias[0]));

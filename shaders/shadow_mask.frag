@@ -9,10 +9,14 @@
 //    (|dz/du| + |dz/dv|) * texel, clamped to [min, max]. Where a pixel quad straddles two
 //    cascades (the derivatives mix two maps) or the derivatives are degenerate, the cascade's
 //    static bias is used with no slope.
-// 4. 4x4 taps 1 texel apart, each a hardware 2x2 compare (linear sampler2DArrayShadow), weighted
-//    by the separable Gaussian of core::ShadowPlan::pcf_weights; the 4 corner taps are taken
-//    first, and where they agree fully the other 12 are skipped (measured: the mask pass is most
-//    of the shadow cost on llvmpipe; see twinlight bench --shadow-compare).
+// 4. The filter (core/shadows/pcf_pattern.hpp), every tap a hardware 2x2 compare (linear
+//    sampler2DArrayShadow). u_filter 0, the grid: 4x4 taps 1 texel apart weighted by the separable
+//    Gaussian of core::ShadowPlan::pcf_weights; the 4 corner taps are taken first, and where they
+//    agree fully the other 12 are skipped. u_filter 1, rotated: the 4 taps of
+//    ShadowPlan::pcf_taps, rotated by the pixel's angle in the 4x4 tile, equally weighted; the
+//    bilateral filter after this pass removes the noise. Either way, where the first taps
+//    disagree (a penumbra, or a quad across two surfaces) the slope is taken again from the
+//    pixel's own surface and the taps are retaken with it.
 layout(binding = 0) uniform sampler2D u_depth;               // window depth of the pre-pass
 layout(binding = 1) uniform sampler2DArrayShadow u_shadow;  // one layer per cascade
 
@@ -23,6 +27,9 @@ layout(location = 3) uniform vec4 u_pcf_weights;
 layout(location = 4) uniform float u_far_split[8];
 layout(location = 12) uniform vec3 u_bias[8];  // min, max, static (the map's depth units)
 layout(location = 20) uniform mat4 u_view_to_shadow[8];
+layout(location = 28) uniform int u_filter;          // 0 grid, 1 rotated
+layout(location = 29) uniform vec2 u_pcf_taps[4];    // texels, before rotation
+layout(location = 33) uniform float u_pcf_tile[16];  // radians, row-major 4x4
 
 // Written to g and a (colour mask): g 1 lit, 0 shadowed; a the linear view depth the bilateral
 // filter tests (1e30: background), as ssao.frag writes it, for frames without SSAO.
@@ -71,6 +78,34 @@ bool plane_slope(vec3 dx, vec3 dy, out vec2 slope) {
   return true;
 }
 
+float tap(vec3 s, int ci, vec2 slope, float bias, vec2 o) {
+  return texture(u_shadow, vec4(s.xy + o, float(ci), s.z + dot(slope, o) - bias));
+}
+
+// The first look: the grid's 4 corners, or the whole rotated set. Where all four agree fully
+// (lit or shadowed, most pixels), the grid's 12 others cannot change the answer except for a
+// caster thinner than 2 texels between them.
+float first_taps(vec3 s, int ci, vec2 slope, float bias, mat2 rot) {
+  float sum = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    vec2 o = u_filter == 0 ? vec2((k & 1) != 0 ? 1.5 : -1.5, (k & 2) != 0 ? 1.5 : -1.5)
+                           : rot * u_pcf_taps[k];
+    sum += tap(s, ci, slope, bias, o * u_texel);
+  }
+  return sum * 0.25;
+}
+
+float grid_taps(vec3 s, int ci, vec2 slope, float bias) {
+  float sum = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      vec2 o = vec2(float(i) - 1.5, float(j) - 1.5) * u_texel;
+      sum += u_pcf_weights[i] * u_pcf_weights[j] * tap(s, ci, slope, bias, o);
+    }
+  }
+  return sum;
+}
+
 void main() {
   ivec2 pix = ivec2(gl_FragCoord.xy);
   vec2 size = vec2(textureSize(u_depth, 0));
@@ -94,31 +129,18 @@ void main() {
   if (!border && plane_slope(dx, dy, slope)) bias = slope_bias(slope, b);
   float lit = 1.0;  // the sky, and beyond the last cascade
   if (d < 1.0 && c < u_cascades) {
-    // The 4 corner taps first: where all four agree fully (lit or shadowed, most pixels), the
-    // 12 others cannot change the answer except for a caster thinner than 2 texels between them.
-    float corners = 0.0;
-    for (int k = 0; k < 4; ++k) {
-      vec2 o = vec2((k & 1) != 0 ? 1.5 : -1.5, (k & 2) != 0 ? 1.5 : -1.5) * u_texel;
-      corners += texture(u_shadow, vec4(s.xy + o, float(ci), s.z + dot(slope, o) - bias));
-    }
-    lit = corners * 0.25;
-    if (corners > 0.0 && corners < 4.0) {
-      // A penumbra, or a quad across two surfaces: the slope again, from this pixel's own surface.
+    float a = u_pcf_tile[(pix.y & 3) * 4 + (pix.x & 3)];
+    mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
+    float first = first_taps(s, ci, slope, bias, rot);
+    lit = first;
+    if (first > 0.0 && first < 1.0) {
       vec2 own;
       if (plane_slope(surface_step(pix, ivec2(1, 0), s, size, ci),
                       surface_step(pix, ivec2(0, 1), s, size, ci), own)) {
         slope = own;
         bias = slope_bias(slope, b);
       }
-      lit = 0.0;
-      for (int j = 0; j < 4; ++j) {
-        for (int i = 0; i < 4; ++i) {
-          vec2 o = vec2(float(i) - 1.5, float(j) - 1.5) * u_texel;
-          float ref = s.z + dot(slope, o) - bias;
-          lit += u_pcf_weights[i] * u_pcf_weights[j] *
-                 texture(u_shadow, vec4(s.xy + o, float(ci), ref));
-        }
-      }
+      lit = u_filter == 0 ? grid_taps(s, ci, slope, bias) : first_taps(s, ci, slope, bias, rot);
     }
   }
   o_mask = vec4(lit, lit, lit, d < 1.0 ? z : 1e30);

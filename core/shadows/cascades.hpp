@@ -24,6 +24,7 @@
 #include <glm/glm.hpp>
 
 #include "core/base/scene.hpp"
+#include "core/shadows/pcf_pattern.hpp"
 
 namespace twinlight::core {
 
@@ -52,7 +53,9 @@ struct ShadowSettings {
   float bias_min_texels = 0.35f;
   float bias_max_texels = 6.0f;
   float static_bias_texels = 6.0f;
-  // The 4x4 PCF's Gaussian, in texels (core::ShadowPlan::pcf_weights).
+  // The mask's filter (core/shadows/pcf_pattern.hpp) and the grid's Gaussian, in texels, which
+  // the rotated pattern's spread follows (core::ShadowPlan::pcf_weights, pcf_taps).
+  ShadowFilter filter = ShadowFilter::kRotated;
   float pcf_sigma_texels = 0.75f;
   // The talk's alternation: cascade 1 culled every frame, cascades 2 and 3 on alternate frames
   // (core/shadows/shadow_caster_cache.hpp). A list culled one frame is reused the next, so it is culled

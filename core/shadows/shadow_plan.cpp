@@ -12,18 +12,6 @@
 namespace twinlight::core {
 namespace {
 
-std::array<float, 4> gaussian_pcf_weights(float sigma) {
-  std::array<float, 4> w{};
-  float sum = 0.0f;
-  for (int i = 0; i < 4; ++i) {
-    const float x = (float(i) - 1.5f) / sigma;
-    w[i] = std::exp(-0.5f * x * x);
-    sum += w[i];
-  }
-  for (float& v : w) v /= sum;
-  return w;
-}
-
 // Texture coordinates from clip space: [-1, 1] -> [0, 1] on every axis.
 glm::mat4 clip_to_texture() {
   glm::mat4 m(0.5f);
@@ -98,7 +86,11 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
   plan.enabled = s.enabled;
   plan.resolution = s.resolution;
   plan.pancake = s.pancake;
-  plan.pcf_weights = gaussian_pcf_weights(std::max(s.pcf_sigma_texels, 0.1f));
+  plan.filter = s.filter;
+  const float sigma = std::max(s.pcf_sigma_texels, 0.1f);
+  plan.pcf_weights = grid_pcf_weights(sigma);
+  plan.pcf_taps = rotated_pcf_taps(sigma);
+  plan.pcf_tile = pcf_rotation_tile();
   if (!s.enabled) return plan;
 
   const glm::vec2 range = cascade_depth_range(bounds, draws, view, camera, s.max_distance);

@@ -45,10 +45,14 @@ struct ShadowPlan {
   int resolution = 512;
   Pancake pancake = Pancake::kDepthClamp;
   std::vector<ShadowCascadePlan> cascades;
-  // The 4x4 PCF: taps at -1.5, -0.5, 0.5, 1.5 texels on each axis, each a hardware 2x2 compare,
-  // weighted by a Gaussian (ShadowSettings::pcf_sigma_texels, 0.75) separable in u and v,
-  // normalised.
+  // The mask's filter (core/shadows/pcf_pattern.hpp). kGrid: taps at -1.5, -0.5, 0.5, 1.5 texels
+  // on each axis, each a hardware 2x2 compare, weighted by a Gaussian
+  // (ShadowSettings::pcf_sigma_texels, 0.75) separable in u and v, normalised. kRotated: the
+  // offsets `pcf_taps` in texels, equally weighted, rotated per pixel by `pcf_tile`.
+  ShadowFilter filter = ShadowFilter::kRotated;
   std::array<float, 4> pcf_weights{};
+  std::array<glm::vec2, kRotatedPcfTaps> pcf_taps{};
+  std::array<float, kPcfTileSize * kPcfTileSize> pcf_tile{};
   float cull_ms = 0.0f;  // CPU time planning the shadows (fit + culling)
 };
 

@@ -34,6 +34,7 @@ struct BenchOptions : SessionOptions {
       false;         // off, vo, points, horizon in one run (platforms/apps/cli/ssao_compare.hpp)
   std::string plot;  // with --ssao-compare: the error-against-ms PNG
   float ssao_connect = 0.0f;    // with --ssao-compare: core::SsaoPlan::connect for vo
+  std::string shadow_filter;     // grid|rotated; empty: core's default
   int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
   bool shadow_compare = false;  // 512 against 2048 cascades (platforms/apps/cli/shadow_compare.hpp)
   bool no_occlusion_queries = false;  // core::PlanSettings::occlusion_queries off
@@ -67,6 +68,9 @@ int run_bench(const BenchOptions& o) {
   ps.height = size->second;
   ps.ssao = *ssao;
   ps.shadows.resolution = o.shadow_resolution;
+  auto filter = parse_shadow_filter(o.shadow_filter, session->backend->kind());
+  if (!filter) return report(filter.error());
+  ps.shadows.filter = *filter;
   ps.target = core::plan_target(session->backend->kind());
   ps.occlusion_queries = !o.no_occlusion_queries;
   core::ShadowCasterCache shadow_cache;  // the cascades' alternation, as a running game has it
@@ -212,6 +216,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0.0f, 10.0f));
   cmd->add_option("--shadow-resolution", o->shadow_resolution,
                   "cascade shadow map texels a side (16..8192; default: the scene's, 512)");
+  add_shadow_filter_option(cmd, o->shadow_filter);
   cmd->add_flag("--no-occlusion-queries", o->no_occlusion_queries,
                 "draw every main-view draw without asking (modern; to time the queries' saving)");
   cmd->add_flag("--shadow-compare", o->shadow_compare,
@@ -235,6 +240,11 @@ void add_bench_command(CLI::App& app, int* exit_code) {
     if (o->path && (o->ssao_compare || o->shadow_compare)) {
       *exit_code = report(core::bad_input(
           "--path times the plain bench: not with --ssao-compare or --shadow-compare"));
+      return;
+    }
+    if (o->shadow_compare && !o->shadow_filter.empty()) {
+      *exit_code = report(core::bad_input(
+          "--shadow-filter: --shadow-compare times both filters, grid and rotated"));
       return;
     }
     if (o->shadow_compare) {

@@ -91,6 +91,24 @@ core::Result<platform::SessionDesc> parse_session(const SessionOptions& o) {
   return d;
 }
 
+void add_shadow_filter_option(CLI::App* cmd, std::string& filter) {
+  cmd->add_option("--shadow-filter", filter,
+                  "grid|rotated: the modern shadow mask's filter (default rotated)");
+}
+
+core::Result<core::ShadowFilter> parse_shadow_filter(const std::string& name,
+                                                     core::BackendKind backend) {
+  const core::ShadowFilter fallback = core::ShadowSettings{}.filter;
+  if (name.empty()) return fallback;
+  if (backend == core::BackendKind::kLegacy)
+    return core::bad_input("--shadow-filter " + name +
+                           ": the shadow mask is the modern backend's; legacy filters its sun "
+                           "map in the fixed-function pass");
+  if (name == "grid") return core::ShadowFilter::kGrid;
+  if (name == "rotated") return core::ShadowFilter::kRotated;
+  return core::bad_input("--shadow-filter '" + name + "': expected grid or rotated");
+}
+
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode) {
   if (const auto m = core::parse_ssao_method(mode)) return *m;
   return core::bad_input("--ssao '" + mode + "': expected vo, vo_plain, points, horizon or off");

@@ -8,6 +8,8 @@
 #include <CLI/CLI.hpp>
 
 #include "core/base/error.hpp"
+#include "core/plan/backend.hpp"
+#include "core/shadows/pcf_pattern.hpp"
 #include "core/base/aov.hpp"
 #include "core/plan/frame_plan.hpp"
 #include "core/ssao/ssao_plan.hpp"
@@ -44,5 +46,10 @@ core::Result<platform::SessionDesc> parse_session(const SessionOptions& o);
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode, core::SsaoMethod fallback);
 // A method that must be named: vo, vo_plain, points, horizon or off.
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode);
+// --shadow-filter: grid or rotated, the modern shadow mask's filter (core/shadows/pcf_pattern.hpp).
+// Empty: core's default. Refused on a backend without the mask (legacy), not ignored.
+void add_shadow_filter_option(CLI::App* cmd, std::string& filter);
+core::Result<core::ShadowFilter> parse_shadow_filter(const std::string& name,
+                                                     core::BackendKind backend);
 
 }  // namespace twinlight::cli

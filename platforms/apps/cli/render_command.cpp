@@ -20,6 +20,7 @@ struct RenderOptions : SessionOptions {
   std::string aovs;
   std::string aov_dir = ".";
   std::string camera;
+  std::string shadow_filter;
 };
 
 core::Status ensure_parent(const std::string& path) {
@@ -74,6 +75,8 @@ int run_render(const RenderOptions& o) {
   }
   auto session = platform::open_session(*desc);
   if (!session) return report(session.error());
+  auto filter = parse_shadow_filter(o.shadow_filter, session->backend->kind());
+  if (!filter) return report(filter.error());
   std::printf("twinlight: backend %s\n", session->reason.c_str());
 
   core::PlanSettings ps;
@@ -81,6 +84,7 @@ int run_render(const RenderOptions& o) {
   ps.height = desc->height;
   ps.ssao = *ssao;
   ps.ssao_reference = aovs->has(core::AovId::kAoReference);
+  ps.shadows.filter = *filter;
   ps.target = core::plan_target(session->backend->kind());
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
   // ao_truth is no backend's: it is ray-cast on the CPU (core/reference/ao_truth.hpp) over the depth AOV.
@@ -123,6 +127,7 @@ void add_render_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--aov", o->aovs, "comma-separated AOVs: ambient,direct,normal,depth,...");
   cmd->add_option("--aov-dir", o->aov_dir, "folder for NAME.exr")->capture_default_str();
   cmd->add_option("--camera", o->camera, "a glTF camera by name");
+  add_shadow_filter_option(cmd, o->shadow_filter);
   cmd->callback([o, exit_code] { *exit_code = run_render(*o); });
 }
 

@@ -22,11 +22,16 @@ namespace {
 
 struct Run {
   int resolution = 0;
+  core::ShadowFilter filter = core::ShadowFilter::kRotated;
   core::ShadowCasterCache cache;
   std::map<core::Pass, std::vector<double>> pass_ms;
   double cost_ms = 0;
   core::ShadowError error;  // against shadow_reference: facing the sun, and every covered pixel
 };
+
+const char* filter_name(core::ShadowFilter f) {
+  return f == core::ShadowFilter::kGrid ? "grid" : "rotated";
+}
 
 bool is_shadow_pass(core::Pass p) {
   return p == core::Pass::kShadowMask ||
@@ -44,9 +49,13 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
   core::Scene* scene = &opened->scene;
   platform::Session* session = &opened->session;
 
-  std::vector<Run> runs(2);
-  runs[0].resolution = 512;
-  runs[1].resolution = 2048;
+  // Each filter at both resolutions: runs[2 f] is 512, runs[2 f + 1] 2048.
+  const core::ShadowFilter filters[] = {core::ShadowFilter::kGrid, core::ShadowFilter::kRotated};
+  std::vector<Run> runs(4);
+  for (int k = 0; k < 4; ++k) {
+    runs[k].filter = filters[k / 2];
+    runs[k].resolution = k % 2 ? 2048 : 512;
+  }
   core::PlanSettings ps;
   ps.width = size->first;
   ps.height = size->second;
@@ -56,8 +65,9 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
   timed.read_color = false;
   const int warmup = 3;
   for (int i = 0; i < warmup + o.frames; ++i) {
-    for (Run& r : runs) {  // round-robin: both see the same load
+    for (Run& r : runs) {  // round-robin: every run sees the same load
       ps.shadows.resolution = r.resolution;
+      ps.shadows.filter = r.filter;
       const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps, &r.cache);
       auto frame = session->backend->render(plan, timed);
       if (!frame) return report(frame.error());
@@ -78,6 +88,7 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
       if (is_shadow_pass(name)) r.cost_ms += core::median(v);
     }
     ps.shadows.resolution = r.resolution;
+    ps.shadows.filter = r.filter;
     const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
     core::FrameRequest aov_req;
     aov_req.aovs = {core::AovId::kShadow, core::AovId::kDepth, core::AovId::kDirect};
@@ -100,29 +111,34 @@ int run_shadow_compare(const SessionOptions& so, const ShadowCompareOptions& o) 
     rj["all_covered"] = {{"mean_abs_error_pct", 100.0 * r.error.all.mean_abs},
                          {"wrong_pct", 100.0 * r.error.all.wrong_share},
                          {"pixels", r.error.all.pixels}};
-    j["resolutions"][std::to_string(r.resolution)] = rj;
+    j["filters"][filter_name(r.filter)][std::to_string(r.resolution)] = rj;
   }
-  const double ratio = runs[1].cost_ms > 0 ? runs[0].cost_ms / runs[1].cost_ms : NAN;
-  const double worse =
-      100.0 * (runs[0].error.lit_facing.mean_abs - runs[1].error.lit_facing.mean_abs);
-  j["cost_ratio_512_over_2048"] = ratio;
-  j["error_512_minus_2048_points"] = worse;
-  j["wrong_512_minus_2048_points"] =
-      100.0 * (runs[0].error.lit_facing.wrong_share - runs[1].error.lit_facing.wrong_share);
+  j["default_filter"] = filter_name(core::ShadowSettings{}.filter);
   j["targets"] = {{"cost_ratio_max", 0.25}, {"error_points_max", 0.5}};
   std::printf(
-      "resolution  shadow ms (cascades + mask)  mean |shadow - reference|  wrong side of 0.5"
-      "  (surfaces facing the sun; every covered pixel)\n");
+      "filter   resolution  shadow ms (cascades + mask)  mean |shadow - reference|  wrong side"
+      " of 0.5  (surfaces facing the sun; every covered pixel)\n");
   for (const Run& r : runs) {
-    std::printf("%4d x %-4d %12.3f %18.3f %% (%.3f %%) %12.3f %% (%.3f %%)\n", r.resolution,
-                r.resolution, r.cost_ms, 100.0 * r.error.lit_facing.mean_abs, 100.0 * r.error.all.mean_abs,
-                100.0 * r.error.lit_facing.wrong_share,
-                100.0 * r.error.all.wrong_share);
+    std::printf("%-8s %4d x %-4d %12.3f %18.3f %% (%.3f %%) %12.3f %% (%.3f %%)\n",
+                filter_name(r.filter), r.resolution, r.resolution, r.cost_ms,
+                100.0 * r.error.lit_facing.mean_abs, 100.0 * r.error.all.mean_abs,
+                100.0 * r.error.lit_facing.wrong_share, 100.0 * r.error.all.wrong_share);
   }
-  std::printf(
-      "512 / 2048 cost: %.3fx (target <= 0.25x); error 512 - 2048: %+.3f points "
-      "(target <= +0.5)\n",
-      ratio, worse);
+  for (int f = 0; f < 2; ++f) {
+    const Run& lo = runs[2 * f];
+    const Run& hi = runs[2 * f + 1];
+    const double ratio = hi.cost_ms > 0 ? lo.cost_ms / hi.cost_ms : NAN;
+    const double worse = 100.0 * (lo.error.lit_facing.mean_abs - hi.error.lit_facing.mean_abs);
+    nlohmann::json& fj = j["filters"][filter_name(lo.filter)];
+    fj["cost_ratio_512_over_2048"] = ratio;
+    fj["error_512_minus_2048_points"] = worse;
+    fj["wrong_512_minus_2048_points"] =
+        100.0 * (lo.error.lit_facing.wrong_share - hi.error.lit_facing.wrong_share);
+    std::printf(
+        "%s: 512 / 2048 cost %.3fx (target <= 0.25x); error 512 - 2048: %+.3f points "
+        "(target <= +0.5)\n",
+        filter_name(lo.filter), ratio, worse);
+  }
   const std::string text = j.dump(2);
   std::printf("%s\n", text.c_str());
   if (!o.json.empty()) {
