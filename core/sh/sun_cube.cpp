@@ -6,6 +6,16 @@
 #include "core/sh/normal_cube.hpp"
 
 namespace twinlight::core {
+namespace {
+
+// lround of x in [0, 255] without the libm call (this runs for every texel of two cubes a frame):
+// the fraction x - trunc(x) is exact, where x + 0.5 may round up from just below a half.
+uint8_t round_half_up(float x) {
+  const uint8_t whole = static_cast<uint8_t>(x);
+  return static_cast<uint8_t>(whole + (x - float(whole) >= 0.5f ? 1 : 0));
+}
+
+}  // namespace
 
 SunCube bake_sun_cube(const glm::vec3& sun_dir_view, const glm::vec3& radiance, float gain,
                       int size) {
@@ -22,8 +32,7 @@ SunCube bake_sun_cube(const glm::vec3& sun_dir_view, const glm::vec3& radiance, 
         const glm::vec3 n = cube_face_direction(f, (i + 0.5f) / size, (j + 0.5f) / size);
         const float ndl = std::max(0.0f, glm::dot(n, l));
         uint8_t* texel = &face[4 * (static_cast<size_t>(j) * size + i)];
-        for (int k = 0; k < 3; ++k)
-          texel[k] = static_cast<uint8_t>(std::lround(std::clamp(c[k] * ndl, 0.0f, 1.0f) * 255.0f));
+        for (int k = 0; k < 3; ++k) texel[k] = round_half_up(std::clamp(c[k] * ndl, 0.0f, 1.0f) * 255.0f);
         texel[3] = 255;
       }
     }

@@ -2,6 +2,7 @@
 // texel centre, its combiner scale, and the frame plan's two encodings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/plan/frame_plan.hpp"
@@ -36,6 +37,29 @@ TEST(SunCube, every_texel_holds_the_clamped_lobe_at_its_direction) {
   EXPECT_LE(worst, 0.5 / (255.0 * gain) + 1e-6);  // half an 8-bit step of the encoding
   EXPECT_GT(lit, 6 * 16 * 16 / 3);                 // about half the sphere faces the sun
   EXPECT_LT(lit, 6 * 16 * 16 * 2 / 3);
+}
+
+TEST(SunCube, texels_round_as_lround_does) {
+  // Every texel is lround(clamp(gain I c max(0, n.l)) * 255), computed here the plain way, over
+  // a range of gains that puts many texels near half a step.
+  const glm::vec3 l = glm::normalize(glm::vec3(-0.2f, 0.9f, 0.4f));
+  const glm::vec3 radiance(1.3f, 0.9f, 0.45f);
+  for (float gain = 0.05f; gain < 1.2f; gain += 0.0137f) {
+    const SunCube cube = bake_sun_cube(l, radiance, gain, 8);
+    for (int f = 0; f < 6; ++f) {
+      for (int j = 0; j < 8; ++j) {
+        for (int i = 0; i < 8; ++i) {
+          const glm::vec3 n = cube_face_direction(f, (i + 0.5f) / 8, (j + 0.5f) / 8);
+          const float ndl = std::max(0.0f, glm::dot(n, l));
+          const glm::vec3 c = radiance * gain;
+          for (int k = 0; k < 3; ++k) {
+            const long want = std::lround(std::clamp(c[k] * ndl, 0.0f, 1.0f) * 255.0f);
+            ASSERT_EQ(cube.rgba[f][4 * (j * 8 + i) + k], want) << gain << " " << f << " " << i;
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST(SunCube, the_encoding_clips_above_one_and_the_combiner_scale_holds_the_peak) {
