@@ -38,27 +38,33 @@ void BoundsSoA::push(const Bounds& b) {
   max_z.push_back(b.max.z);
 }
 
+void BoundsSoA::resize(size_t n) {
+  for (auto* v : {&cx, &cy, &cz, &radius, &min_x, &min_y, &min_z, &max_x, &max_y, &max_z})
+    v->resize(n);
+}
+
+void BoundsSoA::set(size_t i, const Bounds& w) {
+  const glm::vec3 c = 0.5f * (w.min + w.max), e = w.max - w.min;
+  cx[i] = c.x;
+  cy[i] = c.y;
+  cz[i] = c.z;
+  radius[i] = 0.5f * std::sqrt(glm::dot(e, e));
+  min_x[i] = w.min.x;
+  min_y[i] = w.min.y;
+  min_z[i] = w.min.z;
+  max_x[i] = w.max.x;
+  max_y[i] = w.max.y;
+  max_z[i] = w.max.z;
+}
+
 BoundsSoA object_bounds(const Scene& scene) {
   // Written in place (no push_back): this runs for every object every frame.
   const size_t n = scene.objects.size();
   BoundsSoA b;
-  for (auto* v :
-       {&b.cx, &b.cy, &b.cz, &b.radius, &b.min_x, &b.min_y, &b.min_z, &b.max_x, &b.max_y, &b.max_z})
-    v->resize(n);
+  b.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Object& o = scene.objects[i];
-    const Bounds w = transform_bounds(scene.meshes[o.mesh].bounds, o.world);
-    const glm::vec3 c = 0.5f * (w.min + w.max), e = w.max - w.min;
-    b.cx[i] = c.x;
-    b.cy[i] = c.y;
-    b.cz[i] = c.z;
-    b.radius[i] = 0.5f * std::sqrt(glm::dot(e, e));
-    b.min_x[i] = w.min.x;
-    b.min_y[i] = w.min.y;
-    b.min_z[i] = w.min.z;
-    b.max_x[i] = w.max.x;
-    b.max_y[i] = w.max.y;
-    b.max_z[i] = w.max.z;
+    b.set(i, transform_bounds(scene.meshes[o.mesh].bounds, o.world));
   }
   return b;
 }

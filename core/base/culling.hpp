@@ -23,6 +23,8 @@ struct BoundsSoA {
   void clear();
   void reserve(size_t n);
   void push(const Bounds& world_box);  // its sphere is the box's circumscribed sphere
+  void resize(size_t n);
+  void set(size_t i, const Bounds& world_box);  // entry i of arrays already resized
 };
 
 // The world bounds of every object of a scene (mesh bounds through the object's matrix).

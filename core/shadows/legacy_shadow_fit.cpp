@@ -22,16 +22,6 @@ glm::mat4 light_basis(const glm::vec3& sun_from) {
   return glm::lookAt(glm::vec3(0.0f), f, up);
 }
 
-Box3 scene_box(const Scene& scene, const glm::mat4& light) {
-  Box3 b;
-  for (const Object& o : scene.objects) {
-    const Bounds lb = transform_bounds(scene.meshes[o.mesh].bounds, light * o.world);
-    b.add(lb.min);
-    b.add(lb.max);
-  }
-  return b;
-}
-
 Box3 frustum_box(const Camera& camera, float aspect, const glm::mat4& view_to_light, float far) {
   Box3 b;
   const float ty = std::tan(glm::radians(camera.fov_y_deg) * 0.5f), tx = ty * aspect;
@@ -46,8 +36,31 @@ Box3 frustum_box(const Camera& camera, float aspect, const glm::mat4& view_to_li
 
 }  // namespace
 
+glm::mat4 legacy_shadow_light_basis(const glm::vec3& sun_from) {
+  return light_basis(sun_from);
+}
+
+LegacyShadowSceneBox legacy_shadow_scene_box(const Scene& scene) {
+  const glm::mat4 light = light_basis(scene.sun.from);
+  Box3 b;
+  for (const Object& o : scene.objects) {
+    const Bounds lb = legacy_shadow_object_box(scene, o, light);
+    b.add(lb.min);
+    b.add(lb.max);
+  }
+  return {b.min, b.max};
+}
+
 LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, float aspect,
                                    const glm::mat4& view, const LegacyShadowSettings& settings) {
+  const bool enabled = settings.enabled && !scene.objects.empty();
+  return fit_legacy_shadow(scene, camera, aspect, view, settings,
+                           enabled ? legacy_shadow_scene_box(scene) : LegacyShadowSceneBox{});
+}
+
+LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, float aspect,
+                                   const glm::mat4& view, const LegacyShadowSettings& settings,
+                                   const LegacyShadowSceneBox& scene_box) {
   LegacyShadowPlan p;
   p.enabled = settings.enabled && !scene.objects.empty();
   p.resolution = settings.resolution;
@@ -55,7 +68,9 @@ LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, flo
   p.polygon_offset_units = settings.polygon_offset_units;
   if (!p.enabled) return p;
   const glm::mat4 light = light_basis(scene.sun.from);
-  const Box3 all = scene_box(scene, light);
+  Box3 all;
+  all.min = scene_box.min;
+  all.max = scene_box.max;
   const float reach = settings.max_distance > 0.0f              ? settings.max_distance
                       : scene.settings.shadow_max_distance > 0.0f ? scene.settings.shadow_max_distance
                                                                   : 60.0f;

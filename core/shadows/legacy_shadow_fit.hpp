@@ -52,4 +52,21 @@ struct LegacyShadowPlan {
 LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, float aspect,
                                    const glm::mat4& view, const LegacyShadowSettings& settings);
 
+// The box of every object's bounds in light space, which the map's depth range spans: it depends
+// on the objects and the sun's direction alone, so a caller may keep it while both stay the same.
+struct LegacyShadowSceneBox {
+  glm::vec3 min{1e30f}, max{-1e30f};
+};
+LegacyShadowSceneBox legacy_shadow_scene_box(const Scene& scene);
+// Light space: a rotation that depends on the sun alone (-Z along the light's travel).
+glm::mat4 legacy_shadow_light_basis(const glm::vec3& sun_from);
+// One object's bounds in light space, as legacy_shadow_scene_box takes them.
+inline Bounds legacy_shadow_object_box(const Scene& scene, const Object& o, const glm::mat4& light) {
+  return transform_bounds(scene.meshes[o.mesh].bounds, light * o.world);
+}
+// The same fit, with the scene's box given (legacy_shadow_scene_box(scene)).
+LegacyShadowPlan fit_legacy_shadow(const Scene& scene, const Camera& camera, float aspect,
+                                   const glm::mat4& view, const LegacyShadowSettings& settings,
+                                   const LegacyShadowSceneBox& scene_box);
+
 }  // namespace twinlight::core
