@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/base/culling.hpp"
+#include "core/plan/plan_cache.hpp"
 #include "core/sh/rig.hpp"
 #include "core/base/view.hpp"
 #include "core/sh/volume.hpp"
@@ -52,6 +53,9 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
   // at least 1 / |near-plane corner direction| inside the frustum. Twice that, for safety.
   const float ty = std::tan(glm::radians(camera.fov_y_deg) * 0.5f), tx = ty * aspect;
   const float reach = 2.0f * camera.near * std::sqrt(1.0f + tx * tx + ty * ty);
+  // Per mesh, once: whether it has texture coordinates (a few meshes, many objects).
+  std::vector<uint8_t> has_uvs(scene.meshes.size());
+  for (size_t m = 0; m < scene.meshes.size(); ++m) has_uvs[m] = !scene.meshes[m].uvs.empty();
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
     DrawItem& d = draws.emplace_back();
@@ -63,7 +67,7 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
     d.texture = material.base_color_texture;
     d.shadow_cookie = o.shadow_cookie;
     // A texture without coordinates cannot be sampled: the factor alone is the albedo.
-    if (scene.meshes.at(o.mesh).uvs.empty()) d.texture = -1;
+    if (!has_uvs.at(o.mesh)) d.texture = -1;
     d.main_visible = keep[i] != 0;
     if (!d.main_visible) continue;
     d.model_view = view * d.model;
@@ -85,10 +89,12 @@ bool overlaps(const Bounds& a, const Bounds& b) {
   return glm::all(glm::lessThanEqual(a.min, b.max)) && glm::all(glm::lessThanEqual(b.min, a.max));
 }
 
-// The blend at every vertex of every draw that a volume's proxy touches (legacy path).
-std::vector<std::vector<float>> plan_vertex_blend(const Scene& scene,
-                                                  const std::vector<DrawItem>& draws) {
-  std::vector<std::vector<float>> out(draws.size());
+// The blend at every vertex of every draw that a volume's proxy touches (legacy path). A draw's
+// world box is its object's (`b`: the world bounds, one per object and draw).
+VertexBlends plan_vertex_blend(const Scene& scene, const std::vector<DrawItem>& draws,
+                               const BoundsSoA& b) {
+  VertexBlends out;
+  out.reset(draws.size());
   if (scene.volumes.empty()) return out;
   std::vector<Bounds> proxies;
   std::vector<glm::mat4> to_volume;
@@ -101,7 +107,7 @@ std::vector<std::vector<float>> plan_vertex_blend(const Scene& scene,
   std::vector<glm::mat4> mesh_to_volume;
   for (size_t d = 0; d < draws.size(); ++d) {
     const Mesh& mesh = scene.meshes[draws[d].mesh];
-    const Bounds wb = transform_bounds(mesh.bounds, draws[d].model);
+    const Bounds wb{{b.min_x[d], b.min_y[d], b.min_z[d]}, {b.max_x[d], b.max_y[d], b.max_z[d]}};
     // volumes_blend, over the volumes whose proxy the draw's box meets (elsewhere a volume's
     // blend is 0), each with its mesh-to-volume matrix hoisted out of the vertex loop.
     touching.clear();
@@ -112,7 +118,8 @@ std::vector<std::vector<float>> plan_vertex_blend(const Scene& scene,
       mesh_to_volume.push_back(to_volume[k] * draws[d].model);
     }
     if (touching.empty()) continue;
-    out[d].resize(mesh.positions.size());
+    std::vector<float>& blend = out.add(d);
+    blend.resize(mesh.positions.size());
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
       const glm::vec4 p(mesh.positions[i], 1.0f);
       float keep = 1.0f;
@@ -121,7 +128,7 @@ std::vector<std::vector<float>> plan_vertex_blend(const Scene& scene,
         const float r = volume_radius_unit(v, glm::vec3(mesh_to_volume[t] * p));
         keep *= 1.0f - volume_falloff(r, v.falloff_start);
       }
-      out[d][i] = 1.0f - keep;
+      blend[i] = 1.0f - keep;
     }
   }
   return out;
@@ -141,14 +148,10 @@ std::vector<PlannedVolume> plan_volumes(const Scene& scene, const glm::mat4& vie
   return out;
 }
 
-}  // namespace
-
-FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings) {
-  return plan_frame(scene, camera, settings, nullptr);
-}
-
-FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings,
-                     ShadowCasterCache* shadow_cache) {
+// The plan; `cache` (may be null) keeps what it can from frame to frame, `shadow_cache` (may be
+// null) the cascades' alternation.
+FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& settings,
+               ShadowCasterCache* shadow_cache, PlanCache* cache) {
   FramePlan p;
   p.width = settings.width;
   p.height = settings.height;
@@ -178,8 +181,10 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   const bool modern = settings.target != PlanTarget::kLegacy;
   p.color_lut_gain = 0.5f * p.exposure;
   if (legacy) {
-    SphereLutSet t = bake_sphere_lut_set(p.light_sh_view, sh_pad9(p.dark_sh_view),
-                                         settings.sphere_lut_size, p.color_lut_gain);
+    const Sh9 dark = sh_pad9(p.dark_sh_view);
+    const int size = settings.sphere_lut_size;
+    SphereLutSet t = cache ? cache->tables.sphere_luts(p.light_sh_view, dark, size, p.color_lut_gain)
+                           : bake_sphere_lut_set(p.light_sh_view, dark, size, p.color_lut_gain);
     p.ambient_lut_aov = std::move(t.light_range);
     p.dark_lut_aov = std::move(t.dark_range);
     p.ambient_lut_color = std::move(t.light_gain);
@@ -189,13 +194,20 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   p.direct_aov_gain = sun_max > 0.0f ? 1.0f / sun_max : 1.0f;
   if (legacy) {
     p.sun_combiner_scale = sun_combiner_scale(p.sun_radiance, p.exposure);
-    p.sun_cube_color = bake_sun_cube(p.sun_dir_view, p.sun_radiance,
-                                     p.exposure / float(p.sun_combiner_scale), settings.sun_cube_size);
-    p.sun_cube_aov =
-        bake_sun_cube(p.sun_dir_view, p.sun_radiance, p.direct_aov_gain, settings.sun_cube_size);
+    const float color_gain = p.exposure / float(p.sun_combiner_scale);
+    const int size = settings.sun_cube_size;
+    if (cache) {
+      p.sun_cube_color = cache->tables.sun_cube(0, p.sun_dir_view, p.sun_radiance, color_gain, size);
+      p.sun_cube_aov =
+          cache->tables.sun_cube(1, p.sun_dir_view, p.sun_radiance, p.direct_aov_gain, size);
+    } else {
+      p.sun_cube_color = bake_sun_cube(p.sun_dir_view, p.sun_radiance, color_gain, size);
+      p.sun_cube_aov = bake_sun_cube(p.sun_dir_view, p.sun_radiance, p.direct_aov_gain, size);
+    }
   }
 
-  const BoundsSoA bounds = object_bounds(scene);
+  BoundsSoA fresh;
+  const BoundsSoA& bounds = cache ? cache->bounds.update(scene) : (fresh = object_bounds(scene));
   std::vector<uint8_t> keep;
   p.main_culling = cull_main(bounds, camera, p.view_projection, settings.height,
                              settings.main_contribution_px, keep);
@@ -207,23 +219,45 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   if (modern) {
     p.ssao = plan_ssao(settings.ssao, settings.ssao_reference, scene.settings.ssao_radius,
                        p.projection, settings.height);
-    p.shadows = plan_shadows(scene, camera, aspect, p.view, settings.shadows, p.draws, bounds,
+    p.shadows = plan_shadows(scene, camera, aspect, p.view, settings.shadows, keep, bounds,
                              shadow_cache);
   }
   if (legacy) {
-    p.legacy_shadow = fit_legacy_shadow(scene, camera, aspect, p.view, settings.legacy_shadow);
+    const bool fit = settings.legacy_shadow.enabled && !scene.objects.empty();
+    if (cache && fit) {
+      p.legacy_shadow = fit_legacy_shadow(scene, camera, aspect, p.view, settings.legacy_shadow,
+                                          cache->legacy_scene_box.update(scene, cache->bounds));
+    } else {
+      p.legacy_shadow = fit_legacy_shadow(scene, camera, aspect, p.view, settings.legacy_shadow);
+    }
   }
   if (settings.drop_shadow) p.drop_shadow = plan_drop_shadow(scene, p.view);
   if (settings.volumes) p.volumes = plan_volumes(scene, p.view);
   if (settings.volumes && legacy) {
-    p.vertex_blend = plan_vertex_blend(scene, p.draws);
+    p.vertex_blend = plan_vertex_blend(scene, p.draws, bounds);
   } else {
-    p.vertex_blend.resize(p.draws.size());
+    p.vertex_blend.reset(p.draws.size());
   }
   p.meshes = &scene.meshes;
   p.textures = &scene.textures;
   p.geometry_revision = scene.geometry_revision;
   return p;
+}
+
+}  // namespace
+
+FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings) {
+  return plan(scene, camera, settings, nullptr, nullptr);
+}
+
+FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings,
+                     ShadowCasterCache* shadow_cache) {
+  return plan(scene, camera, settings, shadow_cache, nullptr);
+}
+
+FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings,
+                     PlanCache* cache) {
+  return plan(scene, camera, settings, cache ? &cache->shadows : nullptr, cache);
 }
 
 }  // namespace twinlight::core

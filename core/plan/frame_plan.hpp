@@ -17,6 +17,7 @@
 #include "core/sh/sphere_lut.hpp"
 #include "core/sh/sun_cube.hpp"
 #include "core/ssao/ssao_plan.hpp"
+#include "core/plan/vertex_blends.hpp"
 
 namespace twinlight::core {
 
@@ -93,7 +94,7 @@ struct FramePlan {
   // `volumes` into a blend buffer; the legacy path tests `volumes.empty()` and takes
   // `vertex_blend[d]`, the blend at each vertex of draw d (empty: 0 there).
   std::vector<PlannedVolume> volumes;
-  std::vector<std::vector<float>> vertex_blend;
+  VertexBlends vertex_blend;
 
   // Screen-space obscurance (modern path only; core/ssao/ssao_plan.hpp).
   SsaoPlan ssao;
@@ -133,5 +134,10 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
 // The same, carrying the shadow casters' alternation across frames (core/shadows/shadow_caster_cache.hpp).
 FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings,
                      ShadowCasterCache* shadow_cache);
+// The same, keeping also what the plan makes from the scene alone and the legacy lookup tables
+// (core/plan/plan_cache.hpp): the same plan, in less time when little changed since last frame.
+struct PlanCache;
+FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSettings& settings,
+                     PlanCache* cache);
 
 }  // namespace twinlight::core

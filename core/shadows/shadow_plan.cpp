@@ -72,14 +72,13 @@ float quantise_depth(float d, bool up) {
 // town from afar splits its cascades over the town, not over the empty air in front of it.
 // (Fitting the far end to the objects too made builtin:default's 512 mask worse, 2.0 % against
 // 1.1 % mean error: its cascades' borders moved onto the room.)
-glm::vec2 cascade_depth_range(const BoundsSoA& b, const std::vector<DrawItem>& draws,
+glm::vec2 cascade_depth_range(const BoundsSoA& b, const std::vector<uint8_t>& main_visible,
                               const glm::mat4& view, const Camera& camera, float max_distance) {
   const float far = std::min(camera.far, max_distance);
   const glm::vec4 row(view[0][2], view[1][2], view[2][2], view[3][2]);  // view-space z
   float lo = 1e30f;
-  for (const DrawItem& d : draws) {
-    if (!d.main_visible) continue;
-    const size_t i = size_t(d.object);
+  for (size_t i = 0; i < main_visible.size(); ++i) {
+    if (!main_visible[i]) continue;
     lo = std::min(lo, -glm::dot(row, glm::vec4(b.cx[i], b.cy[i], b.cz[i], 1.0f)) - b.radius[i]);
   }
   const float near = lo > camera.near && lo < 1e30f ? quantise_depth(lo, false) : camera.near;
@@ -90,7 +89,7 @@ glm::vec2 cascade_depth_range(const BoundsSoA& b, const std::vector<DrawItem>& d
 
 ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
                         const glm::mat4& view, const ShadowSettings& requested,
-                        const std::vector<DrawItem>& draws, const BoundsSoA& bounds,
+                        const std::vector<uint8_t>& main_visible, const BoundsSoA& bounds,
                         ShadowCasterCache* cache) {
   const auto t0 = std::chrono::steady_clock::now();
   ShadowPlan plan;
@@ -101,11 +100,10 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
   plan.pcf_weights = gaussian_pcf_weights(std::max(s.pcf_sigma_texels, 0.1f));
   if (!s.enabled) return plan;
 
-  const glm::vec2 range = cascade_depth_range(bounds, draws, view, camera, s.max_distance);
+  const glm::vec2 range = cascade_depth_range(bounds, main_visible, view, camera, s.max_distance);
   const std::vector<float> splits = practical_splits(range.x, range.y, s.cascades, s.split_lambda);
   const glm::mat4 inv_view = glm::inverse(view);
-  std::vector<int> draw_of(scene.objects.size(), -1);
-  for (size_t d = 0; d < draws.size(); ++d) draw_of[draws[d].object] = int(d);
+  const int draw_count = int(scene.objects.size());
 
   if (cache) {
     cache->begin_frame(level_id(scene), camera.position, s.cascades, s.alternate,
@@ -149,8 +147,9 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
       objects = cache->cached(c, &cp.stale_handles);
       cp.culled_this_frame = false;
     }
+    cp.casters.reserve(objects.size());
     for (int o : objects) {
-      if (o < int(draw_of.size()) && draw_of[o] >= 0) cp.casters.push_back(draw_of[o]);
+      if (o < draw_count) cp.casters.push_back(o);
     }
     cp.drawn = int(cp.casters.size());
     if (!due) cp.removed_alternation = int(scene.objects.size()) - cp.drawn;

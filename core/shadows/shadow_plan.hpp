@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -56,9 +57,11 @@ struct BoundsSoA;
 
 // Plans the shadows of a frame. `cache` may be null: then every cascade is culled every frame.
 // `bounds`: the objects' world bounds (core/base/culling.hpp object_bounds), computed once a frame.
+// The frame has one draw per scene object, in order (plan_frame's draws), so a caster's draw index
+// is its object index; `main_visible[i]` says whether the main view keeps object i.
 ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
                         const glm::mat4& view, const ShadowSettings& settings,
-                        const std::vector<DrawItem>& draws, const BoundsSoA& bounds,
+                        const std::vector<uint8_t>& main_visible, const BoundsSoA& bounds,
                         ShadowCasterCache* cache);
 
 }  // namespace twinlight::core

@@ -51,7 +51,7 @@ BENCHMARK(BM_plan_frame_default);
 #include <random>
 
 #include "core/base/culling.hpp"
-#include "core/shadows/shadow_caster_cache.hpp"
+#include "core/plan/plan_cache.hpp"
 
 namespace {
 
@@ -119,17 +119,26 @@ void BM_box_frustum(benchmark::State& state) {
 }
 BENCHMARK(BM_box_frustum)->Arg(10000)->Arg(1000000);
 
-// plan_frame for the 10k-object town, with shadows (3 cascades, alternation through a cache, as
-// a running game plans it) and without; planned for both backends (0), for the modern one alone
-// (1, what `twinlight render --backend modern` plans) and for the legacy one alone (2).
-void BM_plan_frame_town_10k(benchmark::State& state) {
-  const core::Scene& s = town_10k();
+const core::Scene& town_116k() {
+  // The game's scale: 4,000 blocks, about 116k objects.
+  static const core::Scene s = core::make_builtin_scene("town?blocks=4000").value();
+  return s;
+}
+
+// plan_frame over a town, with shadows (3 cascades, alternation through a cache, as a running
+// game plans it) or without; planned for both backends (0), for the modern one alone (1, what
+// `twinlight render --backend modern` plans) and for the legacy one alone (2).
+void bench_plan_town(benchmark::State& state, const core::Scene& s) {
   core::PlanSettings ps;
   ps.shadows.enabled = state.range(0) != 0;
   ps.target = core::PlanTarget(state.range(1));
-  core::ShadowCasterCache cache;
+  core::PlanCache cache;
   for (auto _ : state) benchmark::DoNotOptimize(core::plan_frame(s, s.camera, ps, &cache));
   state.counters["objects"] = double(s.objects.size());
+}
+
+void BM_plan_frame_town_10k(benchmark::State& state) {
+  bench_plan_town(state, town_10k());
 }
 BENCHMARK(BM_plan_frame_town_10k)
     ->ArgNames({"shadows", "target"})
@@ -137,6 +146,16 @@ BENCHMARK(BM_plan_frame_town_10k)
     ->Args({1, 1})
     ->Args({1, 2})
     ->Args({0, 0})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_plan_frame_town_116k(benchmark::State& state) {
+  bench_plan_town(state, town_116k());
+}
+BENCHMARK(BM_plan_frame_town_116k)
+    ->ArgNames({"shadows", "target"})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({1, 2})
     ->Unit(benchmark::kMillisecond);
 
 // --- environment rigs (core/sh/environment.hpp): the least-squares SH9 of a lat-long map, a

@@ -102,7 +102,8 @@ TEST(Volume, plan_gives_per_vertex_blend_only_where_a_proxy_reaches) {
   }
   const FramePlan off = plan_frame(s, s.camera, PlanSettings{.volumes = false});
   EXPECT_TRUE(off.volumes.empty());
-  for (const auto& vb : off.vertex_blend) EXPECT_TRUE(vb.empty());
+  ASSERT_EQ(off.vertex_blend.size(), off.draws.size());
+  for (size_t d = 0; d < off.draws.size(); ++d) EXPECT_TRUE(off.vertex_blend[d].empty());
 }
 
 TEST(Volume, light_and_dark_tables_share_one_encoding) {

@@ -16,7 +16,7 @@
 #include "core/reference/stats.hpp"
 #include "core/plan/frame_plan.hpp"
 #include "core/scene_io/scene_loader.hpp"
-#include "core/shadows/shadow_caster_cache.hpp"
+#include "core/plan/plan_cache.hpp"
 #include "platforms/apps/cli/bench_session.hpp"
 #include "platforms/apps/cli/commands.hpp"
 #include "platforms/apps/cli/common.hpp"
@@ -69,7 +69,7 @@ int run_bench(const BenchOptions& o) {
   ps.shadows.resolution = o.shadow_resolution;
   ps.target = core::plan_target(session->backend->kind());
   ps.occlusion_queries = !o.no_occlusion_queries;
-  core::ShadowCasterCache shadow_cache;  // the cascades' alternation, as a running game has it
+  core::PlanCache plan_cache;  // the cascades' alternation and what else a running game keeps
   std::vector<std::map<std::string, std::vector<double>>> cascade_counts;
   core::FrameRequest req;
   req.time_passes = true;
@@ -88,7 +88,7 @@ int run_bench(const BenchOptions& o) {
   for (int i = 0; i < warmup + o.frames; ++i) {
     const core::Camera camera = camera_of(i - warmup);
     const auto t0 = std::chrono::steady_clock::now();
-    const core::FramePlan plan = core::plan_frame(*scene, camera, ps, &shadow_cache);
+    const core::FramePlan plan = core::plan_frame(*scene, camera, ps, &plan_cache);
     const double p = ms_since(t0);
     if (i >= warmup) {
       counters["main_drawn"].push_back(plan.main_culling.drawn);
