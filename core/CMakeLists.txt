@@ -29,8 +29,10 @@ target_link_libraries(twinlight_reference PUBLIC twinlight_plan
                       PRIVATE PkgConfig::OIIO embree Threads::Threads)
 
 # The culling loops are written for the vectoriser (base/culling.hpp), and plan_frame's per-draw
-# and per-vertex loops and the lookup-table bake run every frame: -O3 even in RelWithDebInfo.
-set_source_files_properties(base/culling.cpp plan/frame_plan.cpp sh/sphere_lut.cpp sh/sun_cube.cpp sh/volume.cpp
+# and per-vertex loops, the bounds cache's check of every object and the lookup-table bake run
+# every frame: -O3 even in RelWithDebInfo.
+set_source_files_properties(base/culling.cpp base/object_bounds_cache.cpp plan/frame_plan.cpp
+                            sh/sphere_lut.cpp sh/sun_cube.cpp sh/volume.cpp
                             PROPERTIES COMPILE_OPTIONS -O3)
 
 # twinlight::core: all of core an application needs to load a scene and plan its frames.

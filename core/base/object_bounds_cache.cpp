@@ -5,8 +5,14 @@
 namespace twinlight::core {
 namespace {
 
+// Inline, branch-free over the 16 words (a memcmp call per object costs more than the compare).
 bool same_bits(const glm::mat4& a, const glm::mat4& b) {
-  return std::memcmp(&a, &b, sizeof(glm::mat4)) == 0;
+  uint32_t x[16], y[16];
+  std::memcpy(x, &a, sizeof(x));
+  std::memcpy(y, &b, sizeof(y));
+  uint32_t diff = 0;
+  for (int k = 0; k < 16; ++k) diff |= x[k] ^ y[k];
+  return diff == 0;
 }
 
 bool same_bits(const Bounds& a, const Bounds& b) {

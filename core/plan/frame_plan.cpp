@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <tuple>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -21,6 +22,36 @@ glm::mat3 inverse_transpose(const glm::mat3& m) {
   const glm::vec3 bc = glm::cross(m[1], m[2]), ca = glm::cross(m[2], m[0]),
                   ab = glm::cross(m[0], m[1]);
   return glm::mat3(bc, ca, ab) * (1.0f / glm::dot(m[0], bc));
+}
+
+// Four floats in one SIMD register (GCC and Clang vector extensions): the matrix products of a
+// draw, lane by lane, with the very operations and order of glm's scalar code, so the results are
+// the same to the bit.
+using Lanes = float __attribute__((vector_size(16)));
+
+Lanes lanes(const glm::vec4& v) {
+  Lanes r;
+  std::memcpy(&r, &v, sizeof(r));
+  return r;
+}
+
+glm::vec4 to_vec4(Lanes l) {
+  glm::vec4 v;
+  std::memcpy(&v, &l, sizeof(v));
+  return v;
+}
+
+// glm's mat4 * mat4: each column ((a0 b.x + a1 b.y) + a2 b.z) + a3 b.w.
+glm::mat4 mul(const Lanes a[4], const glm::mat4& b) {
+  glm::mat4 r;
+  for (int j = 0; j < 4; ++j)
+    r[j] = to_vec4(((a[0] * b[j].x + a[1] * b[j].y) + a[2] * b[j].z) + a[3] * b[j].w);
+  return r;
+}
+
+// glm's mat4 * vec4: (m0 v.x + m1 v.y) + (m2 v.z + m3 v.w).
+glm::vec4 mul(const Lanes m[4], const glm::vec4& v) {
+  return to_vec4((m[0] * v.x + m[1] * v.y) + (m[2] * v.z + m[3] * v.w));
 }
 
 // Main-camera culling (frustum, then contribution) over the objects' bounds: keep[i] says
@@ -56,6 +87,7 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
   // Per mesh, once: whether it has texture coordinates (a few meshes, many objects).
   std::vector<uint8_t> has_uvs(scene.meshes.size());
   for (size_t m = 0; m < scene.meshes.size(); ++m) has_uvs[m] = !scene.meshes[m].uvs.empty();
+  const Lanes v[4] = {lanes(view[0]), lanes(view[1]), lanes(view[2]), lanes(view[3])};
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
     DrawItem& d = draws.emplace_back();
@@ -70,7 +102,7 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
     if (!has_uvs.at(o.mesh)) d.texture = -1;
     d.main_visible = keep[i] != 0;
     if (!d.main_visible) continue;
-    d.model_view = view * d.model;
+    d.model_view = mul(v, d.model);  // view * model
     d.normal_view = inverse_transpose(glm::mat3(d.model_view));
     const glm::vec3 lo(b.min_x[i], b.min_y[i], b.min_z[i]), hi(b.max_x[i], b.max_y[i], b.max_z[i]);
     const glm::vec3 half = 0.505f * (hi - lo) + glm::vec3(0.01f);
@@ -79,8 +111,8 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
     // the box's front faces away, and such a draw is simply drawn.
     d.query = glm::any(glm::greaterThan(glm::abs(camera.position - mid) - half, glm::vec3(reach)));
     // view * translate(mid) * scale(half), column by column.
-    d.query_box_view = glm::mat4(view[0] * half.x, view[1] * half.y, view[2] * half.z,
-                                 view * glm::vec4(mid, 1.0f));
+    d.query_box_view = glm::mat4(to_vec4(v[0] * half.x), to_vec4(v[1] * half.y),
+                                 to_vec4(v[2] * half.z), mul(v, glm::vec4(mid, 1.0f)));
   }
   return draws;
 }
