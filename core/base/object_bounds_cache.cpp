@@ -5,14 +5,18 @@
 namespace twinlight::core {
 namespace {
 
-// Inline, branch-free over the 16 words (a memcmp call per object costs more than the compare).
+// Inline and branch-free, a column per SIMD register (GCC and Clang vector extensions): a
+// memcmp call per object costs more than the compare.
+using Words = uint32_t __attribute__((vector_size(16)));
+
 bool same_bits(const glm::mat4& a, const glm::mat4& b) {
-  uint32_t x[16], y[16];
+  Words x[4], y[4];
   std::memcpy(x, &a, sizeof(x));
   std::memcpy(y, &b, sizeof(y));
-  uint32_t diff = 0;
-  for (int k = 0; k < 16; ++k) diff |= x[k] ^ y[k];
-  return diff == 0;
+  const Words diff = ((x[0] ^ y[0]) | (x[1] ^ y[1])) | ((x[2] ^ y[2]) | (x[3] ^ y[3]));
+  uint64_t halves[2];
+  std::memcpy(halves, &diff, sizeof(halves));
+  return (halves[0] | halves[1]) == 0;
 }
 
 bool same_bits(const Bounds& a, const Bounds& b) {
