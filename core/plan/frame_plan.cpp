@@ -229,9 +229,10 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
     const float color_gain = p.exposure / float(p.sun_combiner_scale);
     const int size = settings.sun_cube_size;
     if (cache) {
-      p.sun_cube_color = cache->tables.sun_cube(0, p.sun_dir_view, p.sun_radiance, color_gain, size);
-      p.sun_cube_aov =
-          cache->tables.sun_cube(1, p.sun_dir_view, p.sun_radiance, p.direct_aov_gain, size);
+      const std::array<SunCube, 2>& cubes = cache->tables.sun_cubes(
+          p.sun_dir_view, p.sun_radiance, color_gain, p.direct_aov_gain, size);
+      p.sun_cube_color = cubes[0];
+      p.sun_cube_aov = cubes[1];
     } else {
       p.sun_cube_color = bake_sun_cube(p.sun_dir_view, p.sun_radiance, color_gain, size);
       p.sun_cube_aov = bake_sun_cube(p.sun_dir_view, p.sun_radiance, p.direct_aov_gain, size);

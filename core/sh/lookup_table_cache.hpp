@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -19,10 +20,11 @@ class LookupTableCache {
  public:
   // bake_sphere_lut_set(light, dark, size, gain), baked again only when an input differs.
   const SphereLutSet& sphere_luts(const Sh9& light, const Sh9& dark, int size, float gain);
-  // bake_sun_cube(dir, radiance, gain, size) for one of two slots (the colour and the AOV cube).
-  const SunCube& sun_cube(int slot, const glm::vec3& dir, const glm::vec3& radiance, float gain,
-                          int size);
-  int bakes() const { return bakes_; }  // tables baked so far (each set or cube counts one)
+  // bake_sun_cube(dir, radiance, gain, size) at the colour and the AOV gain, baked again only when
+  // an input differs.
+  const std::array<SunCube, 2>& sun_cubes(const glm::vec3& dir, const glm::vec3& radiance,
+                                          float color_gain, float aov_gain, int size);
+  int bakes() const { return bakes_; }  // bakes so far (the sphere set counts one, the cubes one)
 
  private:
   struct SphereKey {
@@ -32,13 +34,15 @@ class LookupTableCache {
   };
   struct CubeKey {
     glm::vec3 dir, radiance;
-    float gain;
+    float color_gain, aov_gain;
     int size;
   };
   std::optional<SphereKey> sphere_key_;
   SphereLutSet spheres_;
-  std::array<std::optional<CubeKey>, 2> cube_keys_;
+  SphereLutBasis sphere_basis_;  // of sphere_key_->size, made once a size
+  std::optional<CubeKey> cube_key_;
   std::array<SunCube, 2> cubes_;
+  std::vector<glm::vec3> cube_directions_;  // of cube_key_->size, made once a size
   int bakes_ = 0;
 };
 

@@ -18,6 +18,17 @@ std::vector<glm::vec3> eval_texels(const Sh9& sh, int size) {
   return v;
 }
 
+// sh_eval's sum, from the texel's basis already evaluated.
+std::vector<glm::vec3> eval_texels(const Sh9& sh, const SphereLutBasis& basis) {
+  std::vector<glm::vec3> v(basis.size());
+  for (size_t k = 0; k < basis.size(); ++k) {
+    glm::vec3 sum(0.0f);
+    for (int i = 0; i < 9; ++i) sum += sh[i] * basis[k][i];
+    v[k] = sum;
+  }
+  return v;
+}
+
 // Round half up of a value in [0, 255] (what lround does there, without the libm call: this
 // runs for every texel of four tables every frame).
 uint8_t quantise(float x) {
@@ -90,13 +101,37 @@ std::pair<SphereLut, SphereLut> encode_pair(const std::vector<glm::vec3>& va,
 
 }  // namespace
 
-SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, float gain) {
-  const std::vector<glm::vec3> vl = eval_texels(light, size), vd = eval_texels(dark, size);
+namespace {
+
+SphereLutSet encode_set(const std::vector<glm::vec3>& vl, const std::vector<glm::vec3>& vd,
+                        int size, float gain) {
   SphereLutSet s;
   std::tie(s.light_range, s.dark_range) = encode_pair(vl, vd, size);
   s.light_gain = encode(vl, size, glm::vec3(0.0f), glm::vec3(1.0f / gain));
   s.dark_gain = encode(vd, size, glm::vec3(0.0f), glm::vec3(1.0f / gain));
   return s;
+}
+
+}  // namespace
+
+SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, float gain) {
+  return encode_set(eval_texels(light, size), eval_texels(dark, size), size, gain);
+}
+
+SphereLutBasis sphere_lut_basis(int size) {
+  SphereLutBasis basis(static_cast<size_t>(size) * size);
+  for (int j = 0; j < size; ++j) {
+    for (int i = 0; i < size; ++i) {
+      const float s = (i + 0.5f) / size, t = (j + 0.5f) / size;
+      basis[static_cast<size_t>(j) * size + i] = sh_basis(sphere_lut_normal(s, t));
+    }
+  }
+  return basis;
+}
+
+SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, float gain,
+                                 const SphereLutBasis& basis) {
+  return encode_set(eval_texels(light, basis), eval_texels(dark, basis), size, gain);
 }
 
 }  // namespace twinlight::core

@@ -53,5 +53,11 @@ struct SphereLutSet {
   SphereLut light_range, dark_range, light_gain, dark_gain;
 };
 SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, float gain);
+// The SH basis (sh_basis) at every texel's normal, row by row: what each bake of `size` evaluates.
+using SphereLutBasis = std::vector<std::array<float, 9>>;
+SphereLutBasis sphere_lut_basis(int size);
+// The same set, from the basis of its size (sphere_lut_basis(size)): the same bytes.
+SphereLutSet bake_sphere_lut_set(const Sh9& light, const Sh9& dark, int size, float gain,
+                                 const SphereLutBasis& basis);
 
 }  // namespace twinlight::core

@@ -40,6 +40,43 @@ SunCube bake_sun_cube(const glm::vec3& sun_dir_view, const glm::vec3& radiance, 
   return cube;
 }
 
+std::vector<glm::vec3> sun_cube_directions(int size) {
+  std::vector<glm::vec3> d;
+  d.reserve(static_cast<size_t>(6) * size * size);
+  for (int f = 0; f < 6; ++f)
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) d.push_back(cube_face_direction(f, (i + 0.5f) / size, (j + 0.5f) / size));
+  return d;
+}
+
+std::array<SunCube, 2> bake_sun_cube_pair(const glm::vec3& sun_dir_view, const glm::vec3& radiance,
+                                          float gain_a, float gain_b, int size,
+                                          const std::vector<glm::vec3>& directions) {
+  std::array<SunCube, 2> cubes;
+  const glm::vec3 l = glm::normalize(sun_dir_view);
+  const float gains[2] = {gain_a, gain_b};
+  glm::vec3 c[2];
+  for (int k = 0; k < 2; ++k) {
+    cubes[k].size = size;
+    cubes[k].gain = gains[k];
+    c[k] = radiance * gains[k];
+  }
+  const size_t face_texels = static_cast<size_t>(size) * size;
+  for (int f = 0; f < 6; ++f) {
+    for (SunCube& cube : cubes) cube.rgba[f].resize(face_texels * 4);
+    for (size_t t = 0; t < face_texels; ++t) {
+      const float ndl = std::max(0.0f, glm::dot(directions[f * face_texels + t], l));
+      for (int k = 0; k < 2; ++k) {
+        uint8_t* texel = &cubes[k].rgba[f][4 * t];
+        for (int ch = 0; ch < 3; ++ch)
+          texel[ch] = round_half_up(std::clamp(c[k][ch] * ndl, 0.0f, 1.0f) * 255.0f);
+        texel[3] = 255;
+      }
+    }
+  }
+  return cubes;
+}
+
 int sun_combiner_scale(const glm::vec3& radiance, float exposure) {
   const float peak = exposure * std::max({radiance.r, radiance.g, radiance.b});
   for (int scale : {1, 2}) {

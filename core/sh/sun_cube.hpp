@@ -30,6 +30,13 @@ struct SunCube {
 };
 
 SunCube bake_sun_cube(const glm::vec3& sun_dir_view, const glm::vec3& radiance, float gain, int size);
+// The direction of every texel of a cube of `size` (cube_face_direction), face by face, row by row.
+std::vector<glm::vec3> sun_cube_directions(int size);
+// bake_sun_cube at two gains (the colour and the AOV cube), n.l taken once per texel from the
+// directions of its size (sun_cube_directions(size)): the same bytes.
+std::array<SunCube, 2> bake_sun_cube_pair(const glm::vec3& sun_dir_view, const glm::vec3& radiance,
+                                          float gain_a, float gain_b, int size,
+                                          const std::vector<glm::vec3>& directions);
 
 // The smallest of GL_RGB_SCALE's 1, 2, 4 that holds exposure * (the sun's largest channel), so
 // the 8-bit table keeps as many of its steps as the sun needs; 4 when nothing does (clipped).

@@ -50,6 +50,8 @@ BENCHMARK(BM_plan_frame_default);
 
 #include <random>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "core/base/culling.hpp"
 #include "core/plan/plan_cache.hpp"
 
@@ -137,6 +139,27 @@ void bench_plan_town(benchmark::State& state, const core::Scene& s) {
   state.counters["objects"] = double(s.objects.size());
 }
 
+// The same, with shadows, the camera turning half a degree left and right of the scene's camera
+// on alternate frames: the view changes every frame, so the legacy lookup tables are baked every
+// frame (the cache keeps them only while the view's rotation, the rigs and the sun stay the same).
+void bench_plan_town_turning(benchmark::State& state, const core::Scene& s) {
+  core::PlanSettings ps;
+  ps.target = core::PlanTarget(state.range(0));
+  core::PlanCache cache;
+  core::Camera cameras[2] = {s.camera, s.camera};
+  for (int k = 0; k < 2; ++k) {
+    const glm::mat4 turn =
+        glm::rotate(glm::mat4(1.0f), glm::radians(k ? 0.5f : -0.5f), glm::vec3(0, 1, 0));
+    cameras[k].target =
+        s.camera.position + glm::vec3(turn * glm::vec4(s.camera.target - s.camera.position, 0));
+  }
+  int frame = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(core::plan_frame(s, cameras[frame++ % 2], ps, &cache));
+  }
+  state.counters["objects"] = double(s.objects.size());
+}
+
 void BM_plan_frame_town_10k(benchmark::State& state) {
   bench_plan_town(state, town_10k());
 }
@@ -157,6 +180,16 @@ BENCHMARK(BM_plan_frame_town_116k)
     ->Args({1, 1})
     ->Args({1, 2})
     ->Unit(benchmark::kMillisecond);
+
+void BM_plan_frame_town_10k_turning(benchmark::State& state) {
+  bench_plan_town_turning(state, town_10k());
+}
+BENCHMARK(BM_plan_frame_town_10k_turning)->ArgName("target")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_plan_frame_town_116k_turning(benchmark::State& state) {
+  bench_plan_town_turning(state, town_116k());
+}
+BENCHMARK(BM_plan_frame_town_116k_turning)->ArgName("target")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // --- environment rigs (core/sh/environment.hpp): the least-squares SH9 of a lat-long map, a
 // reduction over rows; the load-time goal is a 4k map (4096 x 2048) in under a second, decode

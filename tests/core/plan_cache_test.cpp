@@ -286,12 +286,20 @@ TEST(LookupTableCache, bakes_again_only_when_an_input_changes) {
   const SphereLutSet& t = cache.sphere_luts(nudged, dark, 32, 0.5f);
   EXPECT_EQ(cache.bakes(), 2);
   EXPECT_EQ(t.light_range.rgba, bake_sphere_lut_set(nudged, dark, 32, 0.5f).light_range.rgba);
-  cache.sun_cube(0, p.sun_dir_view, p.sun_radiance, 1.0f, 16);
-  cache.sun_cube(1, p.sun_dir_view, p.sun_radiance, 0.5f, 16);
-  cache.sun_cube(0, p.sun_dir_view, p.sun_radiance, 1.0f, 16);
+  cache.sun_cubes(p.sun_dir_view, p.sun_radiance, 1.0f, 0.5f, 16);
+  const std::array<SunCube, 2>& cubes = cache.sun_cubes(p.sun_dir_view, p.sun_radiance, 1.0f, 0.5f, 16);
+  EXPECT_EQ(cache.bakes(), 3);
+  EXPECT_EQ(cubes[0].rgba, bake_sun_cube(p.sun_dir_view, p.sun_radiance, 1.0f, 16).rgba);
+  EXPECT_EQ(cubes[1].rgba, bake_sun_cube(p.sun_dir_view, p.sun_radiance, 0.5f, 16).rgba);
+  const std::array<SunCube, 2>& small = cache.sun_cubes(p.sun_dir_view, p.sun_radiance, 1.0f, 0.5f, 8);
   EXPECT_EQ(cache.bakes(), 4);
-  cache.sun_cube(0, p.sun_dir_view, p.sun_radiance, 1.0f, 8);
+  EXPECT_EQ(small[1].rgba, bake_sun_cube(p.sun_dir_view, p.sun_radiance, 0.5f, 8).rgba);
+  // A new size of sphere table: its basis is made again, and the bytes are the plain bake's.
+  const SphereLutSet& big = cache.sphere_luts(p.light_sh_view, dark, 64, 0.5f);
   EXPECT_EQ(cache.bakes(), 5);
+  const SphereLutSet plain = bake_sphere_lut_set(p.light_sh_view, dark, 64, 0.5f);
+  EXPECT_EQ(big.light_range.rgba, plain.light_range.rgba);
+  EXPECT_EQ(big.dark_gain.rgba, plain.dark_gain.rgba);
 }
 
 }  // namespace
