@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <tuple>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/base/culling.hpp"
+#include "core/plan/matrix_lanes.hpp"
 #include "core/plan/plan_cache.hpp"
 #include "core/sh/rig.hpp"
 #include "core/base/view.hpp"
@@ -16,43 +16,7 @@
 namespace twinlight::core {
 namespace {
 
-// The normal matrix: the inverse transpose is the cofactor matrix over the determinant, whose
-// columns are cross products of the matrix's columns.
-glm::mat3 inverse_transpose(const glm::mat3& m) {
-  const glm::vec3 bc = glm::cross(m[1], m[2]), ca = glm::cross(m[2], m[0]),
-                  ab = glm::cross(m[0], m[1]);
-  return glm::mat3(bc, ca, ab) * (1.0f / glm::dot(m[0], bc));
-}
-
-// Four floats in one SIMD register (GCC and Clang vector extensions): the matrix products of a
-// draw, lane by lane, with the very operations and order of glm's scalar code, so the results are
-// the same to the bit.
-using Lanes = float __attribute__((vector_size(16)));
-
-Lanes lanes(const glm::vec4& v) {
-  Lanes r;
-  std::memcpy(&r, &v, sizeof(r));
-  return r;
-}
-
-glm::vec4 to_vec4(Lanes l) {
-  glm::vec4 v;
-  std::memcpy(&v, &l, sizeof(v));
-  return v;
-}
-
-// glm's mat4 * mat4: each column ((a0 b.x + a1 b.y) + a2 b.z) + a3 b.w.
-glm::mat4 mul(const Lanes a[4], const glm::mat4& b) {
-  glm::mat4 r;
-  for (int j = 0; j < 4; ++j)
-    r[j] = to_vec4(((a[0] * b[j].x + a[1] * b[j].y) + a[2] * b[j].z) + a[3] * b[j].w);
-  return r;
-}
-
-// glm's mat4 * vec4: (m0 v.x + m1 v.y) + (m2 v.z + m3 v.w).
-glm::vec4 mul(const Lanes m[4], const glm::vec4& v) {
-  return to_vec4((m[0] * v.x + m[1] * v.y) + (m[2] * v.z + m[3] * v.w));
-}
+using namespace matrix_lanes;  // Lanes, lanes, to_vec4, mul, inverse_transpose
 
 // Main-camera culling (frustum, then contribution) over the objects' bounds: keep[i] says
 // whether object i stays in the main view.
@@ -102,8 +66,10 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
     if (!has_uvs.at(o.mesh)) d.texture = -1;
     d.main_visible = keep[i] != 0;
     if (!d.main_visible) continue;
-    d.model_view = mul(v, d.model);  // view * model
-    d.normal_view = inverse_transpose(glm::mat3(d.model_view));
+    Lanes mv[4];
+    mul(v, d.model, mv);  // view * model
+    d.model_view = glm::mat4(to_vec4(mv[0]), to_vec4(mv[1]), to_vec4(mv[2]), to_vec4(mv[3]));
+    d.normal_view = inverse_transpose(mv);
     const glm::vec3 lo(b.min_x[i], b.min_y[i], b.min_z[i]), hi(b.max_x[i], b.max_y[i], b.max_z[i]);
     const glm::vec3 half = 0.505f * (hi - lo) + glm::vec3(0.01f);
     const glm::vec3 mid = 0.5f * (lo + hi);
