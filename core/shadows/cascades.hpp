@@ -43,9 +43,9 @@ struct ShadowSettings {
   // camera's far. 0: the scene's (settings.shadows.max_distance; builtin:town's reaches its far
   // corner), else 80 m.
   float max_distance = 0.0f;
-  // Contribution culling: a caster whose bounding sphere covers fewer texels of a cascade (its
-  // diameter) is skipped; cascade 4.. use the last value. (The main camera's, 1 px, is
-  // PlanSettings::main_contribution_px.)
+  // Contribution culling, the talk's: a caster whose bounding sphere's diameter covers fewer
+  // pixels of the main camera's view than this is skipped by the cascade; cascade 4.. use the
+  // last value. (The main view's own threshold, 1 px, is PlanSettings::main_contribution_px.)
   std::array<float, 3> contribution_px = {5.0f, 15.0f, 25.0f};
   // Depth bias, in texels of the cascade's world size turned into its depth units: the dynamic
   // (receiver-plane) bias is clamped to [bias_min, bias_max]; where a pixel quad straddles two

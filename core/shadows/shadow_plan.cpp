@@ -28,8 +28,14 @@ uint64_t level_id(const Scene& scene) {
 }
 
 // Frustum and contribution culling of one cascade: the casters that stay, as scene objects.
+// Contribution is the talk's: the main camera's test ("instead of clipping out if it was smaller
+// than 1 pixel, we clip if it is smaller than 5, 15 and 25 pixels for each successive cascade"),
+// the bounding sphere's diameter on screen. Counted in the cascade's texels instead, 15 and 25
+// texels at 512 are 10 and 25 m: whole houses of a town seen from above dropped out of cascades
+// 2 and 3, and their shadows with them, though they spanned 30 px on screen.
 std::vector<int> cull_cascade(const BoundsSoA& bounds, const CascadeFit& fit, float margin,
-                              float min_texels, ShadowCascadePlan& out) {
+                              const glm::vec3& eye, float pixels_per_unit, float min_px,
+                              ShadowCascadePlan& out) {
   // The near plane is dropped: casters between the sun and the cascade are pancaked, not culled.
   Frustum f = frustum_from_matrix(fit.view_projection, true);
   for (int p = 0; p < f.count; ++p) f.planes[p].w += margin;
@@ -37,7 +43,7 @@ std::vector<int> cull_cascade(const BoundsSoA& bounds, const CascadeFit& fit, fl
   std::vector<uint8_t> keep(n, 1);
   cull_spheres(bounds, f, keep.data());
   const size_t in_frustum = cull_boxes(bounds, f, keep.data());
-  const size_t big = cull_small_ortho(bounds, fit.texel_world, min_texels, keep.data());
+  const size_t big = cull_small_perspective(bounds, eye, pixels_per_unit, min_px, keep.data());
   out.removed_frustum = int(n - in_frustum);
   out.removed_contribution = int(in_frustum - big);
   std::vector<int> objects;
@@ -75,7 +81,7 @@ glm::vec2 cascade_depth_range(const BoundsSoA& b, const std::vector<uint8_t>& ma
 
 }  // namespace
 
-ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
+ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect, int height,
                         const glm::mat4& view, const ShadowSettings& requested,
                         const std::vector<uint8_t>& main_visible, const BoundsSoA& bounds,
                         ShadowCasterCache* cache) {
@@ -93,6 +99,8 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
   if (!s.enabled) return plan;
 
   const glm::vec2 range = cascade_depth_range(bounds, main_visible, view, camera, s.max_distance);
+  const float pixels_per_unit =
+      float(height) / (2.0f * std::tan(glm::radians(camera.fov_y_deg) * 0.5f));
   const std::vector<float> splits = practical_splits(range.x, range.y, s.cascades, s.split_lambda);
   const glm::mat4 inv_view = glm::inverse(view);
   const int draw_count = int(scene.objects.size());
@@ -122,13 +130,14 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
     cp.bias_min = s.bias_min_texels * texel_depth;
     cp.bias_max = s.bias_max_texels * texel_depth;
     cp.static_bias = s.static_bias_texels * texel_depth;
-    const float min_texels = s.contribution_px[std::min<size_t>(c, s.contribution_px.size() - 1)];
+    const float min_px = s.contribution_px[std::min<size_t>(c, s.contribution_px.size() - 1)];
     std::vector<int> objects;
     const bool due = !cache || cache->cull_due(c);
     if (due) {
       // A list that will be reused next frame is culled with a margin for the camera's motion.
       const bool reused = cache && s.alternate && c > 0;
-      objects = cull_cascade(bounds, fit, reused ? s.alternation_margin : 0.0f, min_texels, cp);
+      objects = cull_cascade(bounds, fit, reused ? s.alternation_margin : 0.0f, camera.position,
+                             pixels_per_unit, min_px, cp);
       if (cache) {
         std::vector<ObjectHandle> handles;
         handles.reserve(objects.size());
