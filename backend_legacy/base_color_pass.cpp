@@ -12,8 +12,12 @@ void base_color_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLi
   auto textured = [&](const core::DrawItem& item) {
     return item.main_visible && item.texture >= 0 && size_t(item.texture) < base.size();
   };
+  auto own = [&](const core::DrawItem& item) {
+    return textured(item) && plan.legacy_batches.own_list(item.object);
+  };
   bool any = false;
-  for (const core::DrawItem& item : plan.draws) any = any || textured(item);
+  for (const core::DrawItem& item : plan.draws) any = any || own(item);
+  for (const core::DrawItem& batch : plan.legacy_batches.main) any = any || textured(batch);
   if (!any) return;
   auto& gl = d.gl;
   begin_overlay(d, GL_ZERO, GL_SRC_COLOR);
@@ -23,10 +27,16 @@ void base_color_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLi
   gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   gl.MatrixMode(GL_MODELVIEW);
   for (const core::DrawItem& item : plan.draws) {
-    if (!textured(item)) continue;
+    if (!own(item)) continue;
     gl.BindTexture(GL_TEXTURE_2D, base.at(item.texture));
     gl.LoadMatrixf(glm::value_ptr(item.model_view));
     lists.call(item.mesh);
+  }
+  for (const core::DrawItem& batch : plan.legacy_batches.main) {
+    if (!textured(batch)) continue;
+    gl.BindTexture(GL_TEXTURE_2D, base.at(batch.texture));
+    gl.LoadMatrixf(glm::value_ptr(batch.model_view));
+    lists.call_batch(batch.mesh);
   }
   gl.LoadIdentity();
   gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);

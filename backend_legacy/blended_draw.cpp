@@ -15,6 +15,7 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
   for (size_t i = 0; i < plan.draws.size(); ++i) {
     const core::DrawItem& item = plan.draws[i];
     if (!item.main_visible) continue;  // main-camera culling (core)
+    if (!plan.legacy_batches.own_list(item.object)) continue;
     per_draw(item);
     gl.LoadMatrixf(glm::value_ptr(item.model_view));
     const std::vector<float>& blend = plan.vertex_blend[i];
@@ -47,6 +48,13 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
     gl.DisableClientState(GL_COLOR_ARRAY);
     gl.DisableClientState(GL_NORMAL_ARRAY);
     gl.DisableClientState(GL_VERTEX_ARRAY);
+  }
+  // No volume reaches a batch's members (core/plan/batch_eligibility.hpp): blend 0 throughout.
+  for (const core::DrawItem& batch : plan.legacy_batches.main) {
+    per_draw(batch);
+    gl.LoadMatrixf(glm::value_ptr(batch.model_view));
+    gl.Color4fv(glm::value_ptr(color(batch, 0.0f)));
+    lists.call_batch(batch.mesh);
   }
   gl.LoadIdentity();
 }

@@ -2,7 +2,8 @@
 // vertices a volume reaches (plan.vertex_blend[d] not empty) is drawn from client arrays with a
 // per-vertex colour built by `color`; the others replay their display list under one glColor.
 // With GL_COLOR_MATERIAL on GL_DIFFUSE, that colour is also the lit material, so its alpha (the
-// blend) survives lighting into the primary colour, where the combiner reads it.
+// blend) survives lighting into the primary colour, where the combiner reads it. Batches come
+// last, under one glColor each (no volume reaches their members).
 #pragma once
 
 #include <functional>

@@ -3,21 +3,16 @@
 #include "backend_legacy/base_color_textures.hpp"
 
 namespace twinlight::legacy {
+namespace {
 
-DisplayLists::~DisplayLists() {
-  if (count_) d_.gl.DeleteLists(base_, count_);
-}
-
-void DisplayLists::sync(const std::vector<core::Mesh>& meshes, uint64_t revision) {
-  if (revision == revision_ && GLsizei(meshes.size()) == count_) return;
-  auto& gl = d_.gl;
-  if (count_) gl.DeleteLists(base_, count_);
-  count_ = GLsizei(meshes.size());
-  base_ = count_ ? gl.GenLists(count_) : 0;
+// Lists base + i for meshes[i], with the vertex and normal arrays enabled around them.
+template <class MeshAt>
+void compile(Gl14Device& d, GLuint base, size_t count, const MeshAt& mesh_at) {
+  auto& gl = d.gl;
   gl.EnableClientState(GL_VERTEX_ARRAY);
   gl.EnableClientState(GL_NORMAL_ARRAY);
-  for (size_t i = 0; i < meshes.size(); ++i) {
-    const core::Mesh& m = meshes[i];
+  for (size_t i = 0; i < count; ++i) {
+    const core::Mesh& m = mesh_at(i);
     gl.VertexPointer(3, GL_FLOAT, 0, m.positions.data());
     gl.NormalPointer(GL_FLOAT, 0, m.normals.data());
     const bool uv = m.uvs.size() == m.positions.size();
@@ -29,7 +24,7 @@ void DisplayLists::sync(const std::vector<core::Mesh>& meshes, uint64_t revision
       gl.DisableClientState(GL_TEXTURE_COORD_ARRAY);
     }
     gl.ClientActiveTexture(GL_TEXTURE0);
-    gl.NewList(base_ + GLuint(i), GL_COMPILE);
+    gl.NewList(base + GLuint(i), GL_COMPILE);
     gl.DrawElements(GL_TRIANGLES, GLsizei(m.indices.size()), GL_UNSIGNED_INT, m.indices.data());
     gl.EndList();
   }
@@ -38,7 +33,36 @@ void DisplayLists::sync(const std::vector<core::Mesh>& meshes, uint64_t revision
   gl.ClientActiveTexture(GL_TEXTURE0 + kBaseColorUnit);
   gl.DisableClientState(GL_TEXTURE_COORD_ARRAY);
   gl.ClientActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace
+
+DisplayLists::~DisplayLists() {
+  if (count_) d_.gl.DeleteLists(base_, count_);
+  if (batch_count_) d_.gl.DeleteLists(batch_base_, batch_count_);
+}
+
+void DisplayLists::sync(const std::vector<core::Mesh>& meshes, uint64_t revision) {
+  if (revision == revision_ && GLsizei(meshes.size()) == count_) return;
+  auto& gl = d_.gl;
+  if (count_) gl.DeleteLists(base_, count_);
+  count_ = GLsizei(meshes.size());
+  base_ = count_ ? gl.GenLists(count_) : 0;
+  compile(d_, base_, meshes.size(), [&](size_t i) -> const core::Mesh& { return meshes[i]; });
   revision_ = revision;
+}
+
+void DisplayLists::sync_batches(const std::shared_ptr<const core::StaticBatches>& batches) {
+  if (batches == batches_) return;
+  auto& gl = d_.gl;
+  if (batch_count_) gl.DeleteLists(batch_base_, batch_count_);
+  batches_ = batches;
+  batch_count_ = batches ? GLsizei(batches->batches.size()) : 0;
+  batch_base_ = batch_count_ ? gl.GenLists(batch_count_) : 0;
+  if (batch_count_) {
+    compile(d_, batch_base_, batches->batches.size(),
+            [&](size_t i) -> const core::Mesh& { return batches->batches[i].geometry; });
+  }
 }
 
 }  // namespace twinlight::legacy

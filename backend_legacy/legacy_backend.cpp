@@ -88,6 +88,7 @@ class LegacyBackend final : public core::Backend {
     frame.width = plan.width;
     frame.height = plan.height;
     lists_.sync(*plan.meshes, plan.geometry_revision);
+    lists_.sync_batches(plan.legacy_batches.batches);
     base_colors_.sync(plan.textures, plan.geometry_revision);
     if (auto e = render_shadow_maps(plan, frame, req.time_passes))
       return core::Error{*e, core::ErrorKind::kNoGl};

@@ -53,9 +53,15 @@ void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& li
   gl.MatrixMode(GL_MODELVIEW);
   for (const core::DrawItem& item : plan.draws) {
     if (!item.main_visible) continue;  // main-camera culling (core)
+    if (!plan.legacy_batches.own_list(item.object)) continue;
     per_draw(item);
     gl.LoadMatrixf(glm::value_ptr(item.model_view));
     lists.call(item.mesh);
+  }
+  for (const core::DrawItem& batch : plan.legacy_batches.main) {
+    per_draw(batch);
+    gl.LoadMatrixf(glm::value_ptr(batch.model_view));
+    lists.call_batch(batch.mesh);
   }
   gl.LoadIdentity();
 }

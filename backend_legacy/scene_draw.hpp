@@ -15,7 +15,9 @@ void begin_pass(Gl14Device& d, const core::FramePlan& plan);
 // specular, and a zero light-model ambient, so the vertex colour is material * gain * I c n.l.
 void enable_sun(Gl14Device& d, const core::FramePlan& plan, float gain);
 void disable_lighting(Gl14Device& d);
-// Calls `per_draw` (material, texture-env colour...) then the draw's display list.
+// The main view's draws: every object that keeps its own list and is main_visible, then every
+// batch the plan kept (plan.legacy_batches.main, under the view). Calls `per_draw` (material,
+// texture-env colour...) then the draw's display list.
 void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
               const std::function<void(const core::DrawItem&)>& per_draw);
 

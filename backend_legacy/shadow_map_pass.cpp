@@ -47,10 +47,9 @@ GLuint ShadowMaps::ensure(GLuint& tex, int& size, int want) {
   return tex;
 }
 
-// `each(draw)` calls draw(mesh, model) for every caster.
 void ShadowMaps::render(
     const glm::mat4& world_to_clip, int size, const DisplayLists& lists,
-    const std::function<void(const std::function<void(int, const glm::mat4&)>&)>& each, int fb_w,
+    const std::function<void(const Draw&, const glm::mat4&)>& each, int fb_w,
     int fb_h, GLenum cull, float factor, float units) {
   auto& gl = d_.gl;
   // The map is drawn in framebuffer-sized tiles, each copied into its place (GL 1.4 has no
@@ -77,10 +76,12 @@ void ShadowMaps::render(
       gl.MatrixMode(GL_PROJECTION);
       gl.LoadMatrixf(glm::value_ptr(tile * world_to_clip));
       gl.MatrixMode(GL_MODELVIEW);
-      each([&](int mesh, const glm::mat4& model) {
-        gl.LoadMatrixf(glm::value_ptr(model));
-        lists.call(mesh);
-      });
+      each(
+          [&](GLuint list, const glm::mat4& model) {
+            gl.LoadMatrixf(glm::value_ptr(model));
+            gl.CallList(list);
+          },
+          tile * world_to_clip);
       gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, origin.x, origin.y, 0, 0, copy.x, copy.y);
     }
   }
@@ -98,14 +99,20 @@ void ShadowMaps::render_sun(const core::FramePlan& plan, const DisplayLists& lis
   ensure(sun_, sun_size_, s.resolution);
   render(
       s.world_to_light, s.resolution, lists,
-      [&](const std::function<void(int, const glm::mat4&)>& draw) {
+      [&](const Draw& draw, const glm::mat4& tile_clip_from_world) {
         for (const core::DrawItem& item : plan.draws) {
+          if (!plan.legacy_batches.own_list(item.object)) continue;
           // The shadow cookie: the object's depth baked to the map's near plane (GL 1.0's
           // glDepthRange; the modern path does it in depth.vert).
           if (item.shadow_cookie) d_.gl.DepthRange(0.0, 0.0);
-          draw(item.mesh, item.model);
+          draw(lists.mesh_list(item.mesh), item.model);
           if (item.shadow_cookie) d_.gl.DepthRange(0.0, 1.0);
         }
+        if (!plan.legacy_batches.batches) return;
+        // A tile draws the batches that reach it (core culls; the tiling is this backend's).
+        for (int b : core::batches_in_clip(*plan.legacy_batches.batches, plan.legacy_batches.sun_map,
+                                           tile_clip_from_world))
+          draw(lists.batch_list(b), glm::mat4(1.0f));
       },
       fb_w, fb_h, GL_FRONT, s.polygon_offset_factor, s.polygon_offset_units);
 }
@@ -117,8 +124,8 @@ void ShadowMaps::render_drop(const core::FramePlan& plan, const DisplayLists& li
   ensure(drop_, drop_size_, p.resolution);
   render(
       p.box.world_to_box, p.resolution, lists,
-      [&](const std::function<void(int, const glm::mat4&)>& draw) {
-        draw(p.caster_mesh, p.caster_model);
+      [&](const Draw& draw, const glm::mat4&) {
+        draw(lists.mesh_list(p.caster_mesh), p.caster_model);
       },
       fb_w, fb_h, GL_BACK, 0.0f, 0.0f);
 }

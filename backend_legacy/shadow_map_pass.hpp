@@ -3,8 +3,9 @@
 // the default framebuffer's depth buffer and copied into a depth texture by glCopyTexSubImage2D;
 // a map larger than the framebuffer is rendered in square tiles, each through a tile matrix in
 // front of the plan's projection. Two maps:
-//   sun:  the one map core fits to the view (core/shadows/legacy_shadow_fit.hpp), every draw, front faces
-//         culled and a slope-scaled polygon offset (the depth bias of this path);
+//   sun:  the one map core fits to the view (core/shadows/legacy_shadow_fit.hpp), every object that
+//         keeps its own list and the batches core kept for it (plan.legacy_batches.sun_map), front
+//         faces culled and a slope-scaled polygon offset (the depth bias of this path);
 //   drop: the main character alone seen straight down through its drop-shadow box
 //         (core/shadows/drop_shadow.hpp); it is no receiver of its own (shadow_passes.hpp).
 // Looked up with hardware compare (LEQUAL, GL_LINEAR: 2x2 filtered compare where the driver
@@ -35,8 +36,10 @@ class ShadowMaps {
 
  private:
   GLuint ensure(GLuint& tex, int& size, int want);
+  // `each(draw, tile_clip_from_world)` calls draw(display list, model) for every caster of a tile.
+  using Draw = std::function<void(GLuint, const glm::mat4&)>;
   void render(const glm::mat4& world_to_clip, int size, const DisplayLists& lists,
-              const std::function<void(const std::function<void(int, const glm::mat4&)>&)>& each,
+              const std::function<void(const Draw&, const glm::mat4&)>& each,
               int fb_w, int fb_h, GLenum cull, float factor, float units);
   Gl14Device& d_;
   GLuint sun_ = 0, drop_ = 0;

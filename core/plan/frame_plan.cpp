@@ -212,6 +212,11 @@ FramePlan plan_frame(const Scene& scene, const Camera& camera, const PlanSetting
   }
   if (legacy) {
     p.legacy_shadow = fit_legacy_shadow(scene, camera, aspect, p.view, settings.legacy_shadow);
+    if (settings.legacy_batches.enabled) {
+      const BatchView bv{&camera, p.view, p.view_projection, settings.height,
+                         settings.main_contribution_px};
+      p.legacy_batches = plan_legacy_batches(scene, bv, p.legacy_shadow, settings.legacy_batches);
+    }
   }
   if (settings.drop_shadow) p.drop_shadow = plan_drop_shadow(scene, p.view);
   if (settings.volumes) p.volumes = plan_volumes(scene, p.view);

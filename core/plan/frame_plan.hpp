@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/plan/batch_culling.hpp"
+#include "core/plan/static_batches.hpp"
 #include "core/shadows/drop_shadow.hpp"
 #include "core/shadows/legacy_shadow_fit.hpp"
 #include "core/base/draw_item.hpp"
@@ -53,6 +55,9 @@ struct PlanSettings {
   // planned for both: modern draws the proxies, and legacy reads whether it is empty (no volume:
   // no dark-rig table and no blend).
   PlanTarget target = PlanTarget::kBoth;
+  // Legacy path: static objects merged per cell and material into one display list each
+  // (core/plan/static_batches.hpp); enabled = false draws every object by its own list.
+  StaticBatchSettings legacy_batches;
 };
 
 // One ambient volume, ready for the modern volume pass.
@@ -105,6 +110,9 @@ struct FramePlan {
   // box under the main character (core/shadows/drop_shadow.hpp; both backends).
   LegacyShadowPlan legacy_shadow;
   DropShadowPlan drop_shadow;
+  // The legacy path's merged static draws this frame (core/plan/batch_culling.hpp); their members
+  // are skipped in `draws` (own_list false).
+  LegacyBatchPlan legacy_batches;
 
   // The legacy path's per-frame lookup textures (core/sh/sphere_lut.hpp) and fixed-point scales.
   // Light and dark tables of one kind share their encoding, so the combiner may interpolate them.

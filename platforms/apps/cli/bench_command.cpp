@@ -69,6 +69,7 @@ int run_bench(const BenchOptions& o) {
   ps.shadows.resolution = o.shadow_resolution;
   ps.target = core::plan_target(session->backend->kind());
   ps.occlusion_queries = !o.no_occlusion_queries;
+  apply_session_plan_options(o, ps);
   core::ShadowCasterCache shadow_cache;  // the cascades' alternation, as a running game has it
   std::vector<std::map<std::string, std::vector<double>>> cascade_counts;
   core::FrameRequest req;
@@ -94,6 +95,11 @@ int run_bench(const BenchOptions& o) {
       counters["main_drawn"].push_back(plan.main_culling.drawn);
       counters["main_removed_frustum"].push_back(plan.main_culling.removed_frustum);
       counters["main_removed_contribution"].push_back(plan.main_culling.removed_contribution);
+      if (const core::LegacyBatchPlan& lb = plan.legacy_batches; lb.batches) {
+        counters["legacy_batches"].push_back(double(lb.batches->batches.size()));
+        counters["legacy_batches_main"].push_back(double(lb.main.size()));
+        counters["legacy_batches_sun_map"].push_back(double(lb.sun_map.size()));
+      }
       cascade_counts.resize(plan.shadows.cascades.size());
       for (size_t c = 0; c < plan.shadows.cascades.size(); ++c) {
         const core::ShadowCascadePlan& k = plan.shadows.cascades[c];

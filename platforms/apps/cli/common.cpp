@@ -17,7 +17,16 @@ void add_session_options(CLI::App* cmd, SessionOptions& o) {
   cmd->add_option("--size", o.size, "WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--ssao", o.ssao,
                   "vo|vo_plain|points|horizon|off (default: the scene's settings.ssao.method, else vo)");
+  cmd->add_option("--legacy-batching", o.legacy_batching,
+                  "on|off: merge static objects per cell and material into one display list "
+                  "(legacy backend)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   add_allow_outside_files(cmd, o.allow_outside_files);
+}
+
+void apply_session_plan_options(const SessionOptions& o, core::PlanSettings& ps) {
+  ps.legacy_batches.enabled = o.legacy_batching == "on";
 }
 
 void add_allow_outside_files(CLI::App* cmd, bool& allow) {

@@ -23,8 +23,12 @@ struct SessionOptions {
   std::string size = "640x480";
   std::string ssao;  // empty: the scene's settings.ssao.method (vo unless it says otherwise)
   bool allow_outside_files = false;  // a glTF's URIs may leave its folder (core::LoadOptions)
+  // on|off: core::PlanSettings::legacy_batches.enabled (the legacy path's merged static draws).
+  std::string legacy_batching = "on";
 };
 void add_session_options(CLI::App* cmd, SessionOptions& o);
+// The plan settings the session flags set (--legacy-batching).
+void apply_session_plan_options(const SessionOptions& o, core::PlanSettings& ps);
 // --allow-outside-files, shared by every command that loads a scene.
 void add_allow_outside_files(CLI::App* cmd, bool& allow);
 

@@ -82,6 +82,7 @@ int run_render(const RenderOptions& o) {
   ps.ssao = *ssao;
   ps.ssao_reference = aovs->has(core::AovId::kAoReference);
   ps.target = core::plan_target(session->backend->kind());
+  apply_session_plan_options(o, ps);
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
   // ao_truth is no backend's: it is ray-cast on the CPU (core/reference/ao_truth.hpp) over the depth AOV.
   const bool truth = aovs->has(core::AovId::kAoTruth);

@@ -1,0 +1,59 @@
+#include "core/plan/batch_culling.hpp"
+
+#include <cmath>
+
+#include "core/plan/static_batch_cache.hpp"
+
+namespace twinlight::core {
+
+std::vector<int> batches_in_clip(const StaticBatches& batches, const std::vector<int>& list,
+                                 const glm::mat4& clip_from_world) {
+  std::vector<uint8_t> keep(batches.batches.size(), 1);
+  cull_boxes(batches.bounds, frustum_from_matrix(clip_from_world), keep.data());
+  std::vector<int> out;
+  for (int b : list)
+    if (keep[size_t(b)]) out.push_back(b);
+  return out;
+}
+
+LegacyBatchPlan plan_legacy_batches(const Scene& scene, const BatchView& view,
+                                    const LegacyShadowPlan& sun, const StaticBatchSettings& settings) {
+  LegacyBatchPlan p;
+  p.batches = cached_static_batches(scene, settings);
+  const StaticBatches& s = *p.batches;
+  const size_t n = s.batches.size();
+  std::vector<uint8_t> keep(n, 1);
+  const Frustum f = frustum_from_matrix(view.view_projection);
+  cull_spheres(s.bounds, f, keep.data());
+  const size_t in_frustum = cull_boxes(s.bounds, f, keep.data());
+  const float ppu =
+      float(view.height) / (2.0f * std::tan(glm::radians(view.camera->fov_y_deg) * 0.5f));
+  const size_t big =
+      cull_small_perspective(s.bounds, view.camera->position, ppu, view.min_px, keep.data());
+  p.main_removed_frustum = int(n - in_frustum);
+  p.main_removed_contribution = int(in_frustum - big);
+  // The view is a rigid motion: its 3x3 is its own normal matrix.
+  const glm::mat3 normal_view(view.view);
+  p.main.reserve(big);
+  for (size_t b = 0; b < n; ++b) {
+    if (!keep[b]) continue;
+    const StaticBatch& batch = s.batches[b];
+    const Material& material = scene.materials.at(size_t(batch.material));
+    DrawItem& d = p.main.emplace_back();
+    d.object = -1;
+    d.mesh = int(b);
+    d.model_view = view.view;
+    d.normal_view = normal_view;
+    d.albedo = material.base_color;
+    d.texture = batch.uvs ? material.base_color_texture : -1;
+  }
+  if (sun.enabled) {
+    keep.assign(n, 1);
+    cull_boxes(s.bounds, frustum_from_matrix(sun.world_to_light), keep.data());
+    for (size_t b = 0; b < n; ++b)
+      if (keep[b]) p.sun_map.push_back(int(b));
+  }
+  return p;
+}
+
+}  // namespace twinlight::core

@@ -1,0 +1,44 @@
+// batch_culling.hpp: which legacy batches (static_batches.hpp) a frame draws, culled as whole
+// cells: the main view by its frustum and by contribution (a batch whose box's sphere spans fewer
+// pixels than PlanSettings::main_contribution_px is left out, a test of the batch, never of its
+// members, so a small object inside a kept batch is drawn), the sun map by its light-space box.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/base/draw_item.hpp"
+#include "core/plan/static_batches.hpp"
+#include "core/shadows/legacy_shadow_fit.hpp"
+
+namespace twinlight::core {
+
+struct LegacyBatchPlan {
+  std::shared_ptr<const StaticBatches> batches;  // null: batching is off, every object its own list
+  // One per batch the main view draws, its state as a member's DrawItem would carry it: `mesh` is
+  // the batch's index, `object` -1, `model` the identity (the geometry is in world space) and
+  // `model_view` the view.
+  std::vector<DrawItem> main;
+  std::vector<int> sun_map;  // the batches the sun map draws (under the identity model)
+  int main_removed_frustum = 0, main_removed_contribution = 0;
+  // Whether object i is drawn by its own list (FramePlan::draws) rather than by a batch.
+  bool own_list(int object) const { return !batches || !batches->batched(object); }
+};
+
+struct BatchView {
+  const Camera* camera = nullptr;
+  glm::mat4 view{1.0f};
+  glm::mat4 view_projection{1.0f};
+  int height = 480;
+  float min_px = 1.0f;  // PlanSettings::main_contribution_px
+};
+
+// The batches of `list` whose box meets the clip volume of `clip_from_world` (one tile of a
+// shadow map, which the backend draws in framebuffer-sized pieces).
+std::vector<int> batches_in_clip(const StaticBatches& batches, const std::vector<int>& list,
+                                 const glm::mat4& clip_from_world);
+
+LegacyBatchPlan plan_legacy_batches(const Scene& scene, const BatchView& view,
+                                    const LegacyShadowPlan& sun, const StaticBatchSettings& settings);
+
+}  // namespace twinlight::core

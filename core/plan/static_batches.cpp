@@ -1,0 +1,89 @@
+#include "core/plan/static_batches.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "core/plan/batch_eligibility.hpp"
+
+namespace twinlight::core {
+namespace {
+
+// By measurement on the 400-block town (llvmpipe, 640x480): 8 cells a side (3,080 batches) drew
+// the frame ~10 % slower than 4 (1,416) and 2 (360) about as fast; the view sees nearly all of it,
+// so culling gains little from small cells and the draw count is what matters.
+constexpr float kAutoCellsPerSide = 4.0f;
+constexpr float kMinAutoCell = 32.0f;  // metres: below this a cell holds too little to merge
+
+Bounds unite(const Bounds& a, const Bounds& b) {
+  return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
+}
+
+// The member's mesh through its world matrix, appended to `out` (normals by the inverse
+// transpose; GL_NORMALIZE renormalises them after the view, as it does for a list drawn alone).
+void append_placed(Mesh& out, const Mesh& m, const glm::mat4& world, bool uvs) {
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
+  const uint32_t base = uint32_t(out.positions.size());
+  for (size_t v = 0; v < m.positions.size(); ++v) {
+    out.positions.push_back(glm::vec3(world * glm::vec4(m.positions[v], 1.0f)));
+    out.normals.push_back(normal_matrix * m.normals[v]);
+    if (uvs) out.uvs.push_back(m.uvs[v]);
+  }
+  for (uint32_t i : m.indices) out.indices.push_back(base + i);
+}
+
+}  // namespace
+
+StaticBatches build_static_batches(const Scene& scene, const StaticBatchSettings& settings) {
+  StaticBatches out;
+  out.geometry_revision = scene.geometry_revision;
+  out.batch_of_object.assign(scene.objects.size(), -1);
+  const std::vector<OwnList> own = own_list_reasons(scene);
+  std::vector<Bounds> world(scene.objects.size());
+  Bounds extent{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    world[i] = transform_bounds(scene.meshes[o.mesh].bounds, o.world);
+    if (own[i] == OwnList::kNo) extent = unite(extent, world[i]);
+  }
+  if (extent.min.x > extent.max.x) return out;  // nothing to merge
+  const glm::vec2 size(extent.max.x - extent.min.x, extent.max.z - extent.min.z);
+  out.cell_size = settings.cell_size > 0.0f
+                      ? settings.cell_size
+                      : std::max(std::max(size.x, size.y) / kAutoCellsPerSide, kMinAutoCell);
+
+  // Groups by (cell, material, has uvs), members in object order.
+  using Key = std::tuple<int, int, int, bool>;
+  std::map<Key, std::vector<int>> groups;
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    if (own[i] != OwnList::kNo) continue;
+    const Object& o = scene.objects[i];
+    const Mesh& m = scene.meshes[o.mesh];
+    const glm::vec3 c = world[i].center();
+    const int cx = int(std::floor((c.x - extent.min.x) / out.cell_size));
+    const int cz = int(std::floor((c.z - extent.min.z) / out.cell_size));
+    const bool uvs = !m.uvs.empty() && m.uvs.size() == m.positions.size();
+    groups[{cx, cz, o.material, uvs}].push_back(int(i));
+  }
+  for (const auto& [key, members] : groups) {
+    if (members.size() < 2) continue;  // nothing saved: it keeps its own list
+    StaticBatch& b = out.batches.emplace_back();
+    b.cell = {std::get<0>(key), std::get<1>(key)};
+    b.material = std::get<2>(key);
+    b.uvs = std::get<3>(key);
+    b.objects = members;
+    b.geometry.name = "batch";
+    b.geometry.bounds = world[size_t(members.front())];
+    for (int i : members) {
+      const Object& o = scene.objects[size_t(i)];
+      append_placed(b.geometry, scene.meshes[o.mesh], o.world, b.uvs);
+      b.geometry.bounds = unite(b.geometry.bounds, world[size_t(i)]);
+      out.batch_of_object[size_t(i)] = int(out.batches.size() - 1);
+    }
+    out.bounds.push(b.geometry.bounds);
+  }
+  return out;
+}
+
+}  // namespace twinlight::core

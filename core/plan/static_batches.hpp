@@ -1,0 +1,40 @@
+// static_batches.hpp: the legacy path's merged draws. Objects that need no state of their own
+// (batch_eligibility.hpp) are grouped by spatial cell (a square of the ground plane, XZ) and by
+// material, and each group's meshes are merged in world space into one mesh: one display list a
+// group instead of one call a member. Scene-static: built once per geometry revision
+// (static_batch_cache.hpp); which batches a frame draws is batch_culling.hpp.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/base/culling.hpp"
+#include "core/base/scene.hpp"
+
+namespace twinlight::core {
+
+struct StaticBatchSettings {
+  bool enabled = true;     // false: every object draws its own list (the reference to compare)
+  float cell_size = 0.0f;  // metres a cell's side; 0: the batched objects' extent / 4, >= 32 m
+};
+
+struct StaticBatch {
+  int material = 0;
+  bool uvs = false;  // the members' meshes have TEXCOORD_0 (a texture is sampled only then)
+  glm::ivec2 cell{0};
+  std::vector<int> objects;  // ascending: the order they would be drawn one by one
+  Mesh geometry;             // world space; bounds are the union of the members' world boxes
+};
+
+struct StaticBatches {
+  uint64_t geometry_revision = 0;
+  float cell_size = 0.0f;
+  std::vector<StaticBatch> batches;  // by cell, then material
+  std::vector<int> batch_of_object;  // per object: its batch, or -1 (it keeps its own list)
+  BoundsSoA bounds;                  // per batch, its geometry's world box: what culling tests
+  bool batched(int object) const { return batch_of_object[size_t(object)] >= 0; }
+};
+
+StaticBatches build_static_batches(const Scene& scene, const StaticBatchSettings& settings);
+
+}  // namespace twinlight::core
