@@ -28,8 +28,18 @@ LegacyBatchPlan plan_legacy_batches(const Scene& scene, const BatchView& view,
   const size_t in_frustum = cull_boxes(s.bounds, f, keep.data());
   const float ppu =
       float(view.height) / (2.0f * std::tan(glm::radians(view.camera->fov_y_deg) * 0.5f));
-  const size_t big =
-      cull_small_perspective(s.bounds, view.camera->position, ppu, view.min_px, keep.data());
+  // cull_small_perspective's test, with the largest member's radius at the box's nearest point.
+  size_t big = 0;
+  const glm::vec3 eye = view.camera->position;
+  for (size_t b = 0; b < n; ++b) {
+    if (!keep[b]) continue;
+    const Bounds& box = s.batches[b].geometry.bounds;
+    const glm::vec3 near_point = glm::clamp(eye, box.min, box.max);
+    const float d2 = glm::dot(near_point - eye, near_point - eye);
+    const float r = s.batches[b].member_radius, k = 2.0f * ppu * r;
+    keep[b] = uint8_t(k * k >= view.min_px * view.min_px * d2 || d2 <= r * r);
+    big += keep[b];
+  }
   p.main_removed_frustum = int(n - in_frustum);
   p.main_removed_contribution = int(in_frustum - big);
   // The view is a rigid motion: its 3x3 is its own normal matrix.

@@ -1,7 +1,9 @@
 // batch_culling.hpp: which legacy batches (static_batches.hpp) a frame draws, culled as whole
-// cells: the main view by its frustum and by contribution (a batch whose box's sphere spans fewer
-// pixels than PlanSettings::main_contribution_px is left out, a test of the batch, never of its
-// members, so a small object inside a kept batch is drawn), the sun map by its light-space box.
+// cells: the main view by its frustum and by contribution, the sun map by its light-space box.
+// Contribution: a batch is left out when its largest member, put at the batch box's nearest point
+// to the camera, would span fewer pixels than PlanSettings::main_contribution_px: then every
+// member would have been culled on its own. A kept batch draws all its members, so a small object
+// in it that per-object culling would remove is drawn (docs/performance.md, "Legacy batches").
 #pragma once
 
 #include <memory>

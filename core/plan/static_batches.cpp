@@ -79,6 +79,8 @@ StaticBatches build_static_batches(const Scene& scene, const StaticBatchSettings
       const Object& o = scene.objects[size_t(i)];
       append_placed(b.geometry, scene.meshes[o.mesh], o.world, b.uvs);
       b.geometry.bounds = unite(b.geometry.bounds, world[size_t(i)]);
+      b.member_radius =
+          std::max(b.member_radius, 0.5f * glm::length(world[size_t(i)].max - world[size_t(i)].min));
       out.batch_of_object[size_t(i)] = int(out.batches.size() - 1);
     }
     out.bounds.push(b.geometry.bounds);

@@ -23,6 +23,7 @@ struct StaticBatch {
   bool uvs = false;  // the members' meshes have TEXCOORD_0 (a texture is sampled only then)
   glm::ivec2 cell{0};
   std::vector<int> objects;  // ascending: the order they would be drawn one by one
+  float member_radius = 0.0f;  // the largest member's bounding-sphere radius (contribution culling)
   Mesh geometry;             // world space; bounds are the union of the members' world boxes
 };
 

@@ -1,0 +1,105 @@
+// The legacy batches (core/plan/static_batches.hpp): every object in one place, merged geometry
+// that is its members' placed in the world, the objects that must keep their own lists, the
+// per-revision cache, and culling whole batches (core/plan/batch_culling.hpp).
+#include <gtest/gtest.h>
+
+#include "core/plan/batch_eligibility.hpp"
+#include "core/plan/frame_plan.hpp"
+#include "core/plan/static_batch_cache.hpp"
+#include "core/scene_io/builtin_scene.hpp"
+
+using namespace twinlight;
+
+namespace {
+
+TEST(StaticBatches, town_members_are_merged_once_in_world_space) {
+  const core::Scene town = core::make_town_scene(16).value();
+  const core::StaticBatches s = core::build_static_batches(town, {});
+  ASSERT_FALSE(s.batches.empty());
+  std::vector<int> seen(town.objects.size(), 0);
+  for (size_t b = 0; b < s.batches.size(); ++b) {
+    const core::StaticBatch& batch = s.batches[b];
+    EXPECT_GE(batch.objects.size(), 2u);
+    size_t vertices = 0, indices = 0;
+    for (int i : batch.objects) {
+      ++seen[size_t(i)];
+      EXPECT_EQ(s.batch_of_object[size_t(i)], int(b));
+      const core::Object& o = town.objects[size_t(i)];
+      EXPECT_EQ(o.material, batch.material);
+      const core::Mesh& m = town.meshes[size_t(o.mesh)];
+      // The member's first vertex, placed.
+      const glm::vec3 p = glm::vec3(o.world * glm::vec4(m.positions[0], 1.0f));
+      EXPECT_EQ(batch.geometry.positions[vertices], p);
+      vertices += m.positions.size();
+      indices += m.indices.size();
+    }
+    EXPECT_EQ(batch.geometry.positions.size(), vertices);
+    EXPECT_EQ(batch.geometry.normals.size(), vertices);
+    EXPECT_EQ(batch.geometry.indices.size(), indices);
+  }
+  for (size_t i = 0; i < town.objects.size(); ++i)
+    EXPECT_EQ(seen[i] > 0, s.batched(int(i))) << i;
+  EXPECT_EQ(s.bounds.size(), s.batches.size());
+}
+
+TEST(StaticBatches, hero_drop_receivers_cookies_and_volume_objects_keep_their_own_lists) {
+  core::Scene scene = core::make_builtin_scene("default").value();
+  ASSERT_TRUE(scene.drop_shadow.has_value());
+  const std::vector<core::OwnList> own = core::own_list_reasons(scene);
+  EXPECT_EQ(own[size_t(scene.find_object(scene.drop_shadow->node))],
+            core::OwnList::kDropShadowCaster);
+  const core::FramePlan plan = core::plan_frame(scene, scene.camera, {});
+  for (int r : plan.drop_shadow.receivers)
+    EXPECT_EQ(own[size_t(r)], core::OwnList::kDropShadowReceiver);
+  // Exactly the draws that get a per-vertex blend are the volume ones (or hero, receiver).
+  for (size_t d = 0; d < plan.draws.size(); ++d) {
+    if (!plan.vertex_blend[d].empty()) EXPECT_NE(own[d], core::OwnList::kNo) << d;
+  }
+  const core::StaticBatches s = core::build_static_batches(scene, {});
+  size_t free = 0;
+  while (free < own.size() && own[free] != core::OwnList::kNo) ++free;
+  ASSERT_LT(free, own.size());
+  scene.objects[free].shadow_cookie = true;
+  EXPECT_EQ(core::own_list_reasons(scene)[free], core::OwnList::kShadowCookie);
+  for (size_t i = 0; i < own.size(); ++i)
+    if (own[i] != core::OwnList::kNo) EXPECT_FALSE(s.batched(int(i)));
+}
+
+TEST(StaticBatches, built_once_per_geometry_revision) {
+  core::Scene town = core::make_town_scene(4).value();
+  const auto a = core::cached_static_batches(town, {});
+  EXPECT_EQ(core::cached_static_batches(town, {}), a);
+  ++town.geometry_revision;
+  const auto b = core::cached_static_batches(town, {});
+  EXPECT_NE(b, a);
+  EXPECT_EQ(b->geometry_revision, town.geometry_revision);
+}
+
+TEST(StaticBatches, frames_cull_whole_batches_and_can_turn_batching_off) {
+  const core::Scene town = core::make_town_scene(64).value();
+  core::PlanSettings ps;
+  ps.target = core::PlanTarget::kLegacy;
+  core::Camera cam = town.camera;
+  cam.target = cam.position + glm::vec3(-1, 0, -1);  // looking away from the town
+  const core::FramePlan away = core::plan_frame(town, cam, ps);
+  ASSERT_TRUE(away.legacy_batches.batches);
+  const core::FramePlan seen = core::plan_frame(town, town.camera, ps);
+  EXPECT_EQ(seen.legacy_batches.batches, away.legacy_batches.batches);
+  EXPECT_LT(away.legacy_batches.main.size(), seen.legacy_batches.main.size());
+  EXPECT_GT(seen.legacy_batches.main.size(), 0u);
+  EXPECT_GT(seen.legacy_batches.sun_map.size(), 0u);
+  // A kept batch carries its material's state, under the view.
+  for (const core::DrawItem& d : seen.legacy_batches.main) {
+    const core::StaticBatch& b = seen.legacy_batches.batches->batches[size_t(d.mesh)];
+    EXPECT_EQ(d.albedo, town.materials[size_t(b.material)].base_color);
+    EXPECT_EQ(d.model_view, seen.view);
+    EXPECT_EQ(d.object, -1);
+  }
+  ps.legacy_batches.enabled = false;
+  const core::FramePlan off = core::plan_frame(town, town.camera, ps);
+  EXPECT_FALSE(off.legacy_batches.batches);
+  EXPECT_TRUE(off.legacy_batches.main.empty());
+  EXPECT_TRUE(off.legacy_batches.own_list(0));
+}
+
+}  // namespace
