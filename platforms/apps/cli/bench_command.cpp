@@ -97,6 +97,9 @@ int run_bench(const BenchOptions& o) {
       counters["main_removed_contribution"].push_back(plan.main_culling.removed_contribution);
       if (const core::LegacyBatchPlan& lb = plan.legacy_batches; lb.batches) {
         counters["legacy_batches"].push_back(double(lb.batches->batches.size()));
+        size_t members = 0;
+        for (const core::StaticBatch& b : lb.batches->batches) members += b.objects.size();
+        counters["legacy_batched_objects"].push_back(double(members));
         counters["legacy_batches_main"].push_back(double(lb.main.size()));
         counters["legacy_batches_sun_map"].push_back(double(lb.sun_map.size()));
       }
