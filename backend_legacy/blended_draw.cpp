@@ -3,6 +3,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "backend_legacy/base_color_textures.hpp"
+#include "backend_legacy/scene_draw.hpp"
 
 namespace twinlight::legacy {
 
@@ -12,17 +13,14 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
   auto& gl = d.gl;
   std::vector<glm::vec4> colors;
   gl.MatrixMode(GL_MODELVIEW);
-  for (size_t i = 0; i < plan.draws.size(); ++i) {
-    const core::DrawItem& item = plan.draws[i];
-    if (!item.main_visible) continue;  // main-camera culling (core)
-    if (!plan.legacy_batches.own_list(item.object)) continue;
+  auto object = [&](const core::DrawItem& item, size_t i) {
     per_draw(item);
     gl.LoadMatrixf(glm::value_ptr(item.model_view));
     const std::vector<float>& blend = plan.vertex_blend[i];
     if (blend.empty()) {
       gl.Color4fv(glm::value_ptr(color(item, 0.0f)));
       lists.call(item.mesh);
-      continue;
+      return;
     }
     const core::Mesh& mesh = (*plan.meshes)[item.mesh];
     colors.resize(blend.size());
@@ -48,14 +46,15 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
     gl.DisableClientState(GL_COLOR_ARRAY);
     gl.DisableClientState(GL_NORMAL_ARRAY);
     gl.DisableClientState(GL_VERTEX_ARRAY);
-  }
+  };
   // No volume reaches a batch's members (core/plan/batch_eligibility.hpp): blend 0 throughout.
-  for (const core::DrawItem& batch : plan.legacy_batches.main) {
-    per_draw(batch);
-    gl.LoadMatrixf(glm::value_ptr(batch.model_view));
-    gl.Color4fv(glm::value_ptr(color(batch, 0.0f)));
-    lists.call_batch(batch.mesh);
-  }
+  auto batch = [&](const core::DrawItem& b) {
+    per_draw(b);
+    gl.LoadMatrixf(glm::value_ptr(b.model_view));
+    gl.Color4fv(glm::value_ptr(color(b, 0.0f)));
+    lists.call_batch(b.mesh);
+  };
+  for_each_main_draw(plan, object, batch);
   gl.LoadIdentity();
 }
 

@@ -2,8 +2,9 @@
 // vertices a volume reaches (plan.vertex_blend[d] not empty) is drawn from client arrays with a
 // per-vertex colour built by `color`; the others replay their display list under one glColor.
 // With GL_COLOR_MATERIAL on GL_DIFFUSE, that colour is also the lit material, so its alpha (the
-// blend) survives lighting into the primary colour, where the combiner reads it. Batches come
-// last, under one glColor each (no volume reaches their members).
+// blend) survives lighting into the primary colour, where the combiner reads it. Batches replay
+// their lists under one glColor each (no volume reaches their members), in object order
+// (for_each_main_draw, scene_draw.hpp).
 #pragma once
 
 #include <functional>

@@ -47,22 +47,45 @@ void disable_lighting(Gl14Device& d) {
   d.gl.Disable(GL_LIGHT0);
 }
 
+void for_each_main_draw(const core::FramePlan& plan,
+                        const std::function<void(const core::DrawItem&, size_t)>& object,
+                        const std::function<void(const core::DrawItem&)>& batch) {
+  const core::LegacyBatchPlan& lb = plan.legacy_batches;
+  // lb.main is in batch order, and batches are in the order of their first members.
+  size_t next = 0;
+  auto batches_before = [&](size_t index) {
+    for (; next < lb.main.size(); ++next) {
+      const core::DrawItem& b = lb.main[next];
+      if (size_t(lb.batches->batches[size_t(b.mesh)].objects.front()) > index) break;
+      batch(b);
+    }
+  };
+  for (size_t i = 0; i < plan.draws.size(); ++i) {
+    const core::DrawItem& item = plan.draws[i];
+    if (!item.main_visible) continue;  // main-camera culling (core)
+    if (!lb.own_list(item.object)) continue;
+    batches_before(i);
+    object(item, i);
+  }
+  batches_before(plan.draws.size());
+}
+
 void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
               const std::function<void(const core::DrawItem&)>& per_draw) {
   auto& gl = d.gl;
   gl.MatrixMode(GL_MODELVIEW);
-  for (const core::DrawItem& item : plan.draws) {
-    if (!item.main_visible) continue;  // main-camera culling (core)
-    if (!plan.legacy_batches.own_list(item.object)) continue;
-    per_draw(item);
-    gl.LoadMatrixf(glm::value_ptr(item.model_view));
-    lists.call(item.mesh);
-  }
-  for (const core::DrawItem& batch : plan.legacy_batches.main) {
-    per_draw(batch);
-    gl.LoadMatrixf(glm::value_ptr(batch.model_view));
-    lists.call_batch(batch.mesh);
-  }
+  for_each_main_draw(
+      plan,
+      [&](const core::DrawItem& item, size_t) {
+        per_draw(item);
+        gl.LoadMatrixf(glm::value_ptr(item.model_view));
+        lists.call(item.mesh);
+      },
+      [&](const core::DrawItem& batch) {
+        per_draw(batch);
+        gl.LoadMatrixf(glm::value_ptr(batch.model_view));
+        lists.call_batch(batch.mesh);
+      });
   gl.LoadIdentity();
 }
 

@@ -15,9 +15,14 @@ void begin_pass(Gl14Device& d, const core::FramePlan& plan);
 // specular, and a zero light-model ambient, so the vertex colour is material * gain * I c n.l.
 void enable_sun(Gl14Device& d, const core::FramePlan& plan, float gain);
 void disable_lighting(Gl14Device& d);
-// The main view's draws: every object that keeps its own list and is main_visible, then every
-// batch the plan kept (plan.legacy_batches.main, under the view). Calls `per_draw` (material,
-// texture-env colour...) then the draw's display list.
+// The main view's draws in object order: every object that keeps its own list and is
+// main_visible, as `object(item, index in plan.draws)`, and every batch the plan kept
+// (plan.legacy_batches.main) as `batch(item)`, where its first member would be drawn.
+void for_each_main_draw(const core::FramePlan& plan,
+                        const std::function<void(const core::DrawItem&, size_t)>& object,
+                        const std::function<void(const core::DrawItem&)>& batch);
+// Calls `per_draw` (material, texture-env colour...) then the draw's display list, for each of
+// for_each_main_draw's draws (a batch under the view).
 void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
               const std::function<void(const core::DrawItem&)>& per_draw);
 

@@ -66,12 +66,20 @@ StaticBatches build_static_batches(const Scene& scene, const StaticBatchSettings
     const bool uvs = !m.uvs.empty() && m.uvs.size() == m.positions.size();
     groups[{cx, cz, o.material, uvs}].push_back(int(i));
   }
+  // In the order of their first members: a batch is drawn where its first member would be, so
+  // the draw order (what occludes what first) stays near the unbatched one.
+  std::vector<std::pair<const Key*, const std::vector<int>*>> kept;
   for (const auto& [key, members] : groups) {
-    if (members.size() < 2) continue;  // nothing saved: it keeps its own list
+    if (members.size() >= 2) kept.emplace_back(&key, &members);  // one alone keeps its own list
+  }
+  std::sort(kept.begin(), kept.end(),
+            [](const auto& a, const auto& b) { return a.second->front() < b.second->front(); });
+  for (const auto& [key, group] : kept) {
+    const std::vector<int>& members = *group;
     StaticBatch& b = out.batches.emplace_back();
-    b.cell = {std::get<0>(key), std::get<1>(key)};
-    b.material = std::get<2>(key);
-    b.uvs = std::get<3>(key);
+    b.cell = {std::get<0>(*key), std::get<1>(*key)};
+    b.material = std::get<2>(*key);
+    b.uvs = std::get<3>(*key);
     b.objects = members;
     b.geometry.name = "batch";
     b.geometry.bounds = world[size_t(members.front())];

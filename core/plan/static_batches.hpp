@@ -30,7 +30,7 @@ struct StaticBatch {
 struct StaticBatches {
   uint64_t geometry_revision = 0;
   float cell_size = 0.0f;
-  std::vector<StaticBatch> batches;  // by cell, then material
+  std::vector<StaticBatch> batches;  // by their first member
   std::vector<int> batch_of_object;  // per object: its batch, or -1 (it keeps its own list)
   BoundsSoA bounds;                  // per batch, its geometry's world box: what culling tests
   bool batched(int object) const { return batch_of_object[size_t(object)] >= 0; }
