@@ -48,7 +48,7 @@ GLuint ShadowMaps::ensure(GLuint& tex, int& size, int want) {
 }
 
 void ShadowMaps::render(
-    const glm::mat4& world_to_clip, int size, const DisplayLists& lists,
+    const glm::mat4& world_to_clip, int size,
     const std::function<void(const Draw&, const glm::mat4&)>& each, int fb_w,
     int fb_h, GLenum cull, float factor, float units) {
   auto& gl = d_.gl;
@@ -98,7 +98,7 @@ void ShadowMaps::render_sun(const core::FramePlan& plan, const DisplayLists& lis
   d_.gl.ActiveTexture(GL_TEXTURE0);
   ensure(sun_, sun_size_, s.resolution);
   render(
-      s.world_to_light, s.resolution, lists,
+      s.world_to_light, s.resolution,
       [&](const Draw& draw, const glm::mat4& tile_clip_from_world) {
         for (const core::DrawItem& item : plan.draws) {
           if (!plan.legacy_batches.own_list(item.object)) continue;
@@ -123,7 +123,7 @@ void ShadowMaps::render_drop(const core::FramePlan& plan, const DisplayLists& li
   d_.gl.ActiveTexture(GL_TEXTURE0);
   ensure(drop_, drop_size_, p.resolution);
   render(
-      p.box.world_to_box, p.resolution, lists,
+      p.box.world_to_box, p.resolution,
       [&](const Draw& draw, const glm::mat4&) {
         draw(lists.mesh_list(p.caster_mesh), p.caster_model);
       },

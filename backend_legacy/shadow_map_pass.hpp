@@ -38,7 +38,7 @@ class ShadowMaps {
   GLuint ensure(GLuint& tex, int& size, int want);
   // `each(draw, tile_clip_from_world)` calls draw(display list, model) for every caster of a tile.
   using Draw = std::function<void(GLuint, const glm::mat4&)>;
-  void render(const glm::mat4& world_to_clip, int size, const DisplayLists& lists,
+  void render(const glm::mat4& world_to_clip, int size,
               const std::function<void(const Draw&, const glm::mat4&)>& each,
               int fb_w, int fb_h, GLenum cull, float factor, float units);
   Gl14Device& d_;

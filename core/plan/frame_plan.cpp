@@ -218,8 +218,8 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
   if (modern) {
     p.ssao = plan_ssao(settings.ssao, settings.ssao_reference, scene.settings.ssao_radius,
                        p.projection, settings.height);
-    p.shadows = plan_shadows(scene, camera, aspect, settings.height, p.view, settings.shadows,
-                             keep, bounds, shadow_cache);
+    p.shadows = plan_shadows(scene, camera, aspect, p.view, settings.shadows, keep, bounds,
+                             shadow_cache);
   }
   if (legacy) {
     const bool fit = settings.legacy_shadow.enabled && !scene.objects.empty();

@@ -29,6 +29,8 @@
 namespace twinlight::core {
 
 inline constexpr int kMaxCascades = 8;
+// The frame height the talk's contribution thresholds were set at: Toy Story 3 drew 720 lines.
+inline constexpr float kContributionLines = 720.0f;
 
 // Zero in `cascades` or `resolution` means "the scene's" (settings.shadows in the scene file;
 // 3 and 512 when it says nothing): resolve_shadow_settings fills them in.
@@ -45,7 +47,9 @@ struct ShadowSettings {
   float max_distance = 0.0f;
   // Contribution culling, the talk's: a caster whose bounding sphere's diameter covers fewer
   // pixels of the main camera's view than this is skipped by the cascade; cascade 4.. use the
-  // last value. (The main view's own threshold, 1 px, is PlanSettings::main_contribution_px.)
+  // last value. The pixels are those of a kContributionLines-high frame, the game's, whatever
+  // the frame's own size. (The main view's own threshold, 1 px of the frame itself, is
+  // PlanSettings::main_contribution_px.)
   std::array<float, 3> contribution_px = {5.0f, 15.0f, 25.0f};
   // Depth bias, in texels of the cascade's world size turned into its depth units: the dynamic
   // (receiver-plane) bias is clamped to [bias_min, bias_max]; where a pixel quad straddles two

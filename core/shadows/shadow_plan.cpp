@@ -30,9 +30,10 @@ uint64_t level_id(const Scene& scene) {
 // Frustum and contribution culling of one cascade: the casters that stay, as scene objects.
 // Contribution is the talk's: the main camera's test ("instead of clipping out if it was smaller
 // than 1 pixel, we clip if it is smaller than 5, 15 and 25 pixels for each successive cascade"),
-// the bounding sphere's diameter on screen. Counted in the cascade's texels instead, 15 and 25
-// texels at 512 are 10 and 25 m: whole houses of a town seen from above dropped out of cascades
-// 2 and 3, and their shadows with them, though they spanned 30 px on screen.
+// the bounding sphere's diameter on screen, in pixels of the game's 720-line frame whatever this
+// frame's size (kContributionLines). Counted in the cascade's texels instead, 15 and 25 texels
+// at 512 were 10 and 25 m: whole houses of a town seen from above dropped out of cascades 2 and
+// 3, and their shadows with them; counted in this frame's own pixels, a small frame dropped more.
 std::vector<int> cull_cascade(const BoundsSoA& bounds, const CascadeFit& fit, float margin,
                               const glm::vec3& eye, float pixels_per_unit, float min_px,
                               ShadowCascadePlan& out) {
@@ -81,7 +82,7 @@ glm::vec2 cascade_depth_range(const BoundsSoA& b, const std::vector<uint8_t>& ma
 
 }  // namespace
 
-ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect, int height,
+ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
                         const glm::mat4& view, const ShadowSettings& requested,
                         const std::vector<uint8_t>& main_visible, const BoundsSoA& bounds,
                         ShadowCasterCache* cache) {
@@ -100,7 +101,7 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect, 
 
   const glm::vec2 range = cascade_depth_range(bounds, main_visible, view, camera, s.max_distance);
   const float pixels_per_unit =
-      float(height) / (2.0f * std::tan(glm::radians(camera.fov_y_deg) * 0.5f));
+      kContributionLines / (2.0f * std::tan(glm::radians(camera.fov_y_deg) * 0.5f));
   const std::vector<float> splits = practical_splits(range.x, range.y, s.cascades, s.split_lambda);
   const glm::mat4 inv_view = glm::inverse(view);
   const int draw_count = int(scene.objects.size());

@@ -63,7 +63,7 @@ struct BoundsSoA;
 // `bounds`: the objects' world bounds (core/base/culling.hpp object_bounds), computed once a frame.
 // The frame has one draw per scene object, in order (plan_frame's draws), so a caster's draw index
 // is its object index; `main_visible[i]` says whether the main view keeps object i.
-ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect, int height,
+ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
                         const glm::mat4& view, const ShadowSettings& settings,
                         const std::vector<uint8_t>& main_visible, const BoundsSoA& bounds,
                         ShadowCasterCache* cache);

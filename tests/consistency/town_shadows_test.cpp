@@ -17,10 +17,12 @@ namespace {
 using namespace testing_gl;
 
 constexpr int kW = 240, kH = 180;
-// Guards at the figures measured when this test was written (modern 8.5 %, legacy 5.9 % over
-// 5,880 px facing the sun), with room for driver noise: modern's town shadows are a known defect
-// (docs/known-defects.md), and this test is where their repair will show.
-constexpr double kModernLimit = 0.10, kLegacyLimit = 0.075;
+// Guards at the figures measured (modern 7.1 % and 1.9 % of pixels on the wrong side of 0.5,
+// legacy 5.9 % and 4.7 %, over 5,880 px facing the sun), with room for driver noise. Modern was
+// at 8.5 % and 3.9 % while cascade contribution culling counted texels: at 512, cascades 2 and 3
+// dropped whole houses and their shadows on the ground (docs/shadows.md, "Culling").
+constexpr double kModernLimit = 0.08, kLegacyLimit = 0.075;
+constexpr double kModernWrongLimit = 0.025;
 
 core::Frame render(const std::string& backend, const core::FramePlan& plan) {
   platform::Session s = open_or_fail(backend, backend == "modern" ? "egl" : "osmesa", kW, kH);
@@ -48,6 +50,7 @@ TEST(TownShadows, both_backends_against_the_rays_on_surfaces_facing_the_sun) {
     EXPECT_LT(e[b].lit_facing.pixels, e[b].all.pixels) << "some covered faces face away";
   }
   EXPECT_LT(e[0].lit_facing.mean_abs, kModernLimit);
+  EXPECT_LT(e[0].lit_facing.wrong_share, kModernWrongLimit) << "a caster's shadow went missing";
   EXPECT_LT(e[1].lit_facing.mean_abs, kLegacyLimit);
 }
 

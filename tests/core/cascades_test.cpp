@@ -1,6 +1,7 @@
 // Cascades (core/shadows/cascades.hpp) and their culling (core/base/culling.hpp, core/shadows/shadow_plan.hpp):
 // splits, stable fits that move by whole texels, pancaking, and the SoA tests against the
 // obvious per-object answer.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -214,6 +215,42 @@ TEST(ShadowPlan, every_object_is_counted_once_per_cascade_in_the_town) {
   PlanSettings off;
   off.shadows.enabled = false;
   EXPECT_TRUE(plan_frame(town, town.camera, off).shadows.cascades.empty());
+}
+
+// The cascades' contribution test counts pixels of the game's 720-line frame: a house spanning
+// 30 px there keeps its shadow in a thumbnail too, and a crate under 5 px is dropped from
+// every cascade whatever the frame.
+TEST(ShadowPlan, cascade_contribution_counts_pixels_of_a_720_line_frame_at_any_frame_size) {
+  const Scene town = make_builtin_scene("town?blocks=16&seed=1").value();
+  PlanSettings small, large;
+  small.width = 240;
+  small.height = 180;
+  large.width = 1920;
+  large.height = 1440;
+  const FramePlan a = plan_frame(town, town.camera, small);
+  const FramePlan b = plan_frame(town, town.camera, large);
+  ASSERT_EQ(a.shadows.cascades.size(), b.shadows.cascades.size());
+  for (size_t c = 0; c < a.shadows.cascades.size(); ++c) {
+    EXPECT_EQ(a.shadows.cascades[c].casters, b.shadows.cascades[c].casters) << "cascade " << c + 1;
+    EXPECT_GT(a.shadows.cascades[c].removed_contribution, 0) << "cascade " << c + 1;
+  }
+  // Every object whose sphere spans at least 25 px of 720 lines stays in every cascade whose
+  // frustum holds it: none of the town's buildings loses its shadow to the rule.
+  const BoundsSoA bounds = object_bounds(town);
+  const float ppu = kContributionLines / (2.0f * std::tan(glm::radians(town.camera.fov_y_deg) * 0.5f));
+  std::vector<uint8_t> big(bounds.size(), 1);
+  cull_small_perspective(bounds, town.camera.position, ppu, 25.0f, big.data());
+  for (size_t c = 0; c < a.shadows.cascades.size(); ++c) {
+    std::vector<uint8_t> frustum(bounds.size(), 1);
+    Frustum f = frustum_from_matrix(a.shadows.cascades[c].view_projection, true);
+    cull_spheres(bounds, f, frustum.data());
+    cull_boxes(bounds, f, frustum.data());
+    const std::vector<int>& kept = a.shadows.cascades[c].casters;
+    for (size_t i = 0; i < bounds.size(); ++i) {
+      if (big[i] && frustum[i])
+        EXPECT_TRUE(std::binary_search(kept.begin(), kept.end(), int(i))) << "object " << i;
+    }
+  }
 }
 
 }  // namespace
