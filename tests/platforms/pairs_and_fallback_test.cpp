@@ -143,6 +143,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "the shadow mask is the modern backend's"},
         BadInput{"bench --backend modern --size 64x48 --shadow-compare --shadow-filter grid", 2,
                  "--shadow-compare times both filters"},
+        BadInput{"demo --headless --legacy-batching off", 2, "the demo always batches"},
         BadInput{"render --size 4294967297x1", 2, "each side must be 1..16384"},
         BadInput{"render --size 320x-4294967056", 2, "expected WIDTHxHEIGHT"},
         BadInput{"render --size 4294967616x240", 2, "each side must be 1..16384"},

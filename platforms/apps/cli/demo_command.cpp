@@ -29,6 +29,10 @@ int run_demo(const DemoOptions& o) {
   if (!ssao) return report(ssao.error());
   if (*ssao != core::SsaoMethod::kOff && *ssao != core::SsaoMethod::kVolumetric)
     return report(core::bad_input("--ssao: the demo's toggle is the talk's vo (or off)"));
+  if (o.legacy_batching != "on")
+    return report(core::bad_input(
+        "--legacy-batching " + o.legacy_batching +
+        ": the demo always batches; compare with render or bench --legacy-batching off"));
   if (o.headless) {
     demo::HeadlessDesc d;
     d.scene = o.scene;
