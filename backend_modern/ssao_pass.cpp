@@ -29,6 +29,8 @@ enum : GLint {
   kSteps = 135,
   kConnect = 136,  // ssao.frag
   kBackFaces = 137,
+  kStratumPairs = 138,
+  kStrata = 140,
 };
 enum : GLint { kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };  // bilateral.frag
 
@@ -96,6 +98,7 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
   gl.ProgramUniform1i(prog, kTileSize, s.tile_size);
   if (prog != horizon_) {  // ssao.frag's variants; ssao_horizon.frag declares none of these
     gl.ProgramUniform1i(prog, kPairs, int(s.points.size() / 2));
+    gl.ProgramUniform1i(prog, kStratumPairs, s.stratum_pairs);
     gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
     gl.ProgramUniform1f(prog, kConnect, s.connect);
   }
@@ -108,6 +111,10 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
                          glm::value_ptr(s.points[0]));
     gl.ProgramUniform1fv(prog, kWeights, GLsizei(std::min<size_t>(s.weights.size(), 17)),
                          s.weights.data());
+  }
+  if (!s.strata.empty()) {
+    gl.ProgramUniform2fv(prog, kStrata, GLsizei(std::min<size_t>(s.strata.size(), 64)),
+                         glm::value_ptr(s.strata[0]));
   }
   gl.ProgramUniform1fv(prog, kTile, GLsizei(std::min<size_t>(s.tile_angles.size(), 64)),
                        s.tile_angles.data());

@@ -27,6 +27,8 @@ layout(location = 42) uniform float u_tile[64];
 layout(location = 106) uniform vec3 u_ball[16];
 layout(location = 136) uniform float u_connect;  // core::SsaoPlan::connect (0: the plain pair rule)
 layout(location = 137) uniform int u_back_faces;  // core::SsaoPlan::back_faces
+layout(location = 138) uniform int u_stratum_pairs;  // core::SsaoPlan::stratum_pairs (0: u_points)
+layout(location = 140) uniform vec2 u_strata[64];    // core::SsaoPlan::strata
 
 // r: AO; g, b: 1 here (the shadow mask and drop shadow passes write them); a: the linear view
 // depth the bilateral filter tests (1e30: background).
@@ -139,7 +141,16 @@ void main() {
   ao = float(occluded) / 16.0;
 #else
   int t = u_tile_size;
-  float a = u_tile[(pix.y % t) * t + (pix.x % t)];
+  int k = (pix.y % t) * t + (pix.x % t);
+  if (u_stratum_pairs > 0) {
+    // One pair a ring of equal volume, this pixel's own radii and angle; no centre sample.
+    float w = 0.5 / float(u_stratum_pairs);
+    for (int i = 0; i < u_stratum_pairs; ++i)
+      ao += pair_value(c, z, r_px, u_strata[k * u_stratum_pairs + i], w, w);
+    o_ao = vec4(ao, 1.0, 1.0, z);
+    return;
+  }
+  float a = u_tile[k];
   mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
   ao = 0.5 * u_weights[0];
   for (int i = 0; i < u_pairs; ++i) {

@@ -2,6 +2,7 @@
 
 #include "core/base/low_discrepancy.hpp"
 #include "core/ssao/ssao_pattern.hpp"
+#include "core/ssao/ssao_strata.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +38,11 @@ SsaoPlan plan_ssao(SsaoMethod method, bool reference, float radius, const glm::m
     return s;
   }
   s.back_faces = method == SsaoMethod::kVolumetric;
+  if (method == SsaoMethod::kVolumetric) {
+    s.stratum_pairs = 3;  // 6 lines a pixel, as the talk's pattern has beside its free centre
+    s.strata = ssao_stratified_points(s.tile_angles, s.stratum_pairs);
+    return s;
+  }
   const SsaoPattern& pattern = default_ssao_pattern();
   s.points = pattern.points;
   s.weights = pattern.volume;

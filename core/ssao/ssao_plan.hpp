@@ -60,6 +60,14 @@ struct SsaoPlan {
   // floating occluder leaves no halo. Where no back face lies behind the front one (open meshes,
   // the background) the interval is open as before.
   bool back_faces = false;
+  // kVolumetric: the stratified estimator (core/ssao/ssao_strata.hpp). Tile entry k draws one
+  // mirrored pair in each of stratum_pairs rings of equal volume, strata[k * stratum_pairs + i]
+  // (the rotation already applied), each sample weighted 1 / (2 stratum_pairs), no centre sample;
+  // points and weights are then unused. The fixed pattern's quadrature of a concave edge's step
+  // is biased the same way in every pixel, which no filter removes; these samples differ from
+  // pixel to pixel, and the filter averages them into a finer quadrature. 0: the fixed pattern.
+  int stratum_pairs = 0;
+  std::vector<glm::vec2> strata;
   // kPoints: 16 points of the unit ball (8 Halton 2, 3, 5 and their mirrors, so that a plane reads
   // 0.5: the rival at its best), turned per pixel about the view axis by
   // the same tile; a point is occluded when the depth buffer's surface there is in front of it.

@@ -153,7 +153,7 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
   const glm::mat4 to_world = glm::inverse(plan.view);
   // Three rules: the talk's plain pair rule (vo_plain), the same with the continuity test, and the
   // default vo, whose back-face layer bounds each line's occupied interval.
-  const std::array<const char*, 3> kRule = {"vo_plain", "vo_plain + connect", "vo (back faces)"};
+  const std::array<const char*, 3> kRule = {"vo_plain", "vo_plain + connect", "vo (back faces, strata)"};
   std::vector<double> gap(3);    // |ao - exact| in the bin nearest the edge
   std::vector<double> gap_v(3);  // the largest |mean v - v(exact)| over the bins with t < 0.3 R
   for (int pass = 0; pass < 3; ++pass) {
@@ -203,9 +203,9 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
                   v_exact, count[b]);
       if (t < 0.3 * kR) gap_v[pass] = std::max(gap_v[pass], std::abs(vis[b] / count[b] - v_exact));
       // The back-face interval steps from the floor's share to 1 where a sample crosses onto the
-      // wall: 6 samples at 3 radii integrate that step with a bias against the dense grid (0.034
-      // at t/R = 0.06), which the plain rule's continuous share does not carry.
-      EXPECT_NEAR(ao[b] / count[b], ref[b] / count[b], pass == 2 ? 0.04 : 0.03) << "bin " << b;
+      // wall; vo's stratified samples (core/ssao/ssao_strata.hpp) differ from pixel to pixel, so
+      // the filter integrates that step finely (a fixed pattern's 6 samples left 0.034 here).
+      EXPECT_NEAR(ao[b] / count[b], ref[b] / count[b], 0.03) << "bin " << b;
       // The ray-cast truth is the closed form (up to the bin's width and 256 samples a pixel).
       EXPECT_NEAR(tru[b] / count[b], exact, 0.02) << "bin " << b;
       if (b == 0) gap[pass] = std::abs(ao[b] / count[b] - exact);
@@ -218,11 +218,11 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
         "%.1fx\n",
         rms_raw, rms_filtered, std::pow(rms_raw / rms_filtered, 2));
     // With connect the 6 samples also carry a bias against the dense grid (the connect weight is
-    // not linear in the sample's radius), which no filter removes, so its printed cut is lower.
-    // The back-face interval is linear in the samples again: the filter's cut survives.
-    // The talk's rule keeps its 4x. The continuity test and the back-face interval both trade it
-    // for a smaller bias against the truth (printed; docs/ssao.md).
-    if (pass == 0) EXPECT_GE(std::pow(rms_raw / rms_filtered, 2), 4.0) << kRule[pass];
+    // not linear in the sample's radius), which no filter removes, so its printed cut is lower
+    // and not held to 4x. The talk's rule and vo, whose samples' error is noise, keep 4x.
+    if (pass != 1) {
+      EXPECT_GE(std::pow(rms_raw / rms_filtered, 2), 4.0) << kRule[pass];
+    }
   }
   std::printf("concave price at t/R = 0.06: |ao - exact| %.4f plain, %.4f with connect %.1f, "
               "%.4f with back faces\n",
@@ -231,9 +231,8 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
               "faces\n",
               gap_v[0], gap_v[1], gap_v[2]);
   EXPECT_LT(gap[1], gap[0] - 0.05);  // the continuity test narrows it, by a clear margin
-  // Where the picture shows it, the back faces leave under a third of the plain rule's gap and
-  // less than the continuity test's (the goal, 0.08, is missed: docs/ssao.md).
-  EXPECT_LT(gap_v[2], gap_v[0] / 3);
+  // Where the picture shows it, vo leaves at most 0.08 of visibility (the plain rule: 0.37).
+  EXPECT_LE(gap_v[2], 0.08);
   EXPECT_LT(gap_v[2], gap_v[1]);
 }
 
