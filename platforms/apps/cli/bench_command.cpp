@@ -34,6 +34,9 @@ struct BenchOptions : SessionOptions {
       false;         // off, vo, points, horizon in one run (platforms/apps/cli/ssao_compare.hpp)
   std::string plot;  // with --ssao-compare: the error-against-ms PNG
   float ssao_connect = 0.0f;    // with --ssao-compare: core::SsaoPlan::connect for vo
+  // ao_truth's points a pixel, for the error figures. 256 as `render` takes: at 64 the truth's own
+  // noise added about 0.03 to every method's RMSE v on builtin:default (docs/ssao.md).
+  int truth_samples = 256;
   std::string shadow_filter;     // grid|rotated; empty: core's default
   int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
   bool shadow_compare = false;  // 512 against 2048 cascades (platforms/apps/cli/shadow_compare.hpp)
@@ -156,9 +159,8 @@ int run_bench(const BenchOptions& o) {
     const core::FramePlan& plan = error_plan;
     auto frame = session->backend->render(plan, aov_req);
     if (!frame) return report(frame.error());
-    constexpr int kTruthSamples = 64;
     const core::Aov truth = core::ao_truth(*scene, plan, frame->aovs.at(core::AovId::kDepth),
-                                           scene->settings.ssao_radius, kTruthSamples);
+                                           scene->settings.ssao_radius, o.truth_samples);
     const core::Aov& depth = frame->aovs.at(core::AovId::kDepth);
     // NaN (no covered pixel) goes out as JSON null.
     const auto rmse = [&](const core::Aov& a) {
@@ -174,7 +176,7 @@ int run_bench(const BenchOptions& o) {
                  {"rmse", rmse(frame->aovs.at(core::AovId::kAo))},
                  {"rmse_v_raw", visible(frame->aovs.at(core::AovId::kAoRaw))},
                  {"rmse_v", visible(frame->aovs.at(core::AovId::kAo))},
-                 {"truth", "ao_truth, Embree ray parity, " + std::to_string(kTruthSamples) +
+                 {"truth", "ao_truth, Embree ray parity, " + std::to_string(o.truth_samples) +
                                " Halton points a pixel"}};
   }
   for (const auto& [pass, v] : pass_ms) j["passes"][std::string(core::pass_name(pass))] = stats_of(v).median;
@@ -223,6 +225,9 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--ssao-connect", o->ssao_connect,
                   "with --ssao-compare: vo's continuity test, in radii (0: the plain pair rule)")
       ->check(CLI::Range(0.0f, 10.0f));
+  cmd->add_option("--truth-samples", o->truth_samples,
+                  "ao_truth points a pixel for the SSAO error figures (1..4096)")
+      ->capture_default_str();
   cmd->add_option("--shadow-resolution", o->shadow_resolution,
                   "cascade shadow map texels a side (16..8192; default: the scene's, 512)");
   add_shadow_filter_option(cmd, o->shadow_filter);
@@ -240,6 +245,10 @@ void add_bench_command(CLI::App& app, int* exit_code) {
     }
     if (!o->ssao_compare && !o->plot.empty()) {
       *exit_code = report(core::bad_input("--plot needs --ssao-compare"));
+      return;
+    }
+    if (o->truth_samples < 1 || o->truth_samples > 4096) {
+      *exit_code = report(core::bad_input("--truth-samples must be 1..4096"));
       return;
     }
     if (o->shadow_resolution != 0 && (o->shadow_resolution < 16 || o->shadow_resolution > 8192)) {
@@ -262,7 +271,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
     }
     *exit_code = o->ssao_compare
                      ? run_ssao_compare(
-                           *o, SsaoCompareOptions{o->frames, 64, o->json, o->plot, o->ssao_connect})
+                           *o, SsaoCompareOptions{o->frames, o->truth_samples, o->json, o->plot, o->ssao_connect})
                      : run_bench(*o);
   });
 }

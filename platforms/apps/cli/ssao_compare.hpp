@@ -15,7 +15,7 @@ namespace twinlight::cli {
 
 struct SsaoCompareOptions {
   int frames = 60;         // timed frames per method, after 3 warm-up frames each
-  int truth_samples = 64;  // per pixel, for both references
+  int truth_samples = 256;  // per pixel, for both references
   std::string json, plot;  // output paths; empty: not written
   float connect = 0.0f;    // core::SsaoPlan::connect for vo (0: the plain pair rule)
 };

@@ -24,7 +24,7 @@ struct ReportOptions {
   std::string out_dir = "report";
   std::string size = "640x480";
   std::string platform = "auto";
-  int truth_samples = 64;
+  int truth_samples = 256;
   bool allow_outside_files = false;
 };
 
