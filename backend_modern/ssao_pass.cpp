@@ -30,7 +30,9 @@ enum : GLint {
   kConnect = 136,  // ssao.frag
   kBackFaces = 137,
   kStratumPairs = 138,
+  kPlanePrior = 139,
   kStrata = 140,
+  kPriorMargin = 204,
 };
 enum : GLint { kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };  // bilateral.frag
 
@@ -99,6 +101,8 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
   if (prog != horizon_) {  // ssao.frag's variants; ssao_horizon.frag declares none of these
     gl.ProgramUniform1i(prog, kPairs, int(s.points.size() / 2));
     gl.ProgramUniform1i(prog, kStratumPairs, s.stratum_pairs);
+    gl.ProgramUniform1i(prog, kPlanePrior, s.plane_prior);
+    gl.ProgramUniform1f(prog, kPriorMargin, s.prior_margin);
     gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
     gl.ProgramUniform1f(prog, kConnect, s.connect);
   }

@@ -29,6 +29,8 @@ layout(location = 136) uniform float u_connect;  // core::SsaoPlan::connect (0: 
 layout(location = 137) uniform int u_back_faces;  // core::SsaoPlan::back_faces
 layout(location = 138) uniform int u_stratum_pairs;  // core::SsaoPlan::stratum_pairs (0: u_points)
 layout(location = 140) uniform vec2 u_strata[64];    // core::SsaoPlan::strata
+layout(location = 139) uniform int u_plane_prior;    // core::SsaoPlan::plane_prior
+layout(location = 204) uniform float u_prior_margin; // core::SsaoPlan::prior_margin
 
 // r: AO; g, b: 1 here (the shadow mask and drop shadow passes write them); a: the linear view
 // depth the bilateral filter tests (1e30: background).
@@ -55,10 +57,14 @@ vec3 view_point(vec2 px, float z) {
 // The occupied share of the line at unit-disk offset `p`; `valid` false when it lies in front.
 // For a sample in front, `solid` is how surely it hides solid matter rather than empty space
 // (core/ssao/ssao_plan.hpp, connect): 1 when the surface seen there lies within (connect - 1) R of
-// the centre's point, 0 from connect R on.
-float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, out float solid) {
+// the centre's point, 0 from connect R on. `front` and `back` bound the occupied interval along
+// the line, `h` is its half-length (0 at the centre, + behind).
+float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, out float solid,
+                 out float front, out float back, out float h) {
   solid = 0.0;
-  float h = u_radius * sqrt(max(0.0, 1.0 - dot(p, p)));
+  h = u_radius * sqrt(max(0.0, 1.0 - dot(p, p)));
+  front = 0.0;
+  back = 1e30;
   // The fetched point lies on the view ray through the sample's texel; the line is parallel to
   // the view axis. Where the surface, taken planar from the centre to that point, crosses the
   // line: d = z (1 - z / z_s), by similar triangles (core/ssao/ssao_plan.hpp). A sample off the
@@ -70,10 +76,12 @@ float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, ou
   }
   float zs = view_depth(texel);
   float d = z * (1.0 - z / zs);
+  front = d;
   if (u_back_faces != 0) {
     // The occupied interval is [d, d_back]; no back face behind the front one: open, as below.
     float zb = linear_depth(texelFetch(u_back, texel, 0).r);
     float db = zb > zs && zb < 1e29 ? z * (1.0 - z / zb) : 1e30;
+    back = db;
     valid = db >= -h;
     if (valid) return clamp((min(h, db) - max(-h, d)) / (2.0 * h), 0.0, 1.0);
   }
@@ -85,14 +93,32 @@ float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, ou
   return clamp((h - d) / (2.0 * h), 0.0, 1.0);
 }
 
+// The share of [-h, h] inside [a0, a1] or [b0, infinity).
+float union_share(float a0, float a1, float b0, float h) {
+  float a = max(0.0, min(h, a1) - max(-h, a0));
+  float b = max(0.0, h - max(-h, b0));
+  float both = max(0.0, min(h, a1) - max(-h, max(a0, b0)));
+  return clamp((a + b - both) / (2.0 * h), 0.0, 1.0);
+}
+
 // A mirrored pair of samples with weights w1, w2: the pair rule for invalid samples (1 minus the
 // partner's share, 0.5 when both are invalid), moved toward fully occupied by `solid`.
+// core::SsaoPlan::plane_prior: where a sample's surface lies in front of the centre's plane (the
+// partner's crossing, mirrored), the receiver is taken to go on behind it, solid from that plane
+// back, as the pair rule takes it for an object wholly in front.
 float pair_value(vec2 c, float z, float r_px, vec2 p, float w1, float w2) {
   bool v1, v2;
-  float g1, g2;
-  float f1 = line_share(c, z, r_px, p, v1, g1);
-  float f2 = line_share(c, z, r_px, -p, v2, g2);
-  if (v1 && v2) return w1 * f1 + w2 * f2;
+  float g1, g2, d1, d2, b1, b2, h;
+  float f1 = line_share(c, z, r_px, p, v1, g1, d1, b1, h);
+  float f2 = line_share(c, z, r_px, -p, v2, g2, d2, b2, h);
+  if (v1 && v2) {
+    if (u_plane_prior != 0) {
+      float margin = u_prior_margin * h;
+      if (d1 < -d2 - margin) f1 = union_share(d1, b1, -d2, h);
+      if (d2 < -d1 - margin) f2 = union_share(d2, b2, -d1, h);
+    }
+    return w1 * f1 + w2 * f2;
+  }
   float a1 = v1 ? f1 : mix(v2 ? 1.0 - f2 : 0.5, 1.0, g1);
   float a2 = v2 ? f2 : mix(v1 ? 1.0 - f1 : 0.5, 1.0, g2);
   return w1 * a1 + w2 * a2;

@@ -68,6 +68,15 @@ struct SsaoPlan {
   // pixel to pixel, and the filter averages them into a finer quadrature. 0: the fixed pattern.
   int stratum_pairs = 0;
   std::vector<glm::vec2> strata;
+  // kVolumetric, with back_faces: what lies behind an object in front of the receiver. Where a
+  // sample's front surface lies in front of the centre's own plane (its mirrored partner's
+  // crossing, negated: on a plane d(-p) = -d(p)) by more than prior_margin h, the receiver is taken
+  // to go on behind it: the line is occupied over [front, back] and from that plane back. Without
+  // it a ball resting on the floor, or a post before a wall, leaves the floor or the wall behind it
+  // empty, and reads brighter than the truth. On a plane, at a concave edge and around a floating
+  // occluder (wholly in front: the pair rule) it changes nothing.
+  bool plane_prior = false;
+  float prior_margin = 0.1f;
   // kPoints: 16 points of the unit ball (8 Halton 2, 3, 5 and their mirrors, so that a plane reads
   // 0.5: the rival at its best), turned per pixel about the view axis by
   // the same tile; a point is occluded when the depth buffer's surface there is in front of it.

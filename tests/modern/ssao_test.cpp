@@ -236,6 +236,55 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
   EXPECT_LT(gap_v[2], gap_v[1]);
 }
 
+// A ball resting on the floor: the floor beside it, seen past the ball's front, goes on behind the
+// ball. core::SsaoPlan::plane_prior takes it to; without it the back-face layer reads the floor
+// behind the ball as empty, brighter than the ray-cast truth.
+TEST(Ssao, a_ball_resting_on_the_floor_darkens_it_nearer_the_truth_with_the_plane_prior) {
+  core::Scene s = empty_scene();
+  add_box(s, {40, 2, 40}, glm::translate(glm::mat4(1), {0, -2.0f, -5.0f}));  // floor top y = -1
+  constexpr float kBall = 0.4f;
+  s.meshes.push_back(core::make_uv_sphere(kBall, 48, 32));
+  s.objects.push_back({"ball", int(s.meshes.size() - 1), 0,
+                       glm::translate(glm::mat4(1), {0, -1.0f + kBall, -5.0f})});
+  s.camera.position = {0, 0.6f, 0};
+  s.camera.target = {0, -0.8f, -5};
+  ++s.geometry_revision;
+  core::PlanSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  ps.ssao = core::SsaoMethod::kVolumetric;
+  const glm::mat4 to_world = glm::inverse(core::plan_frame(s, s.camera, ps).view);
+  std::array<double, 2> rmse_v{};
+  for (int prior = 0; prior < 2; ++prior) {
+    platform::Session session = open_or_fail("modern", "egl", kW, kH);
+    core::FramePlan plan = core::plan_frame(s, s.camera, ps);
+    ASSERT_TRUE(plan.ssao.plane_prior);  // vo's default
+    plan.ssao.plane_prior = prior == 1;
+    const core::Frame f = render_or_fail(session, plan, {"ao", "depth"});
+    const core::Aov& depth = f.aovs.at(core::AovId::kDepth);
+    const core::Aov truth = core::ao_truth(s, plan, depth, kR, 256);
+    double sq = 0;
+    int n = 0;
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
+        if (depth.data[y * kW + x] <= 0) continue;
+        const glm::vec3 p = glm::vec3(to_world * glm::vec4(view_position(plan, depth, x, y), 1));
+        // The floor within the sphere's reach of the ball.
+        if (p.y > -0.99f || std::hypot(p.x, p.z + 5.0f) > kBall + kR) continue;
+        const auto v = [](double a) { return std::clamp(2.0 * (1.0 - a), 0.0, 1.0); };
+        sq += std::pow(v(f.aovs.at(core::AovId::kAo).data[y * kW + x]) - v(truth.data[y * kW + x]), 2);
+        ++n;
+      }
+    }
+    ASSERT_GT(n, 1000);
+    rmse_v[prior] = std::sqrt(sq / n);
+  }
+  std::printf("floor beside a resting ball: RMSE v against the truth %.4f without the plane prior, "
+              "%.4f with it\n",
+              rmse_v[0], rmse_v[1]);
+  EXPECT_LT(rmse_v[1], 0.8 * rmse_v[0]);
+}
+
 TEST(Ssao, the_filter_keeps_a_depth_step_sharp) {
   // A depth step: a near plane on the left half of the view, a far one behind it everywhere.
   core::Scene s = empty_scene();
