@@ -40,8 +40,12 @@ enum : GLint { kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };  // bila
 
 SsaoPass::~SsaoPass() {
   auto& gl = d_.gl;
-  for (GLuint p : {vo_, points_, horizon_, reference_, bilateral_}) gl.DeleteProgram(p);
+  for (GLuint p : {vo_, vo_packed_, points_, horizon_, reference_, reference_packed_, bilateral_,
+                   layers_})
+    gl.DeleteProgram(p);
   gl.DeleteVertexArrays(1, &vao_);
+  gl.DeleteFramebuffers(1, &layers_fbo_);
+  gl.DeleteTextures(1, &layers_tex_);
   gl.DeleteFramebuffers(kTargets, fbo_);
   gl.DeleteTextures(kTargets, tex_);
 }
@@ -50,6 +54,10 @@ core::Status SsaoPass::init() {
   auto vo = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 0\n");
   if (!vo) return vo.error();
   vo_ = *vo;
+  auto vop = build_program(d_, "fullscreen.vert", "ssao.frag",
+                           "#define TL_REFERENCE 0\n#define TL_PACKED 1\n");
+  if (!vop) return vop.error();
+  vo_packed_ = *vop;
   auto pts = build_program(d_, "fullscreen.vert", "ssao.frag",
                            "#define TL_REFERENCE 0\n#define TL_POINTS 1\n");
   if (!pts) return pts.error();
@@ -60,9 +68,16 @@ core::Status SsaoPass::init() {
   auto ref = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 1\n");
   if (!ref) return ref.error();
   reference_ = *ref;
+  auto refp = build_program(d_, "fullscreen.vert", "ssao.frag",
+                            "#define TL_REFERENCE 1\n#define TL_PACKED 1\n");
+  if (!refp) return refp.error();
+  reference_packed_ = *refp;
   auto bil = build_program(d_, "fullscreen.vert", "bilateral.frag", "");
   if (!bil) return bil.error();
   bilateral_ = *bil;
+  auto lay = build_program(d_, "fullscreen.vert", "depth_layers.frag", "");
+  if (!lay) return lay.error();
+  layers_ = *lay;
   d_.gl.CreateVertexArrays(1, &vao_);  // the full-screen triangle needs no attribute
   return {};
 }
@@ -72,6 +87,10 @@ void SsaoPass::ensure(int width, int height) {
   auto& gl = d_.gl;
   gl.DeleteFramebuffers(kTargets, fbo_);
   gl.DeleteTextures(kTargets, tex_);
+  gl.DeleteFramebuffers(1, &layers_fbo_);
+  gl.DeleteTextures(1, &layers_tex_);
+  layers_tex_ = d_.create_texture({.format = GL_RG32F, .width = width, .height = height});
+  layers_fbo_ = d_.create_framebuffer(layers_tex_, false);
   for (int i = 0; i < kTargets; ++i) {
     // Half floats hold the three terms in [0, 1] to 1/2048 and the view depth the filter
     // compares to 1/2048 of itself (its threshold, 1/20 of it, is 100 times coarser): half the
@@ -106,9 +125,10 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
     gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
     gl.ProgramUniform1f(prog, kConnect, s.connect);
   }
-  if (prog == vo_ || prog == reference_) {
+  if (prog == vo_ || prog == reference_ || prog == vo_packed_ || prog == reference_packed_) {
     gl.ProgramUniform1i(prog, kBackFaces, s.back_faces && back_ != 0);
     gl.BindTextureUnit(2, back_);
+    gl.BindTextureUnit(3, layers_tex_);
   }
   if (!s.points.empty()) {
     gl.ProgramUniform2fv(prog, kPoints, GLsizei(std::min<size_t>(s.points.size(), 17)),
@@ -137,6 +157,17 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
+void SsaoPass::pack_layers(const core::FramePlan& plan, GLuint depth) {
+  auto& gl = d_.gl;
+  d_.begin_pass({.framebuffer = layers_fbo_, .width = plan.width, .height = plan.height, .cull = GL_NONE});
+  gl.BindVertexArray(vao_);
+  gl.UseProgram(layers_);
+  gl.BindTextureUnit(0, depth);
+  gl.BindTextureUnit(2, back_);
+  gl.ProgramUniformMatrix4fv(layers_, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+}
+
 void SsaoPass::filter(const core::FramePlan& plan, int from, int to, glm::vec2 direction) {
   auto& gl = d_.gl;
   d_.begin_pass({.framebuffer = fbo_[to], .width = plan.width, .height = plan.height, .cull = GL_NONE});
@@ -153,6 +184,8 @@ void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* fram
                     const std::function<void(GLuint)>& write_shadows) {
   ensure(plan.width, plan.height);
   auto& gl = d_.gl;
+  // Only the back-face estimator reads two layers a sample; packing them pays for itself there.
+  packed_ = plan.ssao.method != core::SsaoMethod::kOff && plan.ssao.back_faces && back_ != 0;
   if (plan.ssao.method == core::SsaoMethod::kOff) {
     // A plane's AO; both shadows lit; the depth the shadow mask pass writes into a.
     const float none[4] = {0.5f, 1.0f, 1.0f, 1.0f};
@@ -160,8 +193,10 @@ void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* fram
   } else {
     PassTimer t(d_, frame, core::Pass::kSsao, time_passes);
     const core::SsaoMethod m = plan.ssao.method;
+    if (packed_) pack_layers(plan, depth);
     estimate(m == core::SsaoMethod::kPoints    ? points_
              : m == core::SsaoMethod::kHorizon ? horizon_
+             : packed_                         ? vo_packed_
                                                : vo_,
              plan, depth, kRaw);
   }
@@ -173,12 +208,13 @@ void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* fram
   }
   if (plan.ssao.reference) {
     PassTimer t(d_, frame, core::Pass::kSsaoReference, time_passes);
-    estimate(reference_, plan, depth, kReference);
+    estimate(packed_ ? reference_packed_ : reference_, plan, depth, kReference);
   }
   gl.BindVertexArray(0);
   gl.BindTextureUnit(0, 0);
   gl.BindTextureUnit(1, 0);
   gl.BindTextureUnit(2, 0);
+  gl.BindTextureUnit(3, 0);
   gl.UseProgram(0);
 }
 

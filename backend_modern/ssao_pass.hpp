@@ -35,9 +35,14 @@ class SsaoPass {
   void ensure(int width, int height);
   void estimate(GLuint program, const core::FramePlan& plan, GLuint depth, int target);
   void filter(const core::FramePlan& plan, int from, int to, glm::vec2 direction);
+  // Both depth layers, linear, into layers_tex_ (shaders/depth_layers.frag): one fetch a sample.
+  void pack_layers(const core::FramePlan& plan, GLuint depth);
   GlDevice& d_;
-  GLuint vo_ = 0, points_ = 0, horizon_ = 0, reference_ = 0, bilateral_ = 0, vao_ = 0;
+  GLuint vo_ = 0, vo_packed_ = 0, points_ = 0, horizon_ = 0, reference_ = 0, reference_packed_ = 0;
+  GLuint bilateral_ = 0, layers_ = 0, vao_ = 0;
   GLuint back_ = 0;
+  GLuint layers_tex_ = 0, layers_fbo_ = 0;
+  bool packed_ = false;  // this frame's estimates read layers_tex_
   GLuint tex_[kTargets] = {}, fbo_[kTargets] = {};
   int width_ = 0, height_ = 0;
 };

@@ -11,8 +11,14 @@
 #ifndef TL_POINTS
 #define TL_POINTS 0
 #endif
+// TL_PACKED 1 reads both depth layers from u_layers, linear, in one fetch a sample (the back-face
+// estimator's variant; a run-time switch made llvmpipe fetch both ways).
+#ifndef TL_PACKED
+#define TL_PACKED 0
+#endif
 layout(binding = 0) uniform sampler2D u_depth;  // window depth of the pre-pass
 layout(binding = 2) uniform sampler2D u_back;   // the nearest back face (core::SsaoPlan::back_faces)
+layout(binding = 3) uniform sampler2D u_layers;  // both, linear, one texel (depth_layers.frag)
 
 layout(location = 0) uniform mat4 u_projection;
 layout(location = 1) uniform float u_radius;
@@ -44,7 +50,11 @@ float linear_depth(float d) {
 
 float view_depth(ivec2 p) {
   p = clamp(p, ivec2(0), textureSize(u_depth, 0) - 1);
+#if TL_PACKED
+  return texelFetch(u_layers, p, 0).r;
+#else
   return linear_depth(texelFetch(u_depth, p, 0).r);
+#endif
 }
 
 // The view-space point at window position `px` and view depth z (perspective, core's projection).
@@ -74,12 +84,21 @@ float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, ou
     valid = false;
     return 0.5;
   }
+#if TL_PACKED
+  vec2 layers = texelFetch(u_layers, texel, 0).rg;
+  float zs = layers.x;
+#else
   float zs = view_depth(texel);
+#endif
   float d = z * (1.0 - z / zs);
   front = d;
   if (u_back_faces != 0) {
     // The occupied interval is [d, d_back]; no back face behind the front one: open, as below.
+#if TL_PACKED
+    float zb = layers.y;
+#else
     float zb = linear_depth(texelFetch(u_back, texel, 0).r);
+#endif
     float db = zb > zs && zb < 1e29 ? z * (1.0 - z / zb) : 1e30;
     back = db;
     valid = db >= -h;
