@@ -8,6 +8,7 @@ namespace twinlight::modern {
 
 DepthPrepass::~DepthPrepass() {
   d_.gl.DeleteProgram(program_);
+  d_.gl.DeleteProgram(multi_);
   d_.gl.DeleteFramebuffers(1, &fbo_);
   d_.gl.DeleteTextures(1, &depth_);
   d_.gl.DeleteFramebuffers(1, &back_fbo_);
@@ -18,6 +19,9 @@ core::Status DepthPrepass::init() {
   auto p = build_program(d_, "depth.vert", "depth.frag", "");
   if (!p) return p.error();
   program_ = *p;
+  auto m = build_program(d_, "depth.vert", "depth.frag", "#define TL_MULTI_DRAW 1\n");
+  if (!m) return m.error();
+  multi_ = *m;
   return {};
 }
 
@@ -36,18 +40,20 @@ void DepthPrepass::ensure(int width, int height) {
   height_ = height;
 }
 
-void DepthPrepass::draw(const core::FramePlan& plan, const MeshCache& meshes) {
+void DepthPrepass::draw(const core::FramePlan& plan, const MeshCache& meshes,
+                        DrawStream& stream) {
   ensure(plan.width, plan.height);
-  draw_layer(plan, meshes, fbo_, GL_BACK);
+  draw_layer(plan, meshes, stream, fbo_, GL_BACK);
 }
 
-void DepthPrepass::draw_back(const core::FramePlan& plan, const MeshCache& meshes) {
+void DepthPrepass::draw_back(const core::FramePlan& plan, const MeshCache& meshes,
+                             DrawStream& stream) {
   ensure(plan.width, plan.height);
-  draw_layer(plan, meshes, back_fbo_, GL_FRONT);
+  draw_layer(plan, meshes, stream, back_fbo_, GL_FRONT);
 }
 
-void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& meshes, GLuint fbo,
-                              GLenum cull) {
+void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& meshes,
+                              DrawStream& stream, GLuint fbo, GLenum cull) {
   auto& gl = d_.gl;
   d_.begin_pass({.framebuffer = fbo,
                  .width = plan.width,
@@ -56,15 +62,25 @@ void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& mesh
                  .cull = cull});
   const float one = 1.0f;
   gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
-  gl.UseProgram(program_);
-  gl.ProgramUniformMatrix4fv(program_, 1, 1, GL_FALSE, glm::value_ptr(plan.projection));
-  gl.ProgramUniform1i(program_, 2, 0);  // u_depth_mode: plain
-  for (const core::DrawItem& d : plan.draws) {
-    if (!d.main_visible) continue;  // main-camera culling (core)
-    const GpuMesh& m = meshes.at(d.mesh);
-    gl.ProgramUniformMatrix4fv(program_, 0, 1, GL_FALSE, glm::value_ptr(d.model_view));
-    gl.BindVertexArray(m.vao);
-    gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+  const bool multi = plan.submission == core::Submission::kMultiDraw;
+  const GLuint prog = multi ? multi_ : program_;
+  gl.UseProgram(prog);
+  gl.ProgramUniformMatrix4fv(prog, 1, 1, GL_FALSE, glm::value_ptr(plan.projection));
+  gl.ProgramUniform1i(prog, 2, 0);  // u_depth_mode: plain
+  gl.BindVertexArray(meshes.vao());
+  if (multi) {
+    gl.ProgramUniform1i(prog, 3, 0);  // u_world: the model-view
+    slots_.clear();
+    for (size_t i = 0; i < plan.draws.size(); ++i) {
+      if (plan.draws[i].main_visible) slots_.push_back(int(i));  // main-camera culling (core)
+    }
+    stream.draw(plan, meshes, slots_);
+  } else {
+    for (const core::DrawItem& d : plan.draws) {
+      if (!d.main_visible) continue;  // main-camera culling (core)
+      gl.ProgramUniformMatrix4fv(prog, 0, 1, GL_FALSE, glm::value_ptr(d.model_view));
+      meshes.draw(d.mesh);
+    }
   }
   gl.BindVertexArray(0);
   gl.UseProgram(0);

@@ -1,9 +1,13 @@
 // depth_prepass.hpp: depth-only draws (position-only stream) into a depth texture, from which the
 // volume, SSAO and shadow-mask passes rebuild view-space positions. Runs only when the plan has a
 // pass that needs it. draw_back() fills a second layer with front faces culled: the nearest back
-// face, where a closed object seen in front ends (SsaoPlan::back_faces).
+// face, where a closed object seen in front ends (SsaoPlan::back_faces). Both layers draw every
+// main-visible object in one multi-draw call, or one call each (FramePlan::submission).
 #pragma once
 
+#include <vector>
+
+#include "backend_modern/draw_stream.hpp"
 #include "backend_modern/gl_device.hpp"
 #include "backend_modern/mesh_cache.hpp"
 #include "core/base/error.hpp"
@@ -16,8 +20,9 @@ class DepthPrepass {
   explicit DepthPrepass(GlDevice& d) : d_(d) {}
   ~DepthPrepass();
   core::Status init();
-  void draw(const core::FramePlan& plan, const MeshCache& meshes);
-  void draw_back(const core::FramePlan& plan, const MeshCache& meshes);
+  // `stream` holds this frame's per-draw data when the plan submits by multi-draw.
+  void draw(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
+  void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
   GLuint depth_texture() const { return depth_; }
   GLuint back_texture() const { return back_; }
   GLuint fbo() const { return fbo_; }
@@ -25,7 +30,10 @@ class DepthPrepass {
  private:
   void ensure(int width, int height);
   GlDevice& d_;
-  void draw_layer(const core::FramePlan& plan, const MeshCache& meshes, GLuint fbo, GLenum cull);
+  void draw_layer(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
+                  GLuint fbo, GLenum cull);
+  std::vector<int> slots_;
+  GLuint multi_ = 0;  // depth.vert with TL_MULTI_DRAW
   GLuint program_ = 0, fbo_ = 0, depth_ = 0, back_fbo_ = 0, back_ = 0;
   int width_ = 0, height_ = 0;
 };

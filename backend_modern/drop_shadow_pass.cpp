@@ -69,9 +69,8 @@ void DropShadowPass::draw_map(const core::FramePlan& plan, const MeshCache& mesh
                              glm::value_ptr(p.box.world_to_box));
   gl.ProgramUniformMatrix4fv(depth_program_, kModelView, 1, GL_FALSE,
                              glm::value_ptr(p.caster_model));
-  const GpuMesh& m = meshes.at(p.caster_mesh);
-  gl.BindVertexArray(m.vao);
-  gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+  gl.BindVertexArray(meshes.vao());
+  meshes.draw(p.caster_mesh);
   gl.BindVertexArray(0);
   gl.UseProgram(0);
 }

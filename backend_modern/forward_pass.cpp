@@ -1,5 +1,7 @@
 #include "backend_modern/forward_pass.hpp"
 
+#include <string>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "backend_modern/program.hpp"
@@ -30,6 +32,8 @@ enum : GLint {
 ForwardPass::~ForwardPass() {
   d_.gl.DeleteProgram(color_only_);
   d_.gl.DeleteProgram(with_aovs_);
+  d_.gl.DeleteProgram(multi_[0]);
+  d_.gl.DeleteProgram(multi_[1]);
 }
 
 core::Status ForwardPass::init() {
@@ -39,14 +43,21 @@ core::Status ForwardPass::init() {
   auto b = build_program(d_, "forward.vert", "forward.frag", "#define TL_AOVS 1\n");
   if (!b) return b.error();
   with_aovs_ = *b;
+  for (int aovs = 0; aovs < 2; ++aovs) {
+    auto m = build_program(d_, "forward.vert", "forward.frag",
+                           "#define TL_AOVS " + std::to_string(aovs) + "\n#define TL_MULTI_DRAW 1\n");
+    if (!m) return m.error();
+    multi_[aovs] = *m;
+  }
   return {};
 }
 
-void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes,
+void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
                        const TextureCache& textures, RenderTargets& targets, GLuint volume_keep,
                        GLuint ao, bool with_aovs) {
   auto& gl = d_.gl;
-  const GLuint prog = with_aovs ? with_aovs_ : color_only_;
+  const bool multi = plan.submission == core::Submission::kMultiDraw;
+  const GLuint prog = multi ? multi_[with_aovs] : with_aovs ? with_aovs_ : color_only_;
   d_.begin_pass({.framebuffer = targets.fbo(), .width = plan.width, .height = plan.height,
                  .depth_test = true});
   targets.select(with_aovs);
@@ -66,17 +77,11 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes,
   gl.ProgramUniform1f(prog, kDropStrength,
                       plan.drop_shadow.enabled ? plan.drop_shadow.strength : 0.0f);
   gl.BindTextureUnit(4, shadow_);
-  for (size_t i = 0; i < plan.draws.size(); ++i) {
-    const core::DrawItem& d = plan.draws[i];
-    if (!d.main_visible || (visible_ && !(*visible_)[i])) continue;  // culled in core / queried
-    const GpuMesh& m = meshes.at(d.mesh);
-    gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model_view));
-    gl.ProgramUniformMatrix3fv(prog, kNormalView, 1, GL_FALSE, glm::value_ptr(d.normal_view));
-    gl.ProgramUniform3fv(prog, kAlbedo, 1, glm::value_ptr(d.albedo));
-    gl.ProgramUniform1i(prog, kUseTexture, d.texture >= 0);
-    gl.BindTextureUnit(3, d.texture >= 0 ? textures.at(d.texture) : 0);
-    gl.BindVertexArray(m.vao);
-    gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+  gl.BindVertexArray(meshes.vao());
+  if (multi) {
+    draw_multi(plan, meshes, stream, textures);
+  } else {
+    draw_each(plan, meshes, textures, prog);
   }
   gl.BindVertexArray(0);
   gl.BindTextureUnit(1, 0);
@@ -84,6 +89,49 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes,
   gl.BindTextureUnit(3, 0);
   gl.BindTextureUnit(4, 0);
   gl.UseProgram(0);
+}
+
+bool ForwardPass::drawn(const core::FramePlan& plan, size_t i) const {
+  return plan.draws[i].main_visible && (!visible_ || (*visible_)[i]);  // culled in core / queried
+}
+
+void ForwardPass::draw_each(const core::FramePlan& plan, const MeshCache& meshes,
+                            const TextureCache& textures, GLuint prog) {
+  auto& gl = d_.gl;
+  for (size_t i = 0; i < plan.draws.size(); ++i) {
+    if (!drawn(plan, i)) continue;
+    const core::DrawItem& d = plan.draws[i];
+    gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model_view));
+    gl.ProgramUniformMatrix3fv(prog, kNormalView, 1, GL_FALSE, glm::value_ptr(d.normal_view));
+    gl.ProgramUniform3fv(prog, kAlbedo, 1, glm::value_ptr(d.albedo));
+    gl.ProgramUniform1i(prog, kUseTexture, d.texture >= 0);
+    gl.BindTextureUnit(3, d.texture >= 0 ? textures.at(d.texture) : 0);
+    meshes.draw(d.mesh);
+  }
+}
+
+void ForwardPass::draw_multi(const core::FramePlan& plan, const MeshCache& meshes,
+                             DrawStream& stream, const TextureCache& textures) {
+  // A call for each run of draws that share a texture, in plan order: grouping all of one
+  // texture together would let coplanar surfaces of two groups tie otherwise than a call per
+  // object does (measured: a few pixels of the textured test scene).
+  int bound = -2;  // no run yet
+  run_.clear();
+  const auto flush = [&] {
+    if (run_.empty()) return;
+    d_.gl.BindTextureUnit(3, bound >= 0 ? textures.at(bound) : 0);
+    stream.draw(plan, meshes, run_);
+    run_.clear();
+  };
+  for (size_t i = 0; i < plan.draws.size(); ++i) {
+    if (!drawn(plan, i)) continue;
+    if (plan.draws[i].texture != bound) {
+      flush();
+      bound = plan.draws[i].texture;
+    }
+    run_.push_back(int(i));
+  }
+  flush();
 }
 
 }  // namespace twinlight::modern

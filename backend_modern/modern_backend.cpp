@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "backend_modern/depth_prepass.hpp"
+#include "backend_modern/draw_stream.hpp"
 #include "backend_modern/drop_shadow_pass.hpp"
 #include "backend_modern/forward_pass.hpp"
 #include "backend_modern/gl_device.hpp"
@@ -51,6 +52,7 @@ class ModernBackend final : public core::Backend {
   ModernBackend()
       : meshes_(d_),
         textures_(d_),
+        stream_(d_),
         targets_(d_),
         prepass_(d_),
         volumes_(d_),
@@ -72,6 +74,10 @@ class ModernBackend final : public core::Backend {
     d_.software = d_.renderer.find("llvmpipe") != std::string::npos ||
                   d_.renderer.find("softpipe") != std::string::npos;
     d_.install_debug_callback();
+    // Multi-draw reads the per-draw buffer in the vertex stage, where GL 4.5 may offer none.
+    GLint vertex_blocks = 0;
+    d_.gl.GetIntegerv(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, &vertex_blocks);
+    multi_draw_ = vertex_blocks > 0;
     for (auto ok : {forward_.init(), prepass_.init(), volumes_.init(), ssao_.init(),
                     cascades_.init(), mask_.init(), drop_.init(), queries_.init()}) {
       if (!ok) return ok.error();
@@ -99,7 +105,15 @@ class ModernBackend final : public core::Backend {
     frame.width = plan.width;
     frame.height = plan.height;
     const bool aovs = !req.aovs.empty();
+    const bool multi = plan.submission == core::Submission::kMultiDraw;
+    if (multi && !multi_draw_) {
+      return core::bad_input(
+          "modern backend: multi-draw submission needs storage buffers in the vertex stage, "
+          "which " + d_.renderer + " lacks (--submission per-draw)");
+    }
     meshes_.sync(*plan.meshes, plan.geometry_revision);
+    meshes_.ensure_slots(plan.draws.size());
+    if (multi) stream_.upload(plan);
     textures_.sync(plan.textures, plan.geometry_revision);
     targets_.ensure(plan.width, plan.height);
     if (auto e = check_ao_request(plan, req); !e) return e.error();
@@ -108,12 +122,12 @@ class ModernBackend final : public core::Backend {
     if (auto e = check_shadow_request(shadows, req); !e) return e.error();
     if (!plan.volumes.empty() || ssao || shadows) {
       PassTimer t(d_, &frame, core::Pass::kDepth, req.time_passes);
-      prepass_.draw(plan, meshes_);
+      prepass_.draw(plan, meshes_, stream_);
     }
     const bool back = ssao && plan.ssao.back_faces;
     if (back) {
       PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);
-      prepass_.draw_back(plan, meshes_);
+      prepass_.draw_back(plan, meshes_, stream_);
     }
     ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
     // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.
@@ -128,7 +142,7 @@ class ModernBackend final : public core::Backend {
       volumes_.draw(plan, prepass_.depth_texture());
       keep = volumes_.keep_texture();
     }
-    if (shadows) cascades_.draw(plan, meshes_, &frame, req.time_passes);
+    if (shadows) cascades_.draw(plan, meshes_, stream_, &frame, req.time_passes);
     const bool drop = shadows && plan.drop_shadow.enabled;  // b of the target the mask fills
     if (drop) drop_.draw_map(plan, meshes_, &frame, req.time_passes);
     if (ssao || shadows) {
@@ -150,7 +164,7 @@ class ModernBackend final : public core::Backend {
     forward_.set_visible(query ? &queries_.visible() : nullptr);
     {
       PassTimer t(d_, &frame, core::Pass::kMain, req.time_passes);
-      forward_.draw(plan, meshes_, textures_, targets_, keep, ao, aovs);
+      forward_.draw(plan, meshes_, stream_, textures_, targets_, keep, ao, aovs);
     }
     {
       PassTimer t(d_, &frame, core::Pass::kReadback, req.time_passes);
@@ -233,8 +247,10 @@ class ModernBackend final : public core::Backend {
   }
 
   GlDevice d_;
+  bool multi_draw_ = false;  // the vertex stage reads storage buffers
   MeshCache meshes_;
   TextureCache textures_;
+  DrawStream stream_;
   RenderTargets targets_;
   DepthPrepass prepass_;
   VolumePass volumes_;

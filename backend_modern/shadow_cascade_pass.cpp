@@ -8,7 +8,7 @@ namespace twinlight::modern {
 namespace {
 
 // Uniform locations fixed by layout(location) in depth.vert.
-enum : GLint { kModelView = 0, kProjection = 1, kDepthMode = 2 };
+enum : GLint { kModelView = 0, kProjection = 1, kDepthMode = 2, kWorld = 3 };
 enum : GLint { kPlain = 0, kVertexClamp = 1, kCookie = 2 };
 
 
@@ -17,12 +17,16 @@ enum : GLint { kPlain = 0, kVertexClamp = 1, kCookie = 2 };
 ShadowCascadePass::~ShadowCascadePass() {
   release();
   d_.gl.DeleteProgram(program_);
+  d_.gl.DeleteProgram(multi_);
 }
 
 core::Status ShadowCascadePass::init() {
   auto p = build_program(d_, "depth.vert", "depth.frag", "");
   if (!p) return p.error();
   program_ = *p;
+  auto m = build_program(d_, "depth.vert", "depth.frag", "#define TL_MULTI_DRAW 1\n");
+  if (!m) return m.error();
+  multi_ = *m;
   return {};
 }
 
@@ -53,13 +57,21 @@ void ShadowCascadePass::ensure(int resolution, int layers) {
 }
 
 void ShadowCascadePass::draw(const core::FramePlan& plan, const MeshCache& meshes,
-                             core::Frame* frame, bool time_passes) {
+                             DrawStream& stream, core::Frame* frame, bool time_passes) {
   const core::ShadowPlan& s = plan.shadows;
   ensure(s.resolution, int(s.cascades.size()));
   auto& gl = d_.gl;
   // Pancaking: per fragment by depth clamp, or per vertex in depth.vert (core::Pancake).
   const bool vertex_clamp = s.pancake == core::Pancake::kVertex;
-  gl.UseProgram(program_);
+  const bool multi = plan.submission == core::Submission::kMultiDraw;
+  const GLuint prog = multi ? multi_ : program_;
+  gl.UseProgram(prog);
+  gl.BindVertexArray(meshes.vao());
+  if (multi) {
+    // Cookies are flattened per draw in depth.vert, from the per-draw buffer.
+    gl.ProgramUniform1i(prog, kWorld, 1);
+    gl.ProgramUniform1i(prog, kDepthMode, vertex_clamp ? kVertexClamp : kPlain);
+  }
   const float one = 1.0f;
   for (size_t c = 0; c < s.cascades.size(); ++c) {
     PassTimer t(d_, frame, core::shadow_cascade_pass(int(c)), time_passes);
@@ -72,18 +84,19 @@ void ShadowCascadePass::draw(const core::FramePlan& plan, const MeshCache& meshe
                    .cull = GL_NONE,
                    .depth_clamp = !vertex_clamp});
     gl.ClearNamedFramebufferfv(fbo_[c], GL_DEPTH, 0, &one);
-    gl.ProgramUniformMatrix4fv(program_, kProjection, 1, GL_FALSE,
-                               glm::value_ptr(k.view_projection));
+    gl.ProgramUniformMatrix4fv(prog, kProjection, 1, GL_FALSE, glm::value_ptr(k.view_projection));
+    if (multi) {
+      stream.draw(plan, meshes, k.casters);
+      continue;
+    }
     for (int i : k.casters) {
       const core::DrawItem& d = plan.draws[i];
-      const GpuMesh& m = meshes.at(d.mesh);
-      gl.ProgramUniformMatrix4fv(program_, kModelView, 1, GL_FALSE, glm::value_ptr(d.model));
-      gl.ProgramUniform1i(program_, kDepthMode,
+      gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model));
+      gl.ProgramUniform1i(prog, kDepthMode,
                           d.shadow_cookie ? kCookie
                           : vertex_clamp  ? kVertexClamp
                                           : kPlain);
-      gl.BindVertexArray(m.vao);
-      gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+      meshes.draw(d.mesh);
     }
   }
   gl.BindVertexArray(0);

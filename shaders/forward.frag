@@ -7,7 +7,17 @@ in vec3 v_normal_view;
 in vec3 v_position_view;
 in vec2 v_uv;
 
+#if defined(TL_MULTI_DRAW) && TL_MULTI_DRAW
+flat in vec3 v_albedo;  // the draw's, from the per-draw buffer (forward.vert)
+flat in int v_use_texture;
+#define ALBEDO v_albedo
+#define USE_TEXTURE v_use_texture
+#else
 layout(location = 3) uniform vec3 u_albedo;
+layout(location = 22) uniform int u_use_texture;
+#define ALBEDO u_albedo
+#define USE_TEXTURE u_use_texture
+#endif
 layout(location = 4) uniform vec3 u_sun_dir_view;
 layout(location = 5) uniform vec3 u_sun_radiance;
 layout(location = 6) uniform float u_exposure;
@@ -17,7 +27,6 @@ layout(location = 17) uniform vec3 u_dark[4];  // the dark rig: its first 4 coef
 layout(binding = 1) uniform sampler2D u_volume_keep;  // product of (1 - blend) over the volumes
 layout(location = 21) uniform int u_use_ao;
 layout(binding = 2) uniform sampler2D u_ao;  // filtered obscurance; 0.5 = nothing in the way
-layout(location = 22) uniform int u_use_texture;
 layout(binding = 3) uniform sampler2D u_base_color;  // GL_SRGB8_ALPHA8: sampled as linear
 layout(location = 23) uniform int u_use_shadow;
 layout(location = 24) uniform float u_drop_strength;  // core::DropShadowPlan::strength (0: none)
@@ -66,9 +75,9 @@ void main() {
     drop = 1.0 - u_drop_strength * (1.0 - mask.b);
   }
   // The base-colour texel multiplies the clipped sum, as the legacy path's last combiner unit does.
-  vec3 texel = u_use_texture != 0 ? texture(u_base_color, v_uv).rgb : vec3(1.0);
-  vec3 lit = u_albedo * clamp(ambient * visibility * u_exposure, 0.0, 2.0) +
-             min(u_albedo * direct * shadow * u_exposure, vec3(1.0));
+  vec3 texel = USE_TEXTURE != 0 ? texture(u_base_color, v_uv).rgb : vec3(1.0);
+  vec3 lit = ALBEDO * clamp(ambient * visibility * u_exposure, 0.0, 2.0) +
+             min(ALBEDO * direct * shadow * u_exposure, vec3(1.0));
   lit = texel * clamp(lit, 0.0, 1.0) * drop;
   o_color = vec4(srgb_oetf(lit), 1.0);
 #if TL_AOVS

@@ -213,6 +213,7 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
   p.draws = plan_draws(scene, bounds, keep, p.view, camera,
                        float(settings.width) / float(settings.height));
   p.occlusion_queries = settings.occlusion_queries;
+  p.submission = settings.submission;
   p.target = settings.target;
   const float aspect = float(settings.width) / float(settings.height);
   if (modern) {

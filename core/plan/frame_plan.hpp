@@ -33,6 +33,11 @@ struct RigBlend {
 
 enum class PlanTarget { kBoth, kModern, kLegacy };
 
+// How the modern path submits the meshes of its depth pre-pass, cascades and main pass:
+// kMultiDraw, one glMultiDrawElementsIndirect a pass (a texture a call in the main pass) over
+// per-draw data in a buffer; kPerDraw, a draw call and its uniforms for each object, to compare.
+enum class Submission { kMultiDraw, kPerDraw };
+
 struct PlanSettings {
   int width = 640;
   int height = 480;
@@ -51,6 +56,7 @@ struct PlanSettings {
   // Modern path: after the depth pre-pass, an occlusion query per main draw (its box), read
   // before the main pass; a draw no sample of whose box passed is not drawn there.
   bool occlusion_queries = true;
+  Submission submission = Submission::kMultiDraw;  // modern path
   // Which backend the plan is for: what only the other one reads is not planned (the legacy
   // lookup tables, vertex blends and sun map; the modern cascades and SSAO). FramePlan::volumes is
   // planned for both: modern draws the proxies, and legacy reads whether it is empty (no volume:
@@ -132,6 +138,7 @@ struct FramePlan {
   std::vector<DrawItem> draws;
   MainCulling main_culling;
   bool occlusion_queries = true;          // PlanSettings::occlusion_queries (modern path)
+  Submission submission = Submission::kMultiDraw;  // PlanSettings::submission (modern path)
   PlanTarget target = PlanTarget::kBoth;  // a backend refuses a plan made for the other one
   const std::vector<Mesh>* meshes = nullptr;
   const std::vector<Texture>* textures = nullptr;  // sRGB RGBA8; changes with geometry_revision

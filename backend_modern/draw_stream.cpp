@@ -1,0 +1,63 @@
+#include "backend_modern/draw_stream.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace twinlight::modern {
+
+// The storage buffer's binding point in forward.vert and depth.vert.
+constexpr GLuint kDrawDataBinding = 0;
+
+DrawStream::~DrawStream() {
+  d_.gl.DeleteBuffers(1, &data_);
+  d_.gl.DeleteBuffers(1, &commands_);
+}
+
+void DrawStream::upload(const core::FramePlan& plan) {
+  auto& gl = d_.gl;
+  if (!data_) {
+    gl.CreateBuffers(1, &data_);
+    gl.CreateBuffers(1, &commands_);
+  }
+  data_scratch_.resize(std::max<size_t>(plan.draws.size(), 1));
+  for (size_t i = 0; i < plan.draws.size(); ++i) {
+    const core::DrawItem& d = plan.draws[i];
+    DrawData& o = data_scratch_[i];
+    std::memcpy(o.model, glm::value_ptr(d.model), sizeof o.model);
+    std::memcpy(o.model_view, glm::value_ptr(d.model_view), sizeof o.model_view);
+    for (int c = 0; c < 3; ++c) {
+      for (int r = 0; r < 3; ++r) o.normal_view[4 * c + r] = d.normal_view[c][r];
+      o.normal_view[4 * c + 3] = 0.0f;
+    }
+    std::memcpy(o.albedo, glm::value_ptr(d.albedo), sizeof o.albedo);
+    o.use_texture = d.texture >= 0;
+    o.shadow_cookie = d.shadow_cookie;
+    o.pad[0] = o.pad[1] = o.pad[2] = 0;
+  }
+  // A new store each frame (orphaning): the last frame's draws may still be reading the old one.
+  gl.NamedBufferData(data_, GLsizeiptr(data_scratch_.size() * sizeof(DrawData)),
+                     data_scratch_.data(), GL_STREAM_DRAW);
+}
+
+void DrawStream::draw(const core::FramePlan& plan, const MeshCache& meshes,
+                      const std::vector<int>& slots) {
+  if (slots.empty()) return;
+  command_scratch_.clear();
+  for (int i : slots) {
+    const GpuMesh& m = meshes.at(plan.draws[i].mesh);
+    command_scratch_.push_back({GLuint(m.index_count), 1, m.first_index, m.base_vertex, GLuint(i)});
+  }
+  auto& gl = d_.gl;
+  gl.NamedBufferData(commands_, GLsizeiptr(command_scratch_.size() * sizeof(Command)),
+                     command_scratch_.data(), GL_STREAM_DRAW);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kDrawDataBinding, data_);
+  gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, commands_);
+  gl.MultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr,
+                               GLsizei(command_scratch_.size()), 0);
+  gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kDrawDataBinding, 0);
+}
+
+}  // namespace twinlight::modern
