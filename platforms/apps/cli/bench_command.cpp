@@ -38,6 +38,7 @@ struct BenchOptions : SessionOptions {
   // noise added about 0.03 to every method's RMSE v on builtin:default (docs/ssao.md).
   int truth_samples = 256;
   std::string shadow_filter;     // grid|rotated; empty: core's default
+  std::string submission;        // multi-draw|per-draw; empty: core's default
   int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
   bool shadow_compare = false;  // 512 against 2048 cascades (platforms/apps/cli/shadow_compare.hpp)
   bool no_occlusion_queries = false;  // core::PlanSettings::occlusion_queries off
@@ -74,6 +75,9 @@ int run_bench(const BenchOptions& o) {
   auto filter = parse_shadow_filter(o.shadow_filter, session->backend->kind());
   if (!filter) return report(filter.error());
   ps.shadows.filter = *filter;
+  auto submission = parse_submission(o.submission, session->backend->kind());
+  if (!submission) return report(submission.error());
+  ps.submission = *submission;
   ps.target = core::plan_target(session->backend->kind());
   ps.occlusion_queries = !o.no_occlusion_queries;
   apply_session_plan_options(o, ps);
@@ -140,6 +144,8 @@ int run_bench(const BenchOptions& o) {
   j["fps_median"] = fs.median > 0 ? 1000.0 / fs.median : 0.0;
   j["plan_ms"] = stats_of(plan_ms).median;
   j["timing"] = session->backend->timing_method();
+  if (session->backend->kind() != core::BackendKind::kLegacy)
+    j["submission"] = ps.submission == core::Submission::kMultiDraw ? "multi-draw" : "per-draw";
   if (o.path) {
     const core::CameraPath& path = scene->camera_path;
     j["camera_path"] = {{"keys", path.keys.size()},
@@ -231,6 +237,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--shadow-resolution", o->shadow_resolution,
                   "cascade shadow map texels a side (16..8192; default: the scene's, 512)");
   add_shadow_filter_option(cmd, o->shadow_filter);
+  add_submission_option(cmd, o->submission);
   cmd->add_flag("--no-occlusion-queries", o->no_occlusion_queries,
                 "draw every main-view draw without asking (modern; to time the queries' saving)");
   cmd->add_flag("--shadow-compare", o->shadow_compare,
@@ -263,6 +270,12 @@ void add_bench_command(CLI::App& app, int* exit_code) {
     if (o->shadow_compare && !o->shadow_filter.empty()) {
       *exit_code = report(core::bad_input(
           "--shadow-filter: --shadow-compare times both filters, grid and rotated"));
+      return;
+    }
+    if ((o->shadow_compare || o->ssao_compare) && !o->submission.empty()) {
+      *exit_code = report(core::bad_input(
+          "--submission: --ssao-compare and --shadow-compare time the default submission; "
+          "compare submissions with the plain bench"));
       return;
     }
     if (o->shadow_compare) {

@@ -118,6 +118,24 @@ core::Result<core::ShadowFilter> parse_shadow_filter(const std::string& name,
   return core::bad_input("--shadow-filter '" + name + "': expected grid or rotated");
 }
 
+void add_submission_option(CLI::App* cmd, std::string& submission) {
+  cmd->add_option("--submission", submission,
+                  "multi-draw|per-draw: the modern backend's mesh draws, one indirect multi-draw "
+                  "call a pass or a call an object (default multi-draw)");
+}
+
+core::Result<core::Submission> parse_submission(const std::string& name,
+                                                core::BackendKind backend) {
+  if (name.empty()) return core::PlanSettings{}.submission;
+  if (backend == core::BackendKind::kLegacy)
+    return core::bad_input("--submission " + name +
+                           ": the modern backend's; legacy draws display lists (see "
+                           "--legacy-batching)");
+  if (name == "multi-draw") return core::Submission::kMultiDraw;
+  if (name == "per-draw") return core::Submission::kPerDraw;
+  return core::bad_input("--submission '" + name + "': expected multi-draw or per-draw");
+}
+
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode) {
   if (const auto m = core::parse_ssao_method(mode)) return *m;
   return core::bad_input("--ssao '" + mode + "': expected vo, vo_plain, points, horizon or off");

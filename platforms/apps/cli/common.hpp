@@ -56,4 +56,10 @@ void add_shadow_filter_option(CLI::App* cmd, std::string& filter);
 core::Result<core::ShadowFilter> parse_shadow_filter(const std::string& name,
                                                      core::BackendKind backend);
 
+// --submission: multi-draw or per-draw, how the modern backend submits its mesh draws
+// (core::Submission). Empty: core's default. Refused on the legacy backend, not ignored.
+void add_submission_option(CLI::App* cmd, std::string& submission);
+core::Result<core::Submission> parse_submission(const std::string& name,
+                                                core::BackendKind backend);
+
 }  // namespace twinlight::cli

@@ -21,6 +21,7 @@ struct RenderOptions : SessionOptions {
   std::string aov_dir = ".";
   std::string camera;
   std::string shadow_filter;
+  std::string submission;
 };
 
 core::Status ensure_parent(const std::string& path) {
@@ -77,6 +78,8 @@ int run_render(const RenderOptions& o) {
   if (!session) return report(session.error());
   auto filter = parse_shadow_filter(o.shadow_filter, session->backend->kind());
   if (!filter) return report(filter.error());
+  auto submission = parse_submission(o.submission, session->backend->kind());
+  if (!submission) return report(submission.error());
   std::printf("twinlight: backend %s\n", session->reason.c_str());
 
   core::PlanSettings ps;
@@ -85,6 +88,7 @@ int run_render(const RenderOptions& o) {
   ps.ssao = *ssao;
   ps.ssao_reference = aovs->has(core::AovId::kAoReference);
   ps.shadows.filter = *filter;
+  ps.submission = *submission;
   ps.target = core::plan_target(session->backend->kind());
   apply_session_plan_options(o, ps);
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
@@ -129,6 +133,7 @@ void add_render_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--aov-dir", o->aov_dir, "folder for NAME.exr")->capture_default_str();
   cmd->add_option("--camera", o->camera, "a glTF camera by name");
   add_shadow_filter_option(cmd, o->shadow_filter);
+  add_submission_option(cmd, o->submission);
   cmd->callback([o, exit_code] { *exit_code = run_render(*o); });
 }
 
