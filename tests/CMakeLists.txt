@@ -60,6 +60,10 @@ if(TWINLIGHT_GL)
     foreach(aovs 0 1)
       add_test(NAME shaders.${name}.aovs${aovs} COMMAND ${GLSLANG_VALIDATOR} -l -DTL_AOVS=${aovs} ${shader})
       set_tests_properties(shaders.${name}.aovs${aovs} PROPERTIES LABELS shaders)
+      # The multi-draw variant (per-draw data from a storage buffer; backend_modern/draw_stream.hpp).
+      add_test(NAME shaders.${name}.aovs${aovs}.multi_draw
+               COMMAND ${GLSLANG_VALIDATOR} -l -DTL_AOVS=${aovs} -DTL_MULTI_DRAW=1 ${shader})
+      set_tests_properties(shaders.${name}.aovs${aovs}.multi_draw PROPERTIES LABELS shaders)
     endforeach()
   endforeach()
 endif()
