@@ -7,20 +7,55 @@
 
 namespace twinlight::modern {
 
-// The storage buffer's binding point in forward.vert and depth.vert.
-constexpr GLuint kDrawDataBinding = 0;
+namespace {
+
+constexpr GLuint kBinding = 1;  // the mesh VAO's per-instance binding
+
+// Each attribute of a slot: location, components, integer, offset in DrawData.
+struct Attribute {
+  GLuint location;
+  GLint size;
+  bool integer;
+  GLuint offset;
+};
+constexpr Attribute kAttributes[] = {
+    {3, 4, false, 64},  {4, 4, false, 80},  {5, 4, false, 96},  {6, 4, false, 112},  // model-view
+    {7, 4, false, 0},   {8, 4, false, 16},  {9, 4, false, 32},  {10, 4, false, 48},  // model
+    {11, 3, false, 128}, {12, 3, false, 144}, {13, 3, false, 160},                    // normal
+    {14, 3, false, 176},                                                              // albedo
+    {15, 2, true, 188},  // use_texture, shadow_cookie
+};
+
+}  // namespace
 
 DrawStream::~DrawStream() {
   d_.gl.DeleteBuffers(1, &data_);
   d_.gl.DeleteBuffers(1, &commands_);
 }
 
-void DrawStream::upload(const core::FramePlan& plan) {
+void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao) {
   auto& gl = d_.gl;
   if (!data_) {
     gl.CreateBuffers(1, &data_);
     gl.CreateBuffers(1, &commands_);
+    const DrawData none{};
+    gl.NamedBufferData(data_, sizeof none, &none, GL_STREAM_DRAW);
   }
+  if (attached_ != vao) {
+    for (const Attribute& a : kAttributes) {
+      gl.EnableVertexArrayAttrib(vao, a.location);
+      if (a.integer) {
+        gl.VertexArrayAttribIFormat(vao, a.location, a.size, GL_INT, a.offset);
+      } else {
+        gl.VertexArrayAttribFormat(vao, a.location, a.size, GL_FLOAT, GL_FALSE, a.offset);
+      }
+      gl.VertexArrayAttribBinding(vao, a.location, kBinding);
+    }
+    gl.VertexArrayBindingDivisor(vao, kBinding, 1);
+    gl.VertexArrayVertexBuffer(vao, kBinding, data_, 0, sizeof(DrawData));
+    attached_ = vao;
+  }
+  if (!multi_draw) return;
   data_scratch_.resize(std::max<size_t>(plan.draws.size(), 1));
   for (size_t i = 0; i < plan.draws.size(); ++i) {
     const core::DrawItem& d = plan.draws[i];
@@ -37,6 +72,7 @@ void DrawStream::upload(const core::FramePlan& plan) {
     o.pad[0] = o.pad[1] = o.pad[2] = 0;
   }
   // A new store each frame (orphaning): the last frame's draws may still be reading the old one.
+  // The VAO names the buffer, not its store, so the binding holds.
   gl.NamedBufferData(data_, GLsizeiptr(data_scratch_.size() * sizeof(DrawData)),
                      data_scratch_.data(), GL_STREAM_DRAW);
 }
@@ -52,12 +88,10 @@ void DrawStream::draw(const core::FramePlan& plan, const MeshCache& meshes,
   auto& gl = d_.gl;
   gl.NamedBufferData(commands_, GLsizeiptr(command_scratch_.size() * sizeof(Command)),
                      command_scratch_.data(), GL_STREAM_DRAW);
-  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kDrawDataBinding, data_);
   gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, commands_);
   gl.MultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr,
                                GLsizei(command_scratch_.size()), 0);
   gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
-  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kDrawDataBinding, 0);
 }
 
 }  // namespace twinlight::modern

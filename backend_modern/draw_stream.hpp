@@ -1,9 +1,11 @@
 // draw_stream.hpp: multi-draw submission. Once a frame the plan's per-draw data (both matrices,
-// the normal matrix, albedo, whether a texture is bound, the shadow cookie) goes into one std430
-// storage buffer, a slot per entry of FramePlan::draws; a pass then draws a list of those slots
-// with one glMultiDrawElementsIndirect, each command's baseInstance the slot, which MeshCache's
-// per-instance slot attribute hands to forward.vert / depth.vert (built with TL_MULTI_DRAW) as
-// a_draw.
+// the normal matrix, albedo, whether a texture is bound, the shadow cookie) goes into one buffer,
+// a slot per entry of FramePlan::draws; a pass then draws a list of those slots with one
+// glMultiDrawElementsIndirect, each command's baseInstance the slot. The buffer feeds the mesh
+// VAO's binding 1 with divisor 1, so the slot's data reaches forward.vert and depth.vert (built
+// with TL_MULTI_DRAW) as per-instance attributes: portable GL 4.5 (no gl_BaseInstance or
+// gl_DrawID without an extension, no storage buffer in the vertex stage needed), and on
+// llvmpipe fetched once per draw where a storage-buffer read is a gather per vertex.
 #pragma once
 
 #include <vector>
@@ -14,7 +16,8 @@
 
 namespace twinlight::modern {
 
-// The shaders' DrawData, std430: a mat3 takes three vec4 columns; vec3 albedo then the int packs.
+// One slot (std430 layout: a mat3 takes three vec4 columns; the ints pack after vec3 albedo).
+// Attribute locations: 3-6 model-view, 7-10 model, 11-13 normal matrix, 14 albedo, 15 the ints.
 struct DrawData {
   float model[16];
   float model_view[16];
@@ -24,22 +27,22 @@ struct DrawData {
   int shadow_cookie;
   int pad[3];
 };
-static_assert(sizeof(DrawData) == 208, "must match DrawData in forward.vert and depth.vert");
+static_assert(sizeof(DrawData) == 208, "the attribute offsets in draw_stream.cpp assume it");
 
 class DrawStream {
  public:
   explicit DrawStream(GlDevice& d) : d_(d) {}
   ~DrawStream();
-  // Writes every draw's data; the binding is made again by each draw(), so passes that use no
-  // storage buffer are not affected.
-  void upload(const core::FramePlan& plan);
+  // Writes every draw's data (multi-draw frames) and attaches the buffer to `vao` (every frame:
+  // the core profile wants a buffer behind each enabled attribute, read or not).
+  void upload(const core::FramePlan& plan, bool multi_draw, GLuint vao);
   // One call drawing `slots` (indices into plan.draws), in that order. The arena VAO and the
   // program must be bound.
   void draw(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
 
  private:
   GlDevice& d_;
-  GLuint data_ = 0, commands_ = 0;
+  GLuint data_ = 0, commands_ = 0, attached_ = 0;
   std::vector<DrawData> data_scratch_;
   struct Command {
     GLuint count, instance_count, first_index;

@@ -1,7 +1,5 @@
 #include "backend_modern/mesh_cache.hpp"
 
-#include <algorithm>
-
 namespace twinlight::modern {
 namespace {
 constexpr GLuint kFloats = 8;  // position 3, normal 3, uv 2
@@ -10,7 +8,6 @@ constexpr GLuint kFloats = 8;  // position 3, normal 3, uv 2
 MeshCache::~MeshCache() {
   release();
   d_.gl.DeleteVertexArrays(1, &vao_);
-  d_.gl.DeleteBuffers(1, &slots_);
 }
 
 void MeshCache::release() {
@@ -55,28 +52,10 @@ void MeshCache::sync(const std::vector<core::Mesh>& meshes, uint64_t revision) {
                                  a * 3 * sizeof(float));
       gl.VertexArrayAttribBinding(vao_, a, 0);
     }
-    // The draw's slot: one uint per instance, so a command's baseInstance selects it.
-    gl.EnableVertexArrayAttrib(vao_, 3);
-    gl.VertexArrayAttribIFormat(vao_, 3, 1, GL_UNSIGNED_INT, 0);
-    gl.VertexArrayAttribBinding(vao_, 3, 1);
-    gl.VertexArrayBindingDivisor(vao_, 1, 1);
   }
   gl.VertexArrayVertexBuffer(vao_, 0, vbo_, 0, kFloats * sizeof(float));
   gl.VertexArrayElementBuffer(vao_, ibo_);
   revision_ = revision;
-}
-
-void MeshCache::ensure_slots(size_t n) {
-  n = std::max<size_t>(n, 1);
-  if (slots_ && n <= slot_count_) return;
-  auto& gl = d_.gl;
-  gl.DeleteBuffers(1, &slots_);
-  slot_count_ = std::max(n, slot_count_ * 2);
-  std::vector<uint32_t> ids(slot_count_);
-  for (size_t i = 0; i < ids.size(); ++i) ids[i] = uint32_t(i);
-  gl.CreateBuffers(1, &slots_);
-  gl.NamedBufferStorage(slots_, GLsizeiptr(ids.size() * sizeof(uint32_t)), ids.data(), 0);
-  gl.VertexArrayVertexBuffer(vao_, 1, slots_, 0, sizeof(uint32_t));
 }
 
 void MeshCache::draw(int mesh) const {

@@ -2,9 +2,8 @@
 // interleaved position, normal and TEXCOORD_0 — zero where a mesh has none —, 32-bit indices,
 // each mesh's indices relative to its own first vertex), uploaded once per geometry revision of
 // the plan. One VAO for every mesh is what lets a pass draw them all in one multi-draw call.
-// Attribute locations: 0 position, 1 normal, 2 uv; 3 the draw's slot: the identity 0, 1, 2, ...
-// one value per instance (binding 1), so a multi-draw command's baseInstance picks its per-draw
-// data (GL 4.5 core has no gl_BaseInstance or gl_DrawID without an extension).
+// Attribute locations: 0 position, 1 normal, 2 uv (binding 0); 3-15 are the per-draw data,
+// one element per instance (binding 1), which DrawStream attaches.
 #pragma once
 
 #include <cstdint>
@@ -29,9 +28,6 @@ class MeshCache {
   void sync(const std::vector<core::Mesh>& meshes, uint64_t revision);
   const GpuMesh& at(int mesh) const { return meshes_[mesh]; }
   GLuint vao() const { return vao_; }
-  // Makes the slot stream at least `n` long (every frame: core profile wants a buffer behind
-  // each enabled attribute, even where a program does not read it).
-  void ensure_slots(size_t n);
   // One mesh, the per-object way (the VAO must be bound).
   void draw(int mesh) const;
 
@@ -39,8 +35,7 @@ class MeshCache {
   void release();
   GlDevice& d_;
   std::vector<GpuMesh> meshes_;
-  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, slots_ = 0;
-  size_t slot_count_ = 0;
+  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
   uint64_t revision_ = 0;
 };
 

@@ -74,10 +74,6 @@ class ModernBackend final : public core::Backend {
     d_.software = d_.renderer.find("llvmpipe") != std::string::npos ||
                   d_.renderer.find("softpipe") != std::string::npos;
     d_.install_debug_callback();
-    // Multi-draw reads the per-draw buffer in the vertex stage, where GL 4.5 may offer none.
-    GLint vertex_blocks = 0;
-    d_.gl.GetIntegerv(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, &vertex_blocks);
-    multi_draw_ = vertex_blocks > 0;
     for (auto ok : {forward_.init(), prepass_.init(), volumes_.init(), ssao_.init(),
                     cascades_.init(), mask_.init(), drop_.init(), queries_.init()}) {
       if (!ok) return ok.error();
@@ -105,15 +101,8 @@ class ModernBackend final : public core::Backend {
     frame.width = plan.width;
     frame.height = plan.height;
     const bool aovs = !req.aovs.empty();
-    const bool multi = plan.submission == core::Submission::kMultiDraw;
-    if (multi && !multi_draw_) {
-      return core::bad_input(
-          "modern backend: multi-draw submission needs storage buffers in the vertex stage, "
-          "which " + d_.renderer + " lacks (--submission per-draw)");
-    }
     meshes_.sync(*plan.meshes, plan.geometry_revision);
-    meshes_.ensure_slots(plan.draws.size());
-    if (multi) stream_.upload(plan);
+    stream_.upload(plan, plan.submission == core::Submission::kMultiDraw, meshes_.vao());
     textures_.sync(plan.textures, plan.geometry_revision);
     targets_.ensure(plan.width, plan.height);
     if (auto e = check_ao_request(plan, req); !e) return e.error();
@@ -247,7 +236,6 @@ class ModernBackend final : public core::Backend {
   }
 
   GlDevice d_;
-  bool multi_draw_ = false;  // the vertex stage reads storage buffers
   MeshCache meshes_;
   TextureCache textures_;
   DrawStream stream_;

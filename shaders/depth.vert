@@ -3,25 +3,19 @@
 // transform as forward.vert. In a cascade, u_depth_mode flattens casters onto the pulled-in near
 // plane (core/shadows/cascades.hpp, "Pancaking"): 1 clamps each vertex (the talk's console line; the
 // pass then leaves depth clamp off), 2 is the shadow cookie: every vertex on the near plane.
-// TL_MULTI_DRAW: the transform and the cookie come from the draw's slot of the per-draw buffer
-// (backend_modern/draw_stream.hpp), u_world picking the model matrix (cascades: u_projection is
-// the light's view-projection) or the model-view (pre-pass).
+// TL_MULTI_DRAW: the transform and the cookie are the draw's per-instance attributes, fetched
+// from the per-draw buffer at the command's baseInstance (backend_modern/draw_stream.hpp);
+// u_world picks the model matrix (cascades: u_projection is the light's view-projection) or the
+// model-view (pre-pass).
 layout(location = 0) in vec3 a_position;
 
 layout(location = 1) uniform mat4 u_projection;
 layout(location = 2) uniform int u_depth_mode = 0;
 
 #if defined(TL_MULTI_DRAW) && TL_MULTI_DRAW
-struct DrawData {
-  mat4 model;
-  mat4 model_view;
-  mat3 normal_view;
-  vec3 albedo;
-  int use_texture;
-  int shadow_cookie;
-};
-layout(std430, binding = 0) readonly buffer Draws { DrawData draws[]; };
-layout(location = 3) in uint a_draw;  // the command's baseInstance
+layout(location = 3) in mat4 a_model_view;  // locations 3-6
+layout(location = 7) in mat4 a_model;       // 7-10
+layout(location = 15) in ivec2 a_flags;     // use_texture, shadow_cookie
 layout(location = 3) uniform int u_world = 0;  // 1: cascades (model matrix, cookies flattened)
 #else
 layout(location = 0) uniform mat4 u_model_view;
@@ -29,8 +23,8 @@ layout(location = 0) uniform mat4 u_model_view;
 
 void main() {
 #if defined(TL_MULTI_DRAW) && TL_MULTI_DRAW
-  mat4 model_view = u_world != 0 ? draws[a_draw].model : draws[a_draw].model_view;
-  int mode = u_world != 0 && draws[a_draw].shadow_cookie != 0 ? 2 : u_depth_mode;
+  mat4 model_view = u_world != 0 ? a_model : a_model_view;
+  int mode = u_world != 0 && a_flags.y != 0 ? 2 : u_depth_mode;
 #else
   mat4 model_view = u_model_view;
   int mode = u_depth_mode;

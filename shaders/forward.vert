@@ -1,7 +1,8 @@
 #version 450 core
 // The forward pass: positions and normals to view space. Every matrix comes from the FramePlan:
-// as uniforms set per draw, or (TL_MULTI_DRAW) from the draw's slot of the per-draw buffer
-// (backend_modern/draw_stream.hpp), with its albedo and texture flag handed on to forward.frag.
+// as uniforms set per draw, or (TL_MULTI_DRAW) as per-instance attributes fetched from the
+// per-draw buffer at the command's baseInstance (backend_modern/draw_stream.hpp), with the
+// draw's albedo and texture flag handed on to forward.frag.
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;  // TEXCOORD_0 (0 where the mesh has none)
@@ -9,16 +10,10 @@ layout(location = 2) in vec2 a_uv;  // TEXCOORD_0 (0 where the mesh has none)
 layout(location = 1) uniform mat4 u_projection;
 
 #if defined(TL_MULTI_DRAW) && TL_MULTI_DRAW
-struct DrawData {
-  mat4 model;
-  mat4 model_view;
-  mat3 normal_view;
-  vec3 albedo;
-  int use_texture;
-  int shadow_cookie;
-};
-layout(std430, binding = 0) readonly buffer Draws { DrawData draws[]; };
-layout(location = 3) in uint a_draw;  // the command's baseInstance
+layout(location = 3) in mat4 a_model_view;   // locations 3-6
+layout(location = 11) in mat3 a_normal_view; // 11-13
+layout(location = 14) in vec3 a_albedo;
+layout(location = 15) in ivec2 a_flags;      // use_texture, shadow_cookie
 flat out vec3 v_albedo;
 flat out int v_use_texture;
 #else
@@ -32,10 +27,10 @@ out vec2 v_uv;
 
 void main() {
 #if defined(TL_MULTI_DRAW) && TL_MULTI_DRAW
-  mat4 model_view = draws[a_draw].model_view;
-  mat3 normal_view = draws[a_draw].normal_view;
-  v_albedo = draws[a_draw].albedo;
-  v_use_texture = draws[a_draw].use_texture;
+  mat4 model_view = a_model_view;
+  mat3 normal_view = a_normal_view;
+  v_albedo = a_albedo;
+  v_use_texture = a_flags.x;
 #else
   mat4 model_view = u_model_view;
   mat3 normal_view = u_normal_view;
