@@ -1,6 +1,7 @@
 #include "backend_modern/draw_stream.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -16,14 +17,19 @@ struct Attribute {
   GLuint location;
   GLint size;
   bool integer;
-  GLuint offset;
+  size_t offset;
 };
+constexpr size_t kColumn = 4 * sizeof(float);  // a matrix column, vec4-aligned in each matrix
+constexpr size_t kMv = offsetof(DrawData, model_view), kM = offsetof(DrawData, model),
+                 kN = offsetof(DrawData, normal_view);
 constexpr Attribute kAttributes[] = {
-    {3, 4, false, 64},  {4, 4, false, 80},  {5, 4, false, 96},  {6, 4, false, 112},  // model-view
-    {7, 4, false, 0},   {8, 4, false, 16},  {9, 4, false, 32},  {10, 4, false, 48},  // model
-    {11, 3, false, 128}, {12, 3, false, 144}, {13, 3, false, 160},                    // normal
-    {14, 3, false, 176},                                                              // albedo
-    {15, 2, true, 188},  // use_texture, shadow_cookie
+    {3, 4, false, kMv},  {4, 4, false, kMv + kColumn},  {5, 4, false, kMv + 2 * kColumn},
+    {6, 4, false, kMv + 3 * kColumn},
+    {7, 4, false, kM},   {8, 4, false, kM + kColumn},   {9, 4, false, kM + 2 * kColumn},
+    {10, 4, false, kM + 3 * kColumn},
+    {11, 3, false, kN},  {12, 3, false, kN + kColumn},  {13, 3, false, kN + 2 * kColumn},
+    {14, 3, false, offsetof(DrawData, albedo)},
+    {15, 2, true, offsetof(DrawData, use_texture)},  // and shadow_cookie after it
 };
 
 }  // namespace
@@ -45,9 +51,9 @@ void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao
     for (const Attribute& a : kAttributes) {
       gl.EnableVertexArrayAttrib(vao, a.location);
       if (a.integer) {
-        gl.VertexArrayAttribIFormat(vao, a.location, a.size, GL_INT, a.offset);
+        gl.VertexArrayAttribIFormat(vao, a.location, a.size, GL_INT, GLuint(a.offset));
       } else {
-        gl.VertexArrayAttribFormat(vao, a.location, a.size, GL_FLOAT, GL_FALSE, a.offset);
+        gl.VertexArrayAttribFormat(vao, a.location, a.size, GL_FLOAT, GL_FALSE, GLuint(a.offset));
       }
       gl.VertexArrayAttribBinding(vao, a.location, kBinding);
     }

@@ -8,6 +8,7 @@
 // llvmpipe fetched once per draw where a storage-buffer read is a gather per vertex.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "backend_modern/gl_device.hpp"
@@ -27,7 +28,8 @@ struct DrawData {
   int shadow_cookie;
   int pad[3];
 };
-static_assert(sizeof(DrawData) == 208, "the attribute offsets in draw_stream.cpp assume it");
+static_assert(sizeof(DrawData) == 208 && offsetof(DrawData, shadow_cookie) == 192,
+              "std430: the normal matrix's columns padded, the ints packed after albedo");
 
 class DrawStream {
  public:
