@@ -147,8 +147,6 @@ INSTANTIATE_TEST_SUITE_P(
                  "--submission 'batched': expected multi-draw or per-draw"},
         BadInput{"render --backend legacy --size 64x48 --submission per-draw", 2,
                  "--submission per-draw: the modern backend's"},
-        BadInput{"bench --backend legacy --size 64x48 --frames 1 --submission multi-draw", 2,
-                 "--submission multi-draw: the modern backend's"},
         BadInput{"bench --backend modern --size 64x48 --shadow-compare --submission per-draw", 2,
                  "--ssao-compare and --shadow-compare time the default submission"},
         BadInput{"demo --headless --legacy-batching off", 2, "the demo always batches"},
@@ -177,6 +175,17 @@ INSTANTIATE_TEST_SUITE_P(
 namespace {
 
 using testing_gl::run_cli;
+
+// bench opens its session (and says which) before it knows the backend refuses the flag.
+TEST(Cli, bench_takes_submission_on_modern_and_refuses_it_on_legacy) {
+  std::string out;
+  EXPECT_EQ(run_cli("bench --backend legacy --size 64x48 --frames 1 --submission multi-draw", &out),
+            2);
+  EXPECT_NE(out.find("--submission multi-draw: the modern backend's"), std::string::npos) << out;
+  EXPECT_EQ(run_cli("bench --backend null --size 64x48 --frames 1 --submission per-draw", &out), 0)
+      << out;
+  EXPECT_NE(out.find("\"submission\": \"per-draw\""), std::string::npos) << out;
+}
 
 TEST(Cli, scene_file_renders_on_both_backends) {
   const std::string scene = std::string(TWINLIGHT_TEST_SCENES) + "/dusk.scene.json";
