@@ -154,6 +154,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"render --size 320x-4294967056", 2, "expected WIDTHxHEIGHT"},
         BadInput{"render --size 4294967616x240", 2, "each side must be 1..16384"},
         BadInput{"bench --ssao-connect nan", 2, "--ssao-connect"},
+        BadInput{"bench --truth-samples 0", 2, "--truth-samples must be 1..4096"},
         BadInput{"render --ssao horizon --aov ao_reference", 2, "not horizon's"},
         BadInput{"render --out /tmp", 2, "is a folder"},
         BadInput{"render --aov depth --aov-dir /dev/null", 2, "is not a folder"},

@@ -34,9 +34,11 @@ struct BenchOptions : SessionOptions {
       false;         // off, vo, points, horizon in one run (platforms/apps/cli/ssao_compare.hpp)
   std::string plot;  // with --ssao-compare: the error-against-ms PNG
   float ssao_connect = 0.0f;    // with --ssao-compare: core::SsaoPlan::connect for vo
-  // ao_truth's points a pixel, for the error figures. 256 as `render` takes: at 64 the truth's own
-  // noise added about 0.03 to every method's RMSE v on builtin:default (docs/ssao.md).
-  int truth_samples = 256;
+  // ao_truth's points a pixel for the error figures; 0: the mode's default. --ssao-compare, the
+  // error tool, takes 256 as `render` does (at 64 the truth's own noise added about 0.01 to vo's
+  // RMSE v on builtin:default, docs/ssao.md). The plain bench, whose error is a side figure, takes
+  // 64: at 256 the 400-block town's one error frame took 50 s more than its timed frames.
+  int truth_samples = 0;
   std::string shadow_filter;     // grid|rotated; empty: core's default
   std::string submission;        // multi-draw|per-draw; empty: core's default
   int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
@@ -165,8 +167,9 @@ int run_bench(const BenchOptions& o) {
     const core::FramePlan& plan = error_plan;
     auto frame = session->backend->render(plan, aov_req);
     if (!frame) return report(frame.error());
+    const int truth_samples = o.truth_samples ? o.truth_samples : 64;
     const core::Aov truth = core::ao_truth(*scene, plan, frame->aovs.at(core::AovId::kDepth),
-                                           scene->settings.ssao_radius, o.truth_samples);
+                                           scene->settings.ssao_radius, truth_samples);
     const core::Aov& depth = frame->aovs.at(core::AovId::kDepth);
     // NaN (no covered pixel) goes out as JSON null.
     const auto rmse = [&](const core::Aov& a) {
@@ -182,7 +185,7 @@ int run_bench(const BenchOptions& o) {
                  {"rmse", rmse(frame->aovs.at(core::AovId::kAo))},
                  {"rmse_v_raw", visible(frame->aovs.at(core::AovId::kAoRaw))},
                  {"rmse_v", visible(frame->aovs.at(core::AovId::kAo))},
-                 {"truth", "ao_truth, Embree ray parity, " + std::to_string(o.truth_samples) +
+                 {"truth", "ao_truth, Embree ray parity, " + std::to_string(truth_samples) +
                                " Halton points a pixel"}};
   }
   for (const auto& [pass, v] : pass_ms) j["passes"][std::string(core::pass_name(pass))] = stats_of(v).median;
@@ -232,8 +235,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
                   "with --ssao-compare: vo's continuity test, in radii (0: the plain pair rule)")
       ->check(CLI::Range(0.0f, 10.0f));
   cmd->add_option("--truth-samples", o->truth_samples,
-                  "ao_truth points a pixel for the SSAO error figures (1..4096)")
-      ->capture_default_str();
+                  "ao_truth points a pixel for the SSAO error figures, 1..4096 (default 64; "
+                  "256 with --ssao-compare)");
   cmd->add_option("--shadow-resolution", o->shadow_resolution,
                   "cascade shadow map texels a side (16..8192; default: the scene's, 512)");
   add_shadow_filter_option(cmd, o->shadow_filter);
@@ -245,7 +248,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
                 "shadow_reference");
   cmd->add_flag("--path", o->path,
                 "timed frame i of --frames follows the scene's camera_path (a scene file key)");
-  cmd->callback([o, exit_code] {
+  cmd->callback([o, exit_code, cmd] {
     if (!std::isfinite(o->ssao_connect)) {  // CLI11's range lets NaN through
       *exit_code = report(core::bad_input("--ssao-connect must be a number in 0..10"));
       return;
@@ -254,7 +257,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       *exit_code = report(core::bad_input("--plot needs --ssao-compare"));
       return;
     }
-    if (o->truth_samples < 1 || o->truth_samples > 4096) {
+    if (cmd->count("--truth-samples") && (o->truth_samples < 1 || o->truth_samples > 4096)) {
       *exit_code = report(core::bad_input("--truth-samples must be 1..4096"));
       return;
     }
@@ -284,7 +287,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
     }
     *exit_code = o->ssao_compare
                      ? run_ssao_compare(
-                           *o, SsaoCompareOptions{o->frames, o->truth_samples, o->json, o->plot, o->ssao_connect})
+                           *o, SsaoCompareOptions{o->frames, o->truth_samples ? o->truth_samples : 256,
+                                              o->json, o->plot, o->ssao_connect})
                      : run_bench(*o);
   });
 }
