@@ -37,6 +37,7 @@ constexpr Attribute kAttributes[] = {
 DrawStream::~DrawStream() {
   d_.gl.DeleteBuffers(1, &data_);
   d_.gl.DeleteBuffers(1, &commands_);
+  d_.gl.DeleteBuffers(1, &staged_);
 }
 
 void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao) {
@@ -44,6 +45,7 @@ void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao
   if (!data_) {
     gl.CreateBuffers(1, &data_);
     gl.CreateBuffers(1, &commands_);
+    gl.CreateBuffers(1, &staged_);
     const DrawData none{};
     gl.NamedBufferData(data_, sizeof none, &none, GL_STREAM_DRAW);
   }
@@ -83,14 +85,38 @@ void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao
                      data_scratch_.data(), GL_STREAM_DRAW);
 }
 
-void DrawStream::draw(const core::FramePlan& plan, const MeshCache& meshes,
+void DrawStream::fill(const core::FramePlan& plan, const MeshCache& meshes,
                       const std::vector<int>& slots) {
-  if (slots.empty()) return;
   command_scratch_.clear();
   for (int i : slots) {
     const GpuMesh& m = meshes.at(plan.draws[i].mesh);
     command_scratch_.push_back({GLuint(m.index_count), 1, m.first_index, m.base_vertex, GLuint(i)});
   }
+}
+
+void DrawStream::stage(const core::FramePlan& plan, const MeshCache& meshes,
+                       const std::vector<int>& slots) {
+  fill(plan, meshes, slots);
+  staged_count_ = command_scratch_.size();
+  if (command_scratch_.empty()) return;
+  d_.gl.NamedBufferData(staged_, GLsizeiptr(command_scratch_.size() * sizeof(Command)),
+                        command_scratch_.data(), GL_STREAM_DRAW);
+}
+
+void DrawStream::draw_staged(size_t first, size_t count) {
+  if (count == 0) return;
+  auto& gl = d_.gl;
+  gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, staged_);
+  gl.MultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(first * sizeof(Command)),
+                               GLsizei(count), 0);
+  gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+}
+
+void DrawStream::draw(const core::FramePlan& plan, const MeshCache& meshes,
+                      const std::vector<int>& slots) {
+  if (slots.empty()) return;
+  fill(plan, meshes, slots);
   auto& gl = d_.gl;
   gl.NamedBufferData(commands_, GLsizeiptr(command_scratch_.size() * sizeof(Command)),
                      command_scratch_.data(), GL_STREAM_DRAW);

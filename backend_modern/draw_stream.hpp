@@ -41,17 +41,27 @@ class DrawStream {
   // One call drawing `slots` (indices into plan.draws), in that order. The arena VAO and the
   // program must be bound.
   void draw(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
+  // The main pass's commands, written ahead of it so that a compute pass may cull them in place
+  // (HizCulling): stage() uploads a command per slot, draw_staged() draws a range of them.
+  void stage(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
+  GLuint staged_commands() const { return staged_; }
+  size_t staged_count() const { return staged_count_; }
+  void draw_staged(size_t first, size_t count);
 
- private:
-  GlDevice& d_;
-  GLuint data_ = 0, commands_ = 0, attached_ = 0;
-  std::vector<DrawData> data_scratch_;
+  // One indirect command (GL's DrawElementsIndirectCommand), 20 bytes.
   struct Command {
     GLuint count, instance_count, first_index;
     GLint base_vertex;
     GLuint base_instance;
   };
+
+ private:
+  GlDevice& d_;
+  GLuint data_ = 0, commands_ = 0, attached_ = 0, staged_ = 0;
+  size_t staged_count_ = 0;
+  std::vector<DrawData> data_scratch_;
   std::vector<Command> command_scratch_;
+  void fill(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
 };
 
 }  // namespace twinlight::modern

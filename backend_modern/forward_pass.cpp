@@ -110,28 +110,32 @@ void ForwardPass::draw_each(const core::FramePlan& plan, const MeshCache& meshes
   }
 }
 
-void ForwardPass::draw_multi(const core::FramePlan& plan, const MeshCache& meshes,
-                             DrawStream& stream, const TextureCache& textures) {
+void ForwardPass::prepare(const core::FramePlan& plan, const MeshCache& meshes,
+                          DrawStream& stream) {
   // A call for each run of draws that share a texture, in plan order: grouping all of one
   // texture together would let coplanar surfaces of two groups tie otherwise than a call per
   // object does (measured: a few pixels of the textured test scene).
-  int bound = -2;  // no run yet
-  run_.clear();
-  const auto flush = [&] {
-    if (run_.empty()) return;
-    d_.gl.BindTextureUnit(3, bound >= 0 ? textures.at(bound) : 0);
-    stream.draw(plan, meshes, run_);
-    run_.clear();
-  };
+  slots_.clear();
+  runs_.clear();
   for (size_t i = 0; i < plan.draws.size(); ++i) {
     if (!drawn(plan, i)) continue;
-    if (plan.draws[i].texture != bound) {
-      flush();
-      bound = plan.draws[i].texture;
-    }
-    run_.push_back(int(i));
+    if (runs_.empty() || plan.draws[i].texture != runs_.back().texture)
+      runs_.push_back({plan.draws[i].texture, slots_.size(), 0});
+    ++runs_.back().count;
+    slots_.push_back(int(i));
   }
-  flush();
+  stream.stage(plan, meshes, slots_);
+  prepared_ = true;
+}
+
+void ForwardPass::draw_multi(const core::FramePlan& plan, const MeshCache& meshes,
+                             DrawStream& stream, const TextureCache& textures) {
+  if (!prepared_) prepare(plan, meshes, stream);
+  prepared_ = false;
+  for (const Run& r : runs_) {
+    d_.gl.BindTextureUnit(3, r.texture >= 0 ? textures.at(r.texture) : 0);
+    stream.draw_staged(r.first, r.count);
+  }
 }
 
 }  // namespace twinlight::modern

@@ -31,6 +31,10 @@ class ForwardPass {
   void set_shadow(GLuint filtered) { shadow_ = filtered; }
   // Per draw, whether the occlusion queries found it visible (null: every main-visible draw).
   void set_visible(const std::vector<uint8_t>* visible) { visible_ = visible; }
+  // Multi-draw: stages the main pass's commands into `stream` (DrawStream::stage) ahead of the
+  // pass, for a compute pass to cull; draw() stages them itself when this was not called.
+  void prepare(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
+  const std::vector<int>& staged_slots() const { return slots_; }  // after prepare()
 
  private:
   GlDevice& d_;
@@ -39,7 +43,13 @@ class ForwardPass {
   GLuint color_only_ = 0;  // variant writing colour alone (benchmarks, plain renders)
   GLuint with_aovs_ = 0;   // variant writing every AOV target too
   GLuint multi_[2] = {};   // the two with TL_MULTI_DRAW: colour only, with AOVs
-  std::vector<int> run_;  // the slots of one multi-draw call
+  struct Run {
+    int texture;
+    size_t first, count;  // a range of the staged commands
+  };
+  std::vector<int> slots_;  // the staged commands' slots, in plan order
+  std::vector<Run> runs_;   // one multi-draw call each
+  bool prepared_ = false;
   void draw_multi(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
                   const TextureCache& textures);
   bool drawn(const core::FramePlan& plan, size_t i) const;

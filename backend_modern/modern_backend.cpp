@@ -1,5 +1,5 @@
 // modern_backend.cpp: core::Backend over GL 4.5 core. One frame: depth pre-pass, occlusion
-// queries, volumes, SSAO, shadow cascades and mask, drop shadow, the bilateral filter, the main
+// queries or Hi-Z culling, volumes, SSAO, shadow cascades and mask, drop shadow, the bilateral filter, the main
 // pass, readback; each pass lives in its own file.
 #include "backend_modern/modern_backend.hpp"
 
@@ -12,6 +12,7 @@
 #include "backend_modern/drop_shadow_pass.hpp"
 #include "backend_modern/forward_pass.hpp"
 #include "backend_modern/gl_device.hpp"
+#include "backend_modern/hiz_culling.hpp"
 #include "backend_modern/mesh_cache.hpp"
 #include "backend_modern/occlusion_queries.hpp"
 #include "backend_modern/render_targets.hpp"
@@ -61,7 +62,8 @@ class ModernBackend final : public core::Backend {
         cascades_(d_),
         mask_(d_),
         drop_(d_),
-        queries_(d_) {}
+        queries_(d_),
+        hiz_(d_) {}
 
   core::Status init(const core::GetProcAddress& gpa) {
     const int version =
@@ -75,7 +77,7 @@ class ModernBackend final : public core::Backend {
                   d_.renderer.find("softpipe") != std::string::npos;
     d_.install_debug_callback();
     for (auto ok : {forward_.init(), prepass_.init(), volumes_.init(), ssao_.init(),
-                    cascades_.init(), mask_.init(), drop_.init(), queries_.init()}) {
+                    cascades_.init(), mask_.init(), drop_.init(), queries_.init(), hiz_.init()}) {
       if (!ok) return ok.error();
     }
     if (auto e = d_.take_errors("modern init")) return core::Error{*e, core::ErrorKind::kNoGl};
@@ -96,6 +98,10 @@ class ModernBackend final : public core::Backend {
     if (plan.target == core::PlanTarget::kLegacy) {
       return core::bad_input(
           "modern backend: the frame was planned for the legacy backend only (PlanTarget)");
+    }
+    if (plan.occlusion == core::Occlusion::kHiZ && plan.submission != core::Submission::kMultiDraw) {
+      return core::bad_input(
+          "modern backend: Hi-Z culling writes multi-draw commands; the plan submits per draw");
     }
     core::Frame frame;
     frame.width = plan.width;
@@ -119,11 +125,21 @@ class ModernBackend final : public core::Backend {
       prepass_.draw_back(plan, meshes_, stream_);
     }
     ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
+    const bool prepassed = !plan.volumes.empty() || ssao || shadows;
     // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.
-    const bool query = plan.occlusion_queries && (!plan.volumes.empty() || ssao || shadows);
+    const bool query = plan.occlusion == core::Occlusion::kQueries && prepassed;
     if (query) {
       PassTimer t(d_, &frame, core::Pass::kOcclusionQueries, req.time_passes);
       queries_.issue(plan, prepass_.fbo());
+    }
+    // Hi-Z writes the main pass's commands now; the main pass draws them as they are.
+    const bool hiz = plan.occlusion == core::Occlusion::kHiZ && prepassed &&
+                     plan.submission == core::Submission::kMultiDraw;
+    if (hiz) {
+      PassTimer t(d_, &frame, core::Pass::kHiZ, req.time_passes);
+      forward_.set_visible(nullptr);
+      forward_.prepare(plan, meshes_, stream_);
+      hiz_.cull(plan, prepass_.depth_texture(), stream_, forward_.staged_slots());
     }
     GLuint keep = 0, ao = 0;
     if (!plan.volumes.empty()) {
@@ -155,6 +171,7 @@ class ModernBackend final : public core::Backend {
       PassTimer t(d_, &frame, core::Pass::kMain, req.time_passes);
       forward_.draw(plan, meshes_, stream_, textures_, targets_, keep, ao, aovs);
     }
+    if (hiz) hiz_.read_counts(&frame);
     {
       PassTimer t(d_, &frame, core::Pass::kReadback, req.time_passes);
       if (req.read_color) {
@@ -248,6 +265,7 @@ class ModernBackend final : public core::Backend {
   ShadowMaskPass mask_;
   DropShadowPass drop_;
   OcclusionQueries queries_;
+  HizCulling hiz_;
 };
 
 }  // namespace

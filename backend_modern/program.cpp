@@ -1,5 +1,7 @@
 #include "backend_modern/program.hpp"
 
+#include <initializer_list>
+
 #include "shaders/embedded.hpp"
 
 namespace twinlight::modern {
@@ -30,21 +32,12 @@ core::Result<GLuint> compile(GlDevice& d, GLenum stage, const char* name,
   return s;
 }
 
-}  // namespace
-
-core::Result<GLuint> build_program(GlDevice& d, const char* vertex_name, const char* fragment_name,
-                                   const std::string& defines) {
-  auto vs = compile(d, GL_VERTEX_SHADER, vertex_name, defines);
-  if (!vs) return vs.error();
-  auto fs = compile(d, GL_FRAGMENT_SHADER, fragment_name, defines);
-  if (!fs) return fs.error();
+core::Result<GLuint> link(GlDevice& d, std::initializer_list<GLuint> shaders) {
   auto& gl = d.gl;
   const GLuint prog = gl.CreateProgram();
-  gl.AttachShader(prog, *vs);
-  gl.AttachShader(prog, *fs);
+  for (GLuint s : shaders) gl.AttachShader(prog, s);
   gl.LinkProgram(prog);
-  gl.DeleteShader(*vs);
-  gl.DeleteShader(*fs);
+  for (GLuint s : shaders) gl.DeleteShader(s);
   GLint ok = 0;
   gl.GetProgramiv(prog, GL_LINK_STATUS, &ok);
   if (!ok) {
@@ -54,6 +47,26 @@ core::Result<GLuint> build_program(GlDevice& d, const char* vertex_name, const c
     return core::Error{std::string("program does not link: ") + log, core::ErrorKind::kNoGl};
   }
   return prog;
+}
+
+}  // namespace
+
+core::Result<GLuint> build_program(GlDevice& d, const char* vertex_name, const char* fragment_name,
+                                   const std::string& defines) {
+  auto vs = compile(d, GL_VERTEX_SHADER, vertex_name, defines);
+  if (!vs) return vs.error();
+  auto fs = compile(d, GL_FRAGMENT_SHADER, fragment_name, defines);
+  if (!fs) {
+    d.gl.DeleteShader(*vs);
+    return fs.error();
+  }
+  return link(d, {*vs, *fs});
+}
+
+core::Result<GLuint> build_compute_program(GlDevice& d, const char* name, const std::string& defines) {
+  auto cs = compile(d, GL_COMPUTE_SHADER, name, defines);
+  if (!cs) return cs.error();
+  return link(d, {*cs});
 }
 
 }  // namespace twinlight::modern

@@ -10,5 +10,7 @@ namespace twinlight::modern {
 
 core::Result<GLuint> build_program(GlDevice& d, const char* vertex_name, const char* fragment_name,
                                    const std::string& defines);
+// A compute program of one embedded shader.
+core::Result<GLuint> build_compute_program(GlDevice& d, const char* name, const std::string& defines);
 
 }  // namespace twinlight::modern

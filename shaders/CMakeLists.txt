@@ -1,6 +1,7 @@
 # shaders: GLSL of the modern path, embedded into the binary at build time (embed.cmake writes
 # one C++ string per file); the tests validate every file with glslangValidator.
-file(GLOB shader_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag)
+file(GLOB shader_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 add_custom_command(
   OUTPUT ${embedded}

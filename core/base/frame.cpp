@@ -9,14 +9,14 @@ constexpr std::array<std::string_view, kAovCount> kAovNames = {
     "ao",     "ao_raw",  "ao_reference", "ao_truth", "shadow", "shadow_raw", "shadow_reference",
     "volume", "ambient", "direct",       "normal",   "depth"};
 
-constexpr std::array<std::string_view, 21> kPassNames = {
+constexpr std::array<std::string_view, 22> kPassNames = {
     "depth",            "occlusion_queries", "volumes",          "ssao",
     "bilateral",        "ssao_reference",    "shadow_cascade_1", "shadow_cascade_2",
     "shadow_cascade_3", "shadow_cascade_4",  "shadow_cascade_5", "shadow_cascade_6",
     "shadow_cascade_7", "shadow_cascade_8",  "shadow_mask",      "sun_map",
     "drop_shadow",      "main",              "readback",         "aovs",
-    "depth_back"};
-static_assert(size_t(Pass::kDepthBack) + 1 == kPassNames.size());
+    "depth_back",       "hiz"};
+static_assert(size_t(Pass::kHiZ) + 1 == kPassNames.size());
 
 }  // namespace
 

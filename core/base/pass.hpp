@@ -29,6 +29,7 @@ enum class Pass : uint8_t {
   kReadback,    // both: colour back to the CPU
   kAovs,        // legacy: one pass per AOV, read back
   kDepthBack,   // modern: the back-face depth layer for vo (SsaoPlan::back_faces)
+  kHiZ,         // modern: the Hi-Z pyramid and the compute pass culling the main draws against it
 };
 
 std::string_view pass_name(Pass p);

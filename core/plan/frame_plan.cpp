@@ -212,7 +212,7 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
                              settings.main_contribution_px, keep);
   p.draws = plan_draws(scene, bounds, keep, p.view, camera,
                        float(settings.width) / float(settings.height));
-  p.occlusion_queries = settings.occlusion_queries;
+  p.occlusion = settings.occlusion;
   p.submission = settings.submission;
   p.target = settings.target;
   const float aspect = float(settings.width) / float(settings.height);

@@ -38,6 +38,13 @@ enum class PlanTarget { kBoth, kModern, kLegacy };
 // per-draw data in a buffer; kPerDraw, a draw call and its uniforms for each object, to compare.
 enum class Submission { kMultiDraw, kPerDraw };
 
+// How the modern path leaves out main-view draws hidden behind the depth pre-pass: kQueries, the
+// talk's occlusion query per draw (its box), read back before the main pass; kHiZ, a depth
+// pyramid built from the pre-pass and a compute pass testing every box against it, which writes
+// the main pass's indirect commands with nothing read back (multi-draw submission only); kOff,
+// every draw the CPU culling keeps.
+enum class Occlusion { kQueries, kHiZ, kOff };
+
 struct PlanSettings {
   int width = 640;
   int height = 480;
@@ -53,9 +60,9 @@ struct PlanSettings {
   // The main camera's culling: a draw outside the view frustum, or whose bounding sphere spans
   // fewer pixels than this, is left out of the main view's passes (it may still cast shadows).
   float main_contribution_px = 1.0f;
-  // Modern path: after the depth pre-pass, an occlusion query per main draw (its box), read
-  // before the main pass; a draw no sample of whose box passed is not drawn there.
-  bool occlusion_queries = true;
+  // Modern path: after the depth pre-pass, each main draw's box (DrawItem::query_box_view) is
+  // tested against its depth, and a draw found behind it is not drawn in the main pass.
+  Occlusion occlusion = Occlusion::kQueries;
   Submission submission = Submission::kMultiDraw;  // modern path
   // Which backend the plan is for: what only the other one reads is not planned (the legacy
   // lookup tables, vertex blends and sun map; the modern cascades and SSAO). FramePlan::volumes is
@@ -137,7 +144,7 @@ struct FramePlan {
 
   std::vector<DrawItem> draws;
   MainCulling main_culling;
-  bool occlusion_queries = true;          // PlanSettings::occlusion_queries (modern path)
+  Occlusion occlusion = Occlusion::kQueries;  // PlanSettings::occlusion (modern path)
   Submission submission = Submission::kMultiDraw;  // PlanSettings::submission (modern path)
   PlanTarget target = PlanTarget::kBoth;  // a backend refuses a plan made for the other one
   const std::vector<Mesh>* meshes = nullptr;

@@ -30,7 +30,7 @@ Result<Frame> NullBackend::render(const FramePlan& plan, const FrameRequest& req
   r.aovs = request.aovs;
   for (const DrawItem& d : plan.draws) {
     r.main_draws += d.main_visible ? 1 : 0;
-    r.occlusion_queries += plan.occlusion_queries && d.main_visible && d.query ? 1 : 0;
+    r.occlusion_queries += plan.occlusion == Occlusion::kQueries && d.main_visible && d.query ? 1 : 0;
   }
   if (plan.shadows.enabled)
     for (const ShadowCascadePlan& c : plan.shadows.cascades)

@@ -148,7 +148,7 @@ void expect_same_plan(const FramePlan& a, const FramePlan& b) {
   EXPECT_EQ(a.main_culling.drawn, b.main_culling.drawn);
   EXPECT_EQ(a.main_culling.removed_frustum, b.main_culling.removed_frustum);
   EXPECT_EQ(a.main_culling.removed_contribution, b.main_culling.removed_contribution);
-  EXPECT_EQ(a.occlusion_queries, b.occlusion_queries);
+  EXPECT_EQ(a.occlusion, b.occlusion);
   EXPECT_EQ(a.submission, b.submission);
   EXPECT_EQ(a.target, b.target);
   EXPECT_EQ(a.meshes, b.meshes);

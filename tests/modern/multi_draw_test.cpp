@@ -28,7 +28,7 @@ Pair render_both(const core::Scene& scene, bool queries = true) {
   ps.height = kH;
   ps.ssao = core::SsaoMethod::kVolumetric;  // the pre-pass and its back-face layer too
   ps.ssao_reference = true;
-  ps.occlusion_queries = queries;
+  ps.occlusion = queries ? core::Occlusion::kQueries : core::Occlusion::kOff;
   ps.target = core::PlanTarget::kModern;
   platform::Session session = open_or_fail("modern", "egl", kW, kH);
   Pair r;

@@ -1,11 +1,14 @@
-// Occlusion queries: issued after the depth pre-pass, read before the main pass. A box
-// hidden behind a wall is not drawn in the main pass, and the frame is the same, byte for byte,
-// as the one drawn without queries; on builtin:default too.
+// Occlusion culling of the main view, both ways (core::Occlusion): the talk's queries, issued
+// after the depth pre-pass and read before the main pass, and the Hi-Z pyramid tested in a
+// compute pass that writes the main pass's commands. A box hidden behind a wall is not drawn in
+// the main pass, and the frame is the same, byte for byte, as the one drawn without culling; on
+// builtin:default and on a town too, where Hi-Z finds no box the queries found visible.
 #include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/base/mesh_builder.hpp"
+#include "core/scene_io/scene_loader.hpp"
 #include "gl_test_support.hpp"
 
 using namespace twinlight;  // core::, modern::, legacy::, platform::, cli::
@@ -41,17 +44,25 @@ struct Pair {
   core::Frame with, without;
 };
 
-Pair render_both(const core::Scene& s) {
+Pair render_both(const core::Scene& s, core::Occlusion with = core::Occlusion::kQueries) {
   core::PlanSettings ps;
   ps.width = kW;
   ps.height = kH;
+  ps.occlusion = with;
   platform::Session session = open_or_fail("modern", "egl", kW, kH);
   const std::vector<std::string> aovs = {"ambient", "direct", "depth", "normal", "shadow"};
   Pair r;
   r.with = render_or_fail(session, core::plan_frame(s, s.camera, ps), aovs);
-  ps.occlusion_queries = false;
+  ps.occlusion = core::Occlusion::kOff;
   r.without = render_or_fail(session, core::plan_frame(s, s.camera, ps), aovs);
   return r;
+}
+
+// Something must be drawn for the equality to mean anything.
+size_t covered(const core::Frame& f) {
+  size_t n = 0;
+  for (float d : f.aovs.at(core::AovId::kDepth).data) n += d > 0.0f;
+  return n;
 }
 
 void expect_same(const Pair& p) {
@@ -80,6 +91,68 @@ TEST(OcclusionQueries, builtin_default_renders_the_same_with_and_without_queries
               p.with.counters.at("occlusion_queries"), p.with.counters.at("occluded"));
   EXPECT_GT(p.with.counters.at("occlusion_queries"), 5.0);
   expect_same(p);
+}
+
+TEST(HizCulling, a_box_behind_a_wall_is_not_drawn_and_the_frame_is_unchanged) {
+  const Pair p = render_both(wall_scene(), core::Occlusion::kHiZ);
+  ASSERT_EQ(p.with.counters.count("hiz_tested"), 1u);
+  std::printf("wall scene, Hi-Z: %.0f tested, %.0f occluded\n", p.with.counters.at("hiz_tested"),
+              p.with.counters.at("occluded"));
+  EXPECT_EQ(p.with.counters.at("hiz_tested"), 4.0);
+  EXPECT_EQ(p.with.counters.at("occluded"), 1.0);  // "hidden", and nothing else
+  EXPECT_EQ(p.with.counters.count("occlusion_queries"), 0u);
+  EXPECT_EQ(p.without.counters.count("hiz_tested"), 0u);
+  expect_same(p);
+}
+
+TEST(HizCulling, a_box_just_in_front_of_the_wall_is_drawn) {
+  // The box moved to stand before the wall, half hidden by nothing: the test must keep it.
+  core::Scene s = wall_scene();
+  s.objects[2].world = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.8f));
+  const Pair p = render_both(s, core::Occlusion::kHiZ);
+  EXPECT_EQ(p.with.counters.at("occluded"), 0.0);
+  expect_same(p);
+}
+
+TEST(HizCulling, builtin_default_renders_the_same_with_and_without_it) {
+  const Pair p = render_both(default_scene(), core::Occlusion::kHiZ);
+  std::printf("builtin:default, Hi-Z: %.0f tested, %.0f occluded\n",
+              p.with.counters.at("hiz_tested"), p.with.counters.at("occluded"));
+  EXPECT_GT(p.with.counters.at("hiz_tested"), 5.0);
+  expect_same(p);
+}
+
+TEST(HizCulling, a_town_renders_the_same_and_hiz_hides_no_draw_the_queries_keep) {
+  // Hi-Z is the queries' test made coarser: a box behind the farthest depth over its rectangle
+  // fails every per-pixel test of its query too. So what Hi-Z hides the queries hide, and the
+  // frame is the unculled one.
+  const core::Scene town = core::load_scene("builtin:town?blocks=16&seed=1").value();
+  const Pair hiz = render_both(town, core::Occlusion::kHiZ);
+  const Pair queries = render_both(town, core::Occlusion::kQueries);
+  const double h = hiz.with.counters.at("occluded"), q = queries.with.counters.at("occluded");
+  std::printf("town 16: %zu covered px; Hi-Z %.0f of %.0f tested occluded, queries %.0f of %.0f\n",
+              covered(hiz.without), h, hiz.with.counters.at("hiz_tested"), q,
+              queries.with.counters.at("occlusion_queries"));
+  EXPECT_GT(covered(hiz.without), size_t(kW * kH / 4));
+  EXPECT_GT(h, 0.0);
+  EXPECT_LE(h, q);
+  expect_same(hiz);
+  expect_same(queries);
+}
+
+TEST(HizCulling, a_plan_submitted_per_draw_is_refused) {
+  core::PlanSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  ps.occlusion = core::Occlusion::kHiZ;
+  ps.submission = core::Submission::kPerDraw;
+  platform::Session session = open_or_fail("modern", "egl", kW, kH);
+  const core::Scene s = default_scene();
+  const auto frame = session.backend->render(core::plan_frame(s, s.camera, ps), {});
+  ASSERT_FALSE(frame.ok());
+  EXPECT_NE(frame.error().message.find("Hi-Z culling writes multi-draw commands"),
+            std::string::npos)
+      << frame.error().message;
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ struct BenchOptions : SessionOptions {
   std::string submission;        // multi-draw|per-draw; empty: core's default
   int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
   bool shadow_compare = false;  // 512 against 2048 cascades (platforms/apps/cli/shadow_compare.hpp)
-  bool no_occlusion_queries = false;  // core::PlanSettings::occlusion_queries off
+  std::string occlusion;  // queries|hiz|off; empty: core's default
   bool path = false;  // timed frame i of n on the scene's camera_path (core/base/camera_path.hpp)
 };
 
@@ -81,7 +81,9 @@ int run_bench(const BenchOptions& o) {
   if (!submission) return report(submission.error());
   ps.submission = *submission;
   ps.target = core::plan_target(session->backend->kind());
-  ps.occlusion_queries = !o.no_occlusion_queries;
+  auto occlusion = parse_occlusion(o.occlusion, session->backend->kind(), ps.submission);
+  if (!occlusion) return report(occlusion.error());
+  ps.occlusion = *occlusion;
   apply_session_plan_options(o, ps);
   core::PlanCache plan_cache;  // the cascades' alternation and what else a running game keeps
   std::vector<std::map<std::string, std::vector<double>>> cascade_counts;
@@ -146,8 +148,10 @@ int run_bench(const BenchOptions& o) {
   j["fps_median"] = fs.median > 0 ? 1000.0 / fs.median : 0.0;
   j["plan_ms"] = stats_of(plan_ms).median;
   j["timing"] = session->backend->timing_method();
-  if (session->backend->kind() != core::BackendKind::kLegacy)
+  if (session->backend->kind() != core::BackendKind::kLegacy) {
     j["submission"] = ps.submission == core::Submission::kMultiDraw ? "multi-draw" : "per-draw";
+    j["occlusion"] = occlusion_name(ps.occlusion);
+  }
   if (o.path) {
     const core::CameraPath& path = scene->camera_path;
     j["camera_path"] = {{"keys", path.keys.size()},
@@ -241,8 +245,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
                   "cascade shadow map texels a side (16..8192; default: the scene's, 512)");
   add_shadow_filter_option(cmd, o->shadow_filter);
   add_submission_option(cmd, o->submission);
-  cmd->add_flag("--no-occlusion-queries", o->no_occlusion_queries,
-                "draw every main-view draw without asking (modern; to time the queries' saving)");
+  add_occlusion_option(cmd, o->occlusion);
   cmd->add_flag("--shadow-compare", o->shadow_compare,
                 "512x512 against 2048x2048 cascades in one run: cost and error against "
                 "shadow_reference");
@@ -279,6 +282,12 @@ void add_bench_command(CLI::App& app, int* exit_code) {
       *exit_code = report(core::bad_input(
           "--submission: --ssao-compare and --shadow-compare time the default submission; "
           "compare submissions with the plain bench"));
+      return;
+    }
+    if ((o->shadow_compare || o->ssao_compare) && !o->occlusion.empty()) {
+      *exit_code = report(core::bad_input(
+          "--occlusion: --ssao-compare and --shadow-compare time the default culling; "
+          "compare culling with the plain bench"));
       return;
     }
     if (o->shadow_compare) {

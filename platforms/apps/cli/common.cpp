@@ -136,6 +136,51 @@ core::Result<core::Submission> parse_submission(const std::string& name,
   return core::bad_input("--submission '" + name + "': expected multi-draw or per-draw");
 }
 
+void add_occlusion_option(CLI::App* cmd, std::string& occlusion) {
+  cmd->add_option("--occlusion", occlusion,
+                  "queries|hiz|off: the modern backend's occlusion culling of the main view, an "
+                  "occlusion query a draw, a Hi-Z pyramid tested in a compute pass, or none "
+                  "(default " +
+                      std::string(occlusion_name(core::PlanSettings{}.occlusion)) + ")");
+}
+
+std::string_view occlusion_name(core::Occlusion o) {
+  switch (o) {
+    case core::Occlusion::kQueries: return "queries";
+    case core::Occlusion::kHiZ: return "hiz";
+    case core::Occlusion::kOff: return "off";
+  }
+  return "?";
+}
+
+core::Result<core::Occlusion> parse_occlusion(const std::string& name, core::BackendKind backend,
+                                              core::Submission submission) {
+  const core::Occlusion fallback = core::PlanSettings{}.occlusion;
+  if (name.empty()) {
+    // The default follows the submission: Hi-Z writes multi-draw commands, per-draw has none.
+    if (fallback == core::Occlusion::kHiZ && submission == core::Submission::kPerDraw)
+      return core::Occlusion::kQueries;
+    return fallback;
+  }
+  if (backend == core::BackendKind::kLegacy)
+    return core::bad_input("--occlusion " + name +
+                           ": the modern backend's; legacy culls by the CPU plan alone");
+  core::Occlusion o;
+  if (name == "queries") {
+    o = core::Occlusion::kQueries;
+  } else if (name == "hiz") {
+    o = core::Occlusion::kHiZ;
+  } else if (name == "off") {
+    o = core::Occlusion::kOff;
+  } else {
+    return core::bad_input("--occlusion '" + name + "': expected queries, hiz or off");
+  }
+  if (o == core::Occlusion::kHiZ && submission == core::Submission::kPerDraw)
+    return core::bad_input(
+        "--occlusion hiz writes the multi-draw commands: not with --submission per-draw");
+  return o;
+}
+
 core::Result<core::SsaoMethod> parse_ssao(const std::string& mode) {
   if (const auto m = core::parse_ssao_method(mode)) return *m;
   return core::bad_input("--ssao '" + mode + "': expected vo, vo_plain, points, horizon or off");

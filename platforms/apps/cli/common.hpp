@@ -62,4 +62,12 @@ void add_submission_option(CLI::App* cmd, std::string& submission);
 core::Result<core::Submission> parse_submission(const std::string& name,
                                                 core::BackendKind backend);
 
+// --occlusion: queries, hiz or off, how the modern backend leaves out main-view draws hidden
+// behind the depth pre-pass (core::Occlusion). Empty: core's default. Refused on the legacy
+// backend, and hiz with --submission per-draw (it writes the multi-draw commands).
+void add_occlusion_option(CLI::App* cmd, std::string& occlusion);
+core::Result<core::Occlusion> parse_occlusion(const std::string& name, core::BackendKind backend,
+                                              core::Submission submission);
+std::string_view occlusion_name(core::Occlusion o);
+
 }  // namespace twinlight::cli

@@ -22,6 +22,7 @@ struct RenderOptions : SessionOptions {
   std::string camera;
   std::string shadow_filter;
   std::string submission;
+  std::string occlusion;
 };
 
 core::Status ensure_parent(const std::string& path) {
@@ -80,6 +81,8 @@ int run_render(const RenderOptions& o) {
   if (!filter) return report(filter.error());
   auto submission = parse_submission(o.submission, session->backend->kind());
   if (!submission) return report(submission.error());
+  auto occlusion = parse_occlusion(o.occlusion, session->backend->kind(), *submission);
+  if (!occlusion) return report(occlusion.error());
   std::printf("twinlight: backend %s\n", session->reason.c_str());
 
   core::PlanSettings ps;
@@ -89,6 +92,7 @@ int run_render(const RenderOptions& o) {
   ps.ssao_reference = aovs->has(core::AovId::kAoReference);
   ps.shadows.filter = *filter;
   ps.submission = *submission;
+  ps.occlusion = *occlusion;
   ps.target = core::plan_target(session->backend->kind());
   apply_session_plan_options(o, ps);
   const core::FramePlan plan = core::plan_frame(*scene, scene->camera, ps);
@@ -134,6 +138,7 @@ void add_render_command(CLI::App& app, int* exit_code) {
   cmd->add_option("--camera", o->camera, "a glTF camera by name");
   add_shadow_filter_option(cmd, o->shadow_filter);
   add_submission_option(cmd, o->submission);
+  add_occlusion_option(cmd, o->occlusion);
   cmd->callback([o, exit_code] { *exit_code = run_render(*o); });
 }
 

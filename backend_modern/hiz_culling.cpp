@@ -1,0 +1,154 @@
+#include "backend_modern/hiz_culling.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "backend_modern/program.hpp"
+
+namespace twinlight::modern {
+namespace {
+
+// hiz_reduce.comp's and hiz_cull.comp's uniforms.
+enum : GLint { kSize = 0, kOffset = 1, kBelowSize = 2, kBelowOffset = 3 };
+enum : GLint {
+  kProjection = 0,
+  kCount = 1,
+  kFrame = 2,
+  kLevels = 3,
+  kLevelSize = 4,
+  kLevelOffset = 20
+};
+// Storage bindings.
+enum : GLuint { kCommands = 0, kBoxes = 1, kCounts = 2, kPyramid = 3 };
+constexpr int kGroup2d = 8, kGroup1d = 64;  // the shaders' local sizes
+
+int next_pow2(int v) {
+  int p = 1;
+  while (p < v) p *= 2;
+  return p;
+}
+
+GLuint groups(int n, int size) { return GLuint((n + size - 1) / size); }
+
+}  // namespace
+
+HizCulling::~HizCulling() {
+  auto& gl = d_.gl;
+  gl.DeleteProgram(from_depth_);
+  gl.DeleteProgram(reduce_);
+  gl.DeleteProgram(cull_);
+  gl.DeleteBuffers(1, &pyramid_);
+  gl.DeleteBuffers(1, &boxes_);
+  gl.DeleteBuffers(1, &counts_);
+}
+
+core::Status HizCulling::init() {
+  auto a = build_compute_program(d_, "hiz_reduce.comp", "#define TL_FROM_DEPTH 1\n");
+  if (!a) return a.error();
+  from_depth_ = *a;
+  auto b = build_compute_program(d_, "hiz_reduce.comp", "#define TL_FROM_DEPTH 0\n");
+  if (!b) return b.error();
+  reduce_ = *b;
+  auto c = build_compute_program(d_, "hiz_cull.comp", "");
+  if (!c) return c.error();
+  cull_ = *c;
+  auto& gl = d_.gl;
+  gl.CreateBuffers(1, &pyramid_);
+  gl.CreateBuffers(1, &boxes_);
+  gl.CreateBuffers(1, &counts_);
+  const GLuint zero[2] = {0, 0};
+  gl.NamedBufferData(counts_, sizeof zero, zero, GL_DYNAMIC_READ);
+  return {};
+}
+
+void HizCulling::ensure(int width, int height) {
+  if (levels_ && width == width_ && height == height_) return;
+  // Power-of-two levels halve exactly, so a level-l texel covers 2^(l+1) pixels a side; level 0
+  // is the first at least half the frame, and texels past the frame repeat its edge.
+  const int w = next_pow2((width + 1) / 2), h = next_pow2((height + 1) / 2);
+  GLuint texels = 0;
+  levels_ = 0;
+  for (int l = 0; l < kMaxLevels; ++l) {
+    level_size_[l][0] = std::max(1, w >> l);
+    level_size_[l][1] = std::max(1, h >> l);
+    level_offset_[l] = texels;
+    texels += GLuint(level_size_[l][0] * level_size_[l][1]);
+    levels_ = l + 1;
+    if (level_size_[l][0] == 1 && level_size_[l][1] == 1) break;
+  }
+  d_.gl.NamedBufferData(pyramid_, GLsizeiptr(texels * sizeof(float)), nullptr, GL_DYNAMIC_COPY);
+  width_ = width;
+  height_ = height;
+}
+
+void HizCulling::cull(const core::FramePlan& plan, GLuint depth, DrawStream& stream,
+                      const std::vector<int>& slots) {
+  ensure(plan.width, plan.height);
+  auto& gl = d_.gl;
+  // The pyramid, level by level.
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, pyramid_);
+  gl.UseProgram(from_depth_);
+  gl.BindTextureUnit(0, depth);
+  gl.ProgramUniform2i(from_depth_, kSize, level_size_[0][0], level_size_[0][1]);
+  gl.ProgramUniform1ui(from_depth_, kOffset, level_offset_[0]);
+  gl.DispatchCompute(groups(level_size_[0][0], kGroup2d), groups(level_size_[0][1], kGroup2d), 1);
+  gl.BindTextureUnit(0, 0);
+  gl.UseProgram(reduce_);
+  for (int l = 1; l < levels_; ++l) {
+    gl.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    gl.ProgramUniform2i(reduce_, kSize, level_size_[l][0], level_size_[l][1]);
+    gl.ProgramUniform1ui(reduce_, kOffset, level_offset_[l]);
+    gl.ProgramUniform2i(reduce_, kBelowSize, level_size_[l - 1][0], level_size_[l - 1][1]);
+    gl.ProgramUniform1ui(reduce_, kBelowOffset, level_offset_[l - 1]);
+    gl.DispatchCompute(groups(level_size_[l][0], kGroup2d), groups(level_size_[l][1], kGroup2d), 1);
+  }
+
+  // The boxes, in the staged commands' order.
+  const size_t n = stream.staged_count();
+  scratch_.resize(std::max<size_t>(n, 1));
+  for (size_t j = 0; j < n; ++j) {
+    const core::DrawItem& d = plan.draws[size_t(slots[j])];
+    std::memcpy(scratch_[j].box_view, glm::value_ptr(d.query_box_view), sizeof(float) * 16);
+    scratch_[j].flags[0] = d.query ? 1u : 0u;
+    scratch_[j].flags[1] = scratch_[j].flags[2] = scratch_[j].flags[3] = 0;
+  }
+  gl.NamedBufferData(boxes_, GLsizeiptr(scratch_.size() * sizeof(Box)), scratch_.data(),
+                     GL_STREAM_DRAW);
+  const GLuint zero[2] = {0, 0};
+  gl.NamedBufferSubData(counts_, 0, sizeof zero, zero);
+  culled_ = true;
+  if (n > 0) {
+    gl.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    gl.UseProgram(cull_);
+    gl.ProgramUniformMatrix4fv(cull_, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
+    gl.ProgramUniform1ui(cull_, kCount, GLuint(n));
+    gl.ProgramUniform2i(cull_, kFrame, plan.width, plan.height);
+    gl.ProgramUniform1i(cull_, kLevels, levels_);
+    gl.ProgramUniform2iv(cull_, kLevelSize, levels_, &level_size_[0][0]);
+    gl.ProgramUniform1uiv(cull_, kLevelOffset, levels_, level_offset_);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCommands, stream.staged_commands());
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoxes, boxes_);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCounts, counts_);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kPyramid, pyramid_);
+    gl.DispatchCompute(groups(int(n), kGroup1d), 1, 1);
+    // The main pass's indirect draws read the commands; read_counts() reads the counts.
+    gl.MemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  }
+  for (GLuint b = 0; b < 4; ++b) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
+  gl.UseProgram(0);
+}
+
+void HizCulling::read_counts(core::Frame* frame) {
+  if (!culled_) return;
+  culled_ = false;
+  GLuint counts[2] = {0, 0};
+  d_.gl.GetNamedBufferSubData(counts_, 0, sizeof counts, counts);
+  if (frame) {
+    frame->counters["hiz_tested"] = counts[0];
+    frame->counters["occluded"] = counts[1];
+  }
+}
+
+}  // namespace twinlight::modern

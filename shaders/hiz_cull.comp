@@ -1,0 +1,60 @@
+#version 450 core
+// Hi-Z occlusion culling of the main pass's indirect commands. For each command, its draw's box
+// (the unit cube through DrawItem::query_box_view, padded in core) is projected; the pyramid
+// level where the box's pixel rectangle spans at most 2x2 texels gives the farthest pre-pass
+// depth over it; a box whose nearest depth lies behind that is hidden, and its command draws no
+// instance. A box the near plane could cut (flag 0) is never tested.
+layout(local_size_x = 64) in;
+
+struct Command {
+  uint count, instance_count, first_index;
+  int base_vertex;
+  uint base_instance;
+};
+layout(std430, binding = 0) buffer Commands { Command commands[]; };
+struct Box {
+  mat4 box_view;
+  uvec4 flags;  // x: tested
+};
+layout(std430, binding = 1) readonly buffer Boxes { Box boxes[]; };
+layout(std430, binding = 2) buffer Counts { uint tested, occluded; };
+
+// Level l: a texel per 2^(l+1) pixels a side, rows first, from hiz[u_level_offset[l]].
+layout(std430, binding = 3) readonly buffer Pyramid { float hiz[]; };
+layout(location = 0) uniform mat4 u_projection;
+layout(location = 1) uniform uint u_count;
+layout(location = 2) uniform ivec2 u_size;  // the pre-pass's pixels
+layout(location = 3) uniform int u_levels;
+layout(location = 4) uniform ivec2 u_level_size[16];
+layout(location = 20) uniform uint u_level_offset[16];
+
+void main() {
+  const uint j = gl_GlobalInvocationID.x;
+  if (j >= u_count || boxes[j].flags.x == 0u) return;
+  vec3 lo = vec3(1e30), hi = vec3(-1e30);
+  for (int c = 0; c < 8; ++c) {
+    const vec4 corner = vec4((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
+                             (c & 4) != 0 ? 1.0 : -1.0, 1.0);
+    const vec4 clip = u_projection * (boxes[j].box_view * corner);
+    const vec3 ndc = clip.xyz / clip.w;
+    lo = min(lo, ndc);
+    hi = max(hi, ndc);
+  }
+  // Every pixel whose centre the box covers lies in [floor(lo), floor(hi)].
+  const vec2 px_lo = (lo.xy * 0.5 + 0.5) * vec2(u_size), px_hi = (hi.xy * 0.5 + 0.5) * vec2(u_size);
+  const ivec2 a = clamp(ivec2(floor(px_lo)), ivec2(0), u_size - 1);
+  const ivec2 b = clamp(ivec2(floor(px_hi)), ivec2(0), u_size - 1);
+  const int n = max(b.x - a.x, b.y - a.y) + 1;
+  const int level = min(max(findMSB(n - 1), 0), u_levels - 1);  // 2^(level+1) >= n
+  const ivec2 size = u_level_size[level];
+  const uint base = u_level_offset[level];
+  const ivec2 ta = min(a >> (level + 1), size - 1), tb = min(b >> (level + 1), size - 1);
+  float farthest = 0.0;
+  for (int y = ta.y; y <= tb.y; ++y)
+    for (int x = ta.x; x <= tb.x; ++x) farthest = max(farthest, hiz[base + uint(y * size.x + x)]);
+  atomicAdd(tested, 1u);
+  if (lo.z * 0.5 + 0.5 > farthest) {
+    commands[j].instance_count = 0u;
+    atomicAdd(occluded, 1u);
+  }
+}
