@@ -1,10 +1,13 @@
 #version 450 core
 // Hi-Z occlusion culling of the main pass's indirect commands. For each command, its draw's box
 // (the unit cube through DrawItem::query_box_view, padded in core) is projected; the pyramid
-// level where the box's pixel rectangle spans at most 2x2 texels gives the farthest pre-pass
-// depth over it; a box whose nearest depth lies behind that is hidden, and its command draws no
+// level where the box's pixel rectangle spans at most 5x5 texels (TL_FINER) gives the farthest
+// pre-pass depth over it; a box whose nearest depth lies behind that is hidden, and its command draws no
 // instance. A box the near plane could cut (flag 0) is never tested.
 layout(local_size_x = 64) in;
+#ifndef TL_FINER
+#define TL_FINER 2  // levels below the one where the box spans 2x2 texels: it spans 5x5 at most
+#endif
 
 struct Command {
   uint count, instance_count, first_index;
@@ -45,7 +48,8 @@ void main() {
   const ivec2 a = clamp(ivec2(floor(px_lo)), ivec2(0), u_size - 1);
   const ivec2 b = clamp(ivec2(floor(px_hi)), ivec2(0), u_size - 1);
   const int n = max(b.x - a.x, b.y - a.y) + 1;
-  const int level = min(max(findMSB(n - 1), 0), u_levels - 1);  // 2^(level+1) >= n
+  // 2^(level+1) >= n at TL_FINER 0; each level finer halves the texel and adds a texel or two.
+  const int level = min(max(findMSB(n - 1) - TL_FINER, 0), u_levels - 1);
   const ivec2 size = u_level_size[level];
   const uint base = u_level_offset[level];
   const ivec2 ta = min(a >> (level + 1), size - 1), tb = min(b >> (level + 1), size - 1);

@@ -61,8 +61,10 @@ struct PlanSettings {
   // fewer pixels than this, is left out of the main view's passes (it may still cast shadows).
   float main_contribution_px = 1.0f;
   // Modern path: after the depth pre-pass, each main draw's box (DrawItem::query_box_view) is
-  // tested against its depth, and a draw found behind it is not drawn in the main pass.
-  Occlusion occlusion = Occlusion::kQueries;
+  // tested against its depth, and a draw found behind it is not drawn in the main pass. Hi-Z by
+  // measurement (docs/performance.md, "Occlusion culling"); it needs kMultiDraw, and a backend
+  // refuses it with kPerDraw.
+  Occlusion occlusion = Occlusion::kHiZ;
   Submission submission = Submission::kMultiDraw;  // modern path
   // Which backend the plan is for: what only the other one reads is not planned (the legacy
   // lookup tables, vertex blends and sun map; the modern cascades and SSAO). FramePlan::volumes is
@@ -144,7 +146,7 @@ struct FramePlan {
 
   std::vector<DrawItem> draws;
   MainCulling main_culling;
-  Occlusion occlusion = Occlusion::kQueries;  // PlanSettings::occlusion (modern path)
+  Occlusion occlusion = Occlusion::kHiZ;  // PlanSettings::occlusion (modern path)
   Submission submission = Submission::kMultiDraw;  // PlanSettings::submission (modern path)
   PlanTarget target = PlanTarget::kBoth;  // a backend refuses a plan made for the other one
   const std::vector<Mesh>* meshes = nullptr;

@@ -14,6 +14,10 @@ Result<Frame> NullBackend::render(const FramePlan& plan, const FrameRequest& req
                      std::to_string(plan.height) + " pixels");
   for (AovId id : (request.aovs - supported_aovs()).ids())
     return bad_input("null backend: AOV '" + std::string(aov_name(id)) + "' is no backend's");
+  if (plan.target != PlanTarget::kLegacy && plan.occlusion == Occlusion::kHiZ &&
+      plan.submission != Submission::kMultiDraw)
+    return bad_input("null backend: Hi-Z culling writes multi-draw commands; the plan submits "
+                     "per draw (as the modern backend says)");
   for (AovId id : request.aovs.ids()) {
     const bool needs_ssao = is_ao(id) && plan.ssao.method == SsaoMethod::kOff;
     if (needs_ssao || (id == AovId::kAoReference && !plan.ssao.reference))
@@ -30,7 +34,9 @@ Result<Frame> NullBackend::render(const FramePlan& plan, const FrameRequest& req
   r.aovs = request.aovs;
   for (const DrawItem& d : plan.draws) {
     r.main_draws += d.main_visible ? 1 : 0;
-    r.occlusion_queries += plan.occlusion == Occlusion::kQueries && d.main_visible && d.query ? 1 : 0;
+    const bool tested = d.main_visible && d.query;
+    r.occlusion_queries += plan.occlusion == Occlusion::kQueries && tested ? 1 : 0;
+    r.hiz_tested += plan.occlusion == Occlusion::kHiZ && tested ? 1 : 0;
   }
   if (plan.shadows.enabled)
     for (const ShadowCascadePlan& c : plan.shadows.cascades)
@@ -56,7 +62,8 @@ Result<Frame> NullBackend::render(const FramePlan& plan, const FrameRequest& req
     f.aovs[id] = std::move(a);
   }
   f.counters["main_draws"] = r.main_draws;
-  f.counters["occlusion_queries"] = r.occlusion_queries;
+  if (plan.occlusion == Occlusion::kQueries) f.counters["occlusion_queries"] = r.occlusion_queries;
+  if (plan.occlusion == Occlusion::kHiZ) f.counters["hiz_tested"] = r.hiz_tested;
   if (request.time_passes) {
     // Zero for every pass the plan would run: bench and report see the passes' names.
     f.pass_ms[Pass::kMain] = 0.0;

@@ -16,6 +16,7 @@ struct NullFrameRecord {
   int width = 0, height = 0;
   int main_draws = 0;              // draws the main view keeps (DrawItem::main_visible)
   int occlusion_queries = 0;       // draws that would be queried (modern plans)
+  int hiz_tested = 0;              // draws whose box Hi-Z would test (modern plans)
   std::vector<int> cascade_draws;  // casters per cascade (modern plans)
   int volumes = 0;                 // volume proxies (modern) or blended draws (legacy)
   bool ssao = false, drop_shadow = false, legacy_sun_map = false;

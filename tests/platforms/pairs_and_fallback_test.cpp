@@ -194,6 +194,10 @@ TEST(Cli, bench_takes_submission_on_modern_and_refuses_it_on_legacy) {
   EXPECT_EQ(run_cli("bench --backend null --size 64x48 --frames 1 --submission per-draw", &out), 0)
       << out;
   EXPECT_NE(out.find("\"submission\": \"per-draw\""), std::string::npos) << out;
+  // Hi-Z writes multi-draw commands: per draw, the default culling is the queries.
+  EXPECT_NE(out.find("\"occlusion\": \"queries\""), std::string::npos) << out;
+  EXPECT_EQ(run_cli("bench --backend null --size 64x48 --frames 1", &out), 0) << out;
+  EXPECT_NE(out.find("\"occlusion\": \"hiz\""), std::string::npos) << out;
 }
 
 TEST(Cli, scene_file_renders_on_both_backends) {

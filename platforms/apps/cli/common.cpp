@@ -141,7 +141,8 @@ void add_occlusion_option(CLI::App* cmd, std::string& occlusion) {
                   "queries|hiz|off: the modern backend's occlusion culling of the main view, an "
                   "occlusion query a draw, a Hi-Z pyramid tested in a compute pass, or none "
                   "(default " +
-                      std::string(occlusion_name(core::PlanSettings{}.occlusion)) + ")");
+                      std::string(occlusion_name(core::PlanSettings{}.occlusion)) +
+                      "; queries with --submission per-draw)");
 }
 
 std::string_view occlusion_name(core::Occlusion o) {
