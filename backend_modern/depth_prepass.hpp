@@ -2,7 +2,8 @@
 // volume, SSAO and shadow-mask passes rebuild view-space positions. Runs only when the plan has a
 // pass that needs it. draw_back() fills a second layer with front faces culled: the nearest back
 // face, where a closed object seen in front ends (SsaoPlan::back_faces). Both layers draw every
-// main-visible object in one multi-draw call, or one call each (FramePlan::submission).
+// main-visible object in one multi-draw call, or one call each (FramePlan::submission); with
+// Hi-Z culling the back layer draws the main pass's culled commands instead (DrawStream::stage).
 #pragma once
 
 #include <vector>
@@ -22,7 +23,10 @@ class DepthPrepass {
   core::Status init();
   // `stream` holds this frame's per-draw data when the plan submits by multi-draw.
   void draw(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
-  void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
+  // staged: draw the commands `stream` has staged for the main pass, as Hi-Z left them. Depth
+  // alone, so their order does not matter.
+  void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
+                 bool staged = false);
   GLuint depth_texture() const { return depth_; }
   GLuint back_texture() const { return back_; }
   GLuint fbo() const { return fbo_; }
@@ -31,7 +35,7 @@ class DepthPrepass {
   void ensure(int width, int height);
   GlDevice& d_;
   void draw_layer(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
-                  GLuint fbo, GLenum cull);
+                  GLuint fbo, GLenum cull, bool staged);
   std::vector<int> slots_;
   GLuint multi_ = 0;  // depth.vert with TL_MULTI_DRAW
   GLuint program_ = 0, fbo_ = 0, depth_ = 0, back_fbo_ = 0, back_ = 0;

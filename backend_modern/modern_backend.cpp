@@ -1,6 +1,6 @@
-// modern_backend.cpp: core::Backend over GL 4.5 core. One frame: depth pre-pass, occlusion
-// queries or Hi-Z culling, volumes, SSAO, shadow cascades and mask, drop shadow, the bilateral filter, the main
-// pass, readback; each pass lives in its own file.
+// modern_backend.cpp: core::Backend over GL 4.5 core. One frame: depth pre-pass, Hi-Z culling,
+// back-face layer, occlusion queries, volumes, SSAO, shadow cascades and mask, drop shadow, the
+// bilateral filter, the main pass, readback; each pass lives in its own file.
 #include "backend_modern/modern_backend.hpp"
 
 #include <algorithm>
@@ -115,24 +115,13 @@ class ModernBackend final : public core::Backend {
     const bool ssao = plan.ssao.method != core::SsaoMethod::kOff;
     const bool shadows = plan.shadows.enabled && !plan.shadows.cascades.empty();
     if (auto e = check_shadow_request(shadows, req); !e) return e.error();
-    if (!plan.volumes.empty() || ssao || shadows) {
+    const bool prepassed = !plan.volumes.empty() || ssao || shadows;
+    if (prepassed) {
       PassTimer t(d_, &frame, core::Pass::kDepth, req.time_passes);
       prepass_.draw(plan, meshes_, stream_);
     }
-    const bool back = ssao && plan.ssao.back_faces;
-    if (back) {
-      PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);
-      prepass_.draw_back(plan, meshes_, stream_);
-    }
-    ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
-    const bool prepassed = !plan.volumes.empty() || ssao || shadows;
-    // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.
-    const bool query = plan.occlusion == core::Occlusion::kQueries && prepassed;
-    if (query) {
-      PassTimer t(d_, &frame, core::Pass::kOcclusionQueries, req.time_passes);
-      queries_.issue(plan, prepass_.fbo());
-    }
-    // Hi-Z writes the main pass's commands now; the main pass draws them as they are.
+    // Hi-Z writes the main pass's commands now; the back-face layer and the main pass draw them
+    // as they are.
     const bool hiz = plan.occlusion == core::Occlusion::kHiZ && prepassed &&
                      plan.submission == core::Submission::kMultiDraw;
     if (hiz) {
@@ -140,6 +129,18 @@ class ModernBackend final : public core::Backend {
       forward_.set_visible(nullptr);
       forward_.prepare(plan, meshes_, stream_);
       hiz_.cull(plan, prepass_.depth_texture(), stream_, forward_.staged_slots());
+    }
+    const bool back = ssao && plan.ssao.back_faces;
+    if (back) {
+      PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);
+      prepass_.draw_back(plan, meshes_, stream_, hiz);
+    }
+    ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
+    // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.
+    const bool query = plan.occlusion == core::Occlusion::kQueries && prepassed;
+    if (query) {
+      PassTimer t(d_, &frame, core::Pass::kOcclusionQueries, req.time_passes);
+      queries_.issue(plan, prepass_.fbo());
     }
     GLuint keep = 0, ao = 0;
     if (!plan.volumes.empty()) {

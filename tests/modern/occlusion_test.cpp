@@ -44,13 +44,20 @@ struct Pair {
   core::Frame with, without;
 };
 
-Pair render_both(const core::Scene& s, core::Occlusion with = core::Occlusion::kQueries) {
+// ssao: vo, whose back-face layer Hi-Z culls too, and every AO AOV beside the others.
+Pair render_both(const core::Scene& s, core::Occlusion with = core::Occlusion::kQueries,
+                 bool ssao = false) {
   core::PlanSettings ps;
   ps.width = kW;
   ps.height = kH;
   ps.occlusion = with;
+  if (ssao) {
+    ps.ssao = core::SsaoMethod::kVolumetric;
+    ps.ssao_reference = true;
+  }
   platform::Session session = open_or_fail("modern", "egl", kW, kH);
-  const std::vector<std::string> aovs = {"ambient", "direct", "depth", "normal", "shadow"};
+  std::vector<std::string> aovs = {"ambient", "direct", "depth", "normal", "shadow"};
+  if (ssao) aovs.insert(aovs.end(), {"ao", "ao_raw", "ao_reference", "shadow_raw"});
   Pair r;
   r.with = render_or_fail(session, core::plan_frame(s, s.camera, ps), aovs);
   ps.occlusion = core::Occlusion::kOff;
@@ -138,6 +145,20 @@ TEST(HizCulling, a_town_renders_the_same_and_hiz_hides_no_draw_the_queries_keep)
   EXPECT_LE(h, q);
   expect_same(hiz);
   expect_same(queries);
+}
+
+TEST(HizCulling, the_back_face_layer_drawn_from_the_culled_list_leaves_ssao_unchanged) {
+  // With Hi-Z the back-face layer draws the main pass's culled commands. A hidden draw's back
+  // faces lie behind the front surface; they are the nearest back face only inside another
+  // object or behind an open surface, which these scenes do not have.
+  for (const char* spec : {"builtin:default", "builtin:town?blocks=16&seed=1"}) {
+    const core::Scene scene = core::load_scene(spec).value();
+    const Pair p = render_both(scene, core::Occlusion::kHiZ, true);
+    std::printf("%s with vo: Hi-Z %.0f of %.0f occluded\n", spec, p.with.counters.at("occluded"),
+                p.with.counters.at("hiz_tested"));
+    EXPECT_EQ(p.with.aovs.size(), 9u) << spec;
+    expect_same(p);
+  }
 }
 
 TEST(HizCulling, a_plan_submitted_per_draw_is_refused) {
