@@ -43,17 +43,17 @@ void DepthPrepass::ensure(int width, int height) {
 void DepthPrepass::draw(const core::FramePlan& plan, const MeshCache& meshes,
                         DrawStream& stream) {
   ensure(plan.width, plan.height);
-  draw_layer(plan, meshes, stream, fbo_, GL_BACK, false);
+  draw_layer(plan, meshes, stream, fbo_, GL_BACK);
 }
 
 void DepthPrepass::draw_back(const core::FramePlan& plan, const MeshCache& meshes,
-                             DrawStream& stream, bool staged) {
+                             DrawStream& stream) {
   ensure(plan.width, plan.height);
-  draw_layer(plan, meshes, stream, back_fbo_, GL_FRONT, staged);
+  draw_layer(plan, meshes, stream, back_fbo_, GL_FRONT);
 }
 
 void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& meshes,
-                              DrawStream& stream, GLuint fbo, GLenum cull, bool staged) {
+                              DrawStream& stream, GLuint fbo, GLenum cull) {
   auto& gl = d_.gl;
   d_.begin_pass({.framebuffer = fbo,
                  .width = plan.width,
@@ -70,10 +70,6 @@ void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& mesh
   gl.BindVertexArray(meshes.vao());
   if (multi) {
     gl.ProgramUniform1i(prog, 3, 0);  // u_world: the model-view
-  }
-  if (multi && staged) {
-    stream.draw_staged(0, stream.staged_count());
-  } else if (multi) {
     slots_.clear();
     for (size_t i = 0; i < plan.draws.size(); ++i) {
       if (plan.draws[i].main_visible) slots_.push_back(int(i));  // main-camera culling (core)

@@ -2,8 +2,9 @@
 // volume, SSAO and shadow-mask passes rebuild view-space positions. Runs only when the plan has a
 // pass that needs it. draw_back() fills a second layer with front faces culled: the nearest back
 // face, where a closed object seen in front ends (SsaoPlan::back_faces). Both layers draw every
-// main-visible object in one multi-draw call, or one call each (FramePlan::submission); with
-// Hi-Z culling the back layer draws the main pass's culled commands instead (DrawStream::stage).
+// main-visible object in one multi-draw call, or one call each (FramePlan::submission). The back
+// layer does not draw Hi-Z's culled list: that made the 1,600-block town's main pass 2.5x slower
+// on llvmpipe (docs/performance.md, "Occlusion culling").
 #pragma once
 
 #include <vector>
@@ -23,10 +24,7 @@ class DepthPrepass {
   core::Status init();
   // `stream` holds this frame's per-draw data when the plan submits by multi-draw.
   void draw(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
-  // staged: draw the commands `stream` has staged for the main pass, as Hi-Z left them. Depth
-  // alone, so their order does not matter.
-  void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
-                 bool staged = false);
+  void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
   GLuint depth_texture() const { return depth_; }
   GLuint back_texture() const { return back_; }
   GLuint fbo() const { return fbo_; }
@@ -35,7 +33,7 @@ class DepthPrepass {
   void ensure(int width, int height);
   GlDevice& d_;
   void draw_layer(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
-                  GLuint fbo, GLenum cull, bool staged);
+                  GLuint fbo, GLenum cull);
   std::vector<int> slots_;
   GLuint multi_ = 0;  // depth.vert with TL_MULTI_DRAW
   GLuint program_ = 0, fbo_ = 0, depth_ = 0, back_fbo_ = 0, back_ = 0;

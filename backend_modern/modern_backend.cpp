@@ -120,8 +120,7 @@ class ModernBackend final : public core::Backend {
       PassTimer t(d_, &frame, core::Pass::kDepth, req.time_passes);
       prepass_.draw(plan, meshes_, stream_);
     }
-    // Hi-Z writes the main pass's commands now; the back-face layer and the main pass draw them
-    // as they are.
+    // Hi-Z writes the main pass's commands now; the main pass draws them as they are.
     const bool hiz = plan.occlusion == core::Occlusion::kHiZ && prepassed &&
                      plan.submission == core::Submission::kMultiDraw;
     if (hiz) {
@@ -133,7 +132,7 @@ class ModernBackend final : public core::Backend {
     const bool back = ssao && plan.ssao.back_faces;
     if (back) {
       PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);
-      prepass_.draw_back(plan, meshes_, stream_, hiz);
+      prepass_.draw_back(plan, meshes_, stream_);
     }
     ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
     // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.

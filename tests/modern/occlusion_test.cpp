@@ -147,10 +147,7 @@ TEST(HizCulling, a_town_renders_the_same_and_hiz_hides_no_draw_the_queries_keep)
   expect_same(queries);
 }
 
-TEST(HizCulling, the_back_face_layer_drawn_from_the_culled_list_leaves_ssao_unchanged) {
-  // With Hi-Z the back-face layer draws the main pass's culled commands. A hidden draw's back
-  // faces lie behind the front surface; they are the nearest back face only inside another
-  // object or behind an open surface, which these scenes do not have.
+TEST(HizCulling, leaves_ssao_and_every_ao_aov_unchanged) {
   for (const char* spec : {"builtin:default", "builtin:town?blocks=16&seed=1"}) {
     const core::Scene scene = core::load_scene(spec).value();
     const Pair p = render_both(scene, core::Occlusion::kHiZ, true);
