@@ -4,7 +4,6 @@
 #include "backend_modern/modern_backend.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <functional>
 
 #include "backend_modern/depth_prepass.hpp"
@@ -15,6 +14,7 @@
 #include "backend_modern/hiz_culling.hpp"
 #include "backend_modern/mesh_cache.hpp"
 #include "backend_modern/occlusion_queries.hpp"
+#include "backend_modern/pixel_pack.hpp"
 #include "backend_modern/render_targets.hpp"
 #include "backend_modern/shadow_cascade_pass.hpp"
 #include "backend_modern/shadow_mask_pass.hpp"
@@ -36,16 +36,10 @@ GLADapiproc load_proc(void* user, const char* name) {
 
 // Reads one attachment into a top-row-first buffer of `channels` floats (or bytes for colour).
 template <class T>
-void read_rows(GlDevice& d, GLuint fbo, int attachment, int w, int h, GLenum format, GLenum type,
-               int channels, std::vector<T>& out) {
-  std::vector<T> raw(static_cast<size_t>(w) * h * channels);
-  d.gl.NamedFramebufferReadBuffer(fbo, GL_COLOR_ATTACHMENT0 + attachment);
-  d.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
-  d.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  d.gl.ReadPixels(0, 0, w, h, format, type, raw.data());
-  out.resize(raw.size());
-  const size_t row = static_cast<size_t>(w) * channels;
-  for (int y = 0; y < h; ++y) std::memcpy(&out[(h - 1 - y) * row], &raw[y * row], row * sizeof(T));
+void read_rows(PixelPack& pack, GLuint fbo, int attachment, int w, int h, GLenum format,
+               GLenum type, int channels, std::vector<T>& out) {
+  out.resize(static_cast<size_t>(w) * h * channels);
+  pack.read(fbo, attachment, w, h, format, type, sizeof(T) * channels, out.data());
 }
 
 class ModernBackend final : public core::Backend {
@@ -63,7 +57,8 @@ class ModernBackend final : public core::Backend {
         mask_(d_),
         drop_(d_),
         queries_(d_),
-        hiz_(d_) {}
+        hiz_(d_),
+        pack_(d_) {}
 
   core::Status init(const core::GetProcAddress& gpa) {
     const int version =
@@ -175,7 +170,7 @@ class ModernBackend final : public core::Backend {
     {
       PassTimer t(d_, &frame, core::Pass::kReadback, req.time_passes);
       if (req.read_color) {
-        read_rows(d_, targets_.fbo(), kColor, plan.width, plan.height, GL_RGBA, GL_UNSIGNED_BYTE, 4,
+        read_rows(pack_, targets_.fbo(), kColor, plan.width, plan.height, GL_RGBA, GL_UNSIGNED_BYTE, 4,
                   frame.color);
       }
       for (AovId a : req.aovs.ids()) read_aov(plan, a, frame);
@@ -243,10 +238,10 @@ class ModernBackend final : public core::Backend {
     if (name == AovId::kDepth || name == AovId::kVolume) {
       aov.channels = 1;
       const int att = name == AovId::kDepth ? kDepthLinear : kVolume;
-      read_rows(d_, targets_.fbo(), att, w, h, GL_RED, GL_FLOAT, 1, aov.data);
+      read_rows(pack_, targets_.fbo(), att, w, h, GL_RED, GL_FLOAT, 1, aov.data);
     } else {
       const int att = name == AovId::kAmbient ? kAmbient : name == AovId::kDirect ? kDirect : kNormal;
-      read_rows(d_, targets_.fbo(), att, w, h, GL_RGB, GL_FLOAT, 3, aov.data);
+      read_rows(pack_, targets_.fbo(), att, w, h, GL_RGB, GL_FLOAT, 3, aov.data);
       aov.channels = 3;
     }
     frame.aovs[name] = std::move(aov);
@@ -266,6 +261,7 @@ class ModernBackend final : public core::Backend {
   DropShadowPass drop_;
   OcclusionQueries queries_;
   HizCulling hiz_;
+  PixelPack pack_;
 };
 
 }  // namespace

@@ -2,8 +2,9 @@
 // Hi-Z occlusion culling of the main pass's indirect commands. For each command, its draw's box
 // (the unit cube through DrawItem::query_box_view, padded in core) is projected; the pyramid
 // level where the box's pixel rectangle spans at most 5x5 texels (TL_FINER) gives the farthest
-// pre-pass depth over it; a box whose nearest depth lies behind that is hidden, and its command draws no
-// instance. A box the near plane could cut (flag 0) is never tested.
+// pre-pass depth over it; a box whose nearest depth lies behind that is hidden, and its command
+// draws no instance. A box the near plane could cut (flag 0, or a corner before the near plane)
+// is drawn untested.
 layout(local_size_x = 64) in;
 #ifndef TL_FINER
 #define TL_FINER 2  // levels below the one where the box spans 2x2 texels: it spans 5x5 at most
@@ -35,14 +36,20 @@ void main() {
   const uint j = gl_GlobalInvocationID.x;
   if (j >= u_count || boxes[j].flags.x == 0u) return;
   vec3 lo = vec3(1e30), hi = vec3(-1e30);
+  bool crosses_near = false;
   for (int c = 0; c < 8; ++c) {
     const vec4 corner = vec4((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
                              (c & 4) != 0 ? 1.0 : -1.0, 1.0);
     const vec4 clip = u_projection * (boxes[j].box_view * corner);
+    crosses_near = crosses_near || clip.w <= 0.0 || clip.z < -clip.w;
     const vec3 ndc = clip.xyz / clip.w;
     lo = min(lo, ndc);
     hi = max(hi, ndc);
   }
+  atomicAdd(tested, 1u);
+  // A corner before the near plane or behind the eye projects to nowhere useful: a large box
+  // (a floor under the camera) is drawn without a test.
+  if (crosses_near) return;
   // Every pixel whose centre the box covers lies in [floor(lo), floor(hi)].
   const vec2 px_lo = (lo.xy * 0.5 + 0.5) * vec2(u_size), px_hi = (hi.xy * 0.5 + 0.5) * vec2(u_size);
   const ivec2 a = clamp(ivec2(floor(px_lo)), ivec2(0), u_size - 1);
@@ -56,7 +63,6 @@ void main() {
   float farthest = 0.0;
   for (int y = ta.y; y <= tb.y; ++y)
     for (int x = ta.x; x <= tb.x; ++x) farthest = max(farthest, hiz[base + uint(y * size.x + x)]);
-  atomicAdd(tested, 1u);
   if (lo.z * 0.5 + 0.5 > farthest) {
     commands[j].instance_count = 0u;
     atomicAdd(occluded, 1u);

@@ -121,6 +121,19 @@ TEST(HizCulling, a_box_just_in_front_of_the_wall_is_drawn) {
   expect_same(p);
 }
 
+TEST(HizCulling, a_floor_reaching_behind_the_camera_is_drawn) {
+  // Looking down at a floor that runs on behind the eye: some of its box's corners project
+  // through w < 0, which no pixel rectangle describes. Such a box is drawn untested.
+  core::Scene s = wall_scene();
+  s.meshes[0] = core::make_box({60.0f, 0.2f, 60.0f});
+  ++s.geometry_revision;
+  s.camera.position = {0.0f, 4.0f, 6.0f};
+  s.camera.target = {0.0f, 0.0f, 2.0f};
+  const Pair p = render_both(s, core::Occlusion::kHiZ);
+  EXPECT_GT(covered(p.without), size_t(kW * kH / 2));
+  expect_same(p);
+}
+
 TEST(HizCulling, builtin_default_renders_the_same_with_and_without_it) {
   const Pair p = render_both(default_scene(), core::Occlusion::kHiZ);
   std::printf("builtin:default, Hi-Z: %.0f tested, %.0f occluded\n",
