@@ -24,12 +24,6 @@ enum : GLint {
 enum : GLuint { kCommands = 0, kBoxes = 1, kCounts = 2, kPyramid = 3 };
 constexpr int kGroup2d = 8, kGroup1d = 64;  // the shaders' local sizes
 
-int next_pow2(int v) {
-  int p = 1;
-  while (p < v) p *= 2;
-  return p;
-}
-
 GLuint groups(int n, int size) { return GLuint((n + size - 1) / size); }
 
 }  // namespace
@@ -65,14 +59,15 @@ core::Status HizCulling::init() {
 
 void HizCulling::ensure(int width, int height) {
   if (levels_ && width == width_ && height == height_) return;
-  // Power-of-two levels halve exactly, so a level-l texel covers 2^(l+1) pixels a side; level 0
-  // is the first at least half the frame, and texels past the frame repeat its edge.
-  const int w = next_pow2((width + 1) / 2), h = next_pow2((height + 1) / 2);
+  // Level l's texel (x, y) covers pixels [x, x + 1) * 2^(l+1) a side, however many texels the
+  // level holds: it holds just those covering the frame, and a read past its edge (an odd size
+  // halved) takes the edge texel, which already holds the farthest depth there.
   GLuint texels = 0;
   levels_ = 0;
   for (int l = 0; l < kMaxLevels; ++l) {
-    level_size_[l][0] = std::max(1, w >> l);
-    level_size_[l][1] = std::max(1, h >> l);
+    const int span = 2 << l;
+    level_size_[l][0] = (width + span - 1) / span;
+    level_size_[l][1] = (height + span - 1) / span;
     level_offset_[l] = texels;
     texels += GLuint(level_size_[l][0] * level_size_[l][1]);
     levels_ = l + 1;

@@ -1,9 +1,10 @@
 // hiz_culling.hpp: occlusion culling of the main view on the GPU (core::Occlusion::kHiZ). From
 // the depth pre-pass, a pyramid of farthest depths (level l: a texel per 2^(l+1) pixels a side,
-// power-of-two sizes); then a compute pass tests each staged main-pass command's box
-// (DrawItem::query_box_view) against the pyramid level where the box spans at most 2x2 texels,
-// and sets the command of every box found behind it to draw no instance. Nothing goes back to the
-// CPU before the main pass; the two counts (tested, occluded) are read after it.
+// the levels one after another in a storage buffer); then a compute pass tests each staged
+// main-pass command's box (DrawItem::query_box_view) against the pyramid level where the box
+// spans at most 5x5 texels, and sets the command of every box found behind it to draw no
+// instance. Nothing goes back to the CPU before the main pass; the two counts (tested, occluded)
+// are read after it.
 #pragma once
 
 #include <vector>
