@@ -35,13 +35,6 @@ layout(location = 33) uniform float u_pcf_tile[16];  // radians, row-major 4x4
 // filter tests (1e30: background), as ssao.frag writes it, for frames without SSAO.
 layout(location = 0) out vec4 o_mask;
 
-vec3 view_position(ivec2 pix, vec2 size) {
-  pix = clamp(pix, ivec2(0), ivec2(size) - 1);
-  float d = texelFetch(u_depth, pix, 0).r;
-  vec4 v = u_inverse_projection * vec4((vec2(pix) + 0.5) / size * 2.0 - 1.0, 2.0 * d - 1.0, 1.0);
-  return v.xyz / v.w;
-}
-
 // The step in shadow coordinates to the next pixel along `axis`, taken on the side that lies on
 // the pixel's own surface: window depth is affine in screen space across a plane, so the side
 // whose second difference is smaller is the same plane. The quad derivatives cannot tell: at a
@@ -51,13 +44,21 @@ float depth_at(ivec2 pix, vec2 size) {
   return texelFetch(u_depth, clamp(pix, ivec2(0), ivec2(size) - 1), 0).r;
 }
 
-vec3 surface_step(ivec2 pix, ivec2 axis, vec3 s, vec2 size, int ci) {
-  float d0 = depth_at(pix, size);
-  float p1 = depth_at(pix + axis, size), p2 = depth_at(pix + 2 * axis, size);
-  float m1 = depth_at(pix - axis, size), m2 = depth_at(pix - 2 * axis, size);
+// The view position at an in-range pixel whose depth is already fetched.
+vec3 view_from(ivec2 pix, float d, vec2 size) {
+  vec4 v = u_inverse_projection * vec4((vec2(pix) + 0.5) / size * 2.0 - 1.0, 2.0 * d - 1.0, 1.0);
+  return v.xyz / v.w;
+}
+
+// d0: the pixel's own depth. Four fetches an axis: the neighbour's depth serves its position too.
+vec3 surface_step(ivec2 pix, float d0, ivec2 axis, vec3 s, vec2 size, int ci) {
+  ivec2 top = ivec2(size) - 1;
+  ivec2 qp = clamp(pix + axis, ivec2(0), top), qm = clamp(pix - axis, ivec2(0), top);
+  float p1 = texelFetch(u_depth, qp, 0).r, m1 = texelFetch(u_depth, qm, 0).r;
+  float p2 = depth_at(pix + 2 * axis, size), m2 = depth_at(pix - 2 * axis, size);
   bool forward = abs(p2 - 2.0 * p1 + d0) <= abs(m2 - 2.0 * m1 + d0);
-  ivec2 q = forward ? pix + axis : pix - axis;
-  vec3 sq = (u_view_to_shadow[ci] * vec4(view_position(q, size), 1.0)).xyz;
+  vec3 q = forward ? view_from(qp, p1, size) : view_from(qm, m1, size);
+  vec3 sq = (u_view_to_shadow[ci] * vec4(q, 1.0)).xyz;
   return forward ? sq - s : s - sq;
 }
 
@@ -135,8 +136,8 @@ void main() {
     lit = first;
     if (first > 0.0 && first < 1.0) {
       vec2 own;
-      if (plane_slope(surface_step(pix, ivec2(1, 0), s, size, ci),
-                      surface_step(pix, ivec2(0, 1), s, size, ci), own)) {
+      if (plane_slope(surface_step(pix, d, ivec2(1, 0), s, size, ci),
+                      surface_step(pix, d, ivec2(0, 1), s, size, ci), own)) {
         slope = own;
         bias = slope_bias(slope, b);
       }
