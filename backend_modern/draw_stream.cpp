@@ -94,36 +94,36 @@ void DrawStream::fill(const core::FramePlan& plan, const MeshCache& meshes,
   }
 }
 
-void DrawStream::stage(const core::FramePlan& plan, const MeshCache& meshes,
-                       const std::vector<int>& slots) {
-  fill(plan, meshes, slots);
-  staged_count_ = command_scratch_.size();
-  if (command_scratch_.empty()) return;
-  d_.gl.NamedBufferData(staged_, GLsizeiptr(command_scratch_.size() * sizeof(Command)),
+void DrawStream::upload_commands(GLuint buffer) {
+  d_.gl.NamedBufferData(buffer, GLsizeiptr(command_scratch_.size() * sizeof(Command)),
                         command_scratch_.data(), GL_STREAM_DRAW);
 }
 
-void DrawStream::draw_staged(size_t first, size_t count) {
+void DrawStream::draw_commands(GLuint buffer, size_t first, size_t count) {
   if (count == 0) return;
   auto& gl = d_.gl;
-  gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, staged_);
+  gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, buffer);
   gl.MultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
                                reinterpret_cast<const void*>(first * sizeof(Command)),
                                GLsizei(count), 0);
   gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
 }
 
+void DrawStream::stage(const core::FramePlan& plan, const MeshCache& meshes,
+                       const std::vector<int>& slots) {
+  fill(plan, meshes, slots);
+  staged_count_ = command_scratch_.size();
+  if (staged_count_ > 0) upload_commands(staged_);
+}
+
+void DrawStream::draw_staged(size_t first, size_t count) { draw_commands(staged_, first, count); }
+
 void DrawStream::draw(const core::FramePlan& plan, const MeshCache& meshes,
                       const std::vector<int>& slots) {
   if (slots.empty()) return;
   fill(plan, meshes, slots);
-  auto& gl = d_.gl;
-  gl.NamedBufferData(commands_, GLsizeiptr(command_scratch_.size() * sizeof(Command)),
-                     command_scratch_.data(), GL_STREAM_DRAW);
-  gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, commands_);
-  gl.MultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr,
-                               GLsizei(command_scratch_.size()), 0);
-  gl.BindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+  upload_commands(commands_);
+  draw_commands(commands_, 0, command_scratch_.size());
 }
 
 }  // namespace twinlight::modern

@@ -62,6 +62,8 @@ class DrawStream {
   std::vector<DrawData> data_scratch_;
   std::vector<Command> command_scratch_;
   void fill(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
+  void upload_commands(GLuint buffer);  // command_scratch_, into a new store of `buffer`
+  void draw_commands(GLuint buffer, size_t first, size_t count);
 };
 
 }  // namespace twinlight::modern

@@ -80,8 +80,13 @@ void HizCulling::ensure(int width, int height) {
 
 void HizCulling::cull(const core::FramePlan& plan, GLuint depth, DrawStream& stream,
                       const std::vector<int>& slots) {
-  ensure(plan.width, plan.height);
   auto& gl = d_.gl;
+  const GLuint zero[2] = {0, 0};
+  gl.NamedBufferSubData(counts_, 0, sizeof zero, zero);
+  culled_ = true;
+  const size_t n = stream.staged_count();
+  if (n == 0) return;  // nothing to test: no pyramid either
+  ensure(plan.width, plan.height);
   // The pyramid, level by level.
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, pyramid_);
   gl.UseProgram(from_depth_);
@@ -101,36 +106,29 @@ void HizCulling::cull(const core::FramePlan& plan, GLuint depth, DrawStream& str
   }
 
   // The boxes, in the staged commands' order.
-  const size_t n = stream.staged_count();
-  scratch_.resize(std::max<size_t>(n, 1));
+  scratch_.resize(n);
   for (size_t j = 0; j < n; ++j) {
     const core::DrawItem& d = plan.draws[size_t(slots[j])];
     std::memcpy(scratch_[j].box_view, glm::value_ptr(d.query_box_view), sizeof(float) * 16);
     scratch_[j].flags[0] = d.query ? 1u : 0u;
     scratch_[j].flags[1] = scratch_[j].flags[2] = scratch_[j].flags[3] = 0;
   }
-  gl.NamedBufferData(boxes_, GLsizeiptr(scratch_.size() * sizeof(Box)), scratch_.data(),
-                     GL_STREAM_DRAW);
-  const GLuint zero[2] = {0, 0};
-  gl.NamedBufferSubData(counts_, 0, sizeof zero, zero);
-  culled_ = true;
-  if (n > 0) {
-    gl.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    gl.UseProgram(cull_);
-    gl.ProgramUniformMatrix4fv(cull_, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
-    gl.ProgramUniform1ui(cull_, kCount, GLuint(n));
-    gl.ProgramUniform2i(cull_, kFrame, plan.width, plan.height);
-    gl.ProgramUniform1i(cull_, kLevels, levels_);
-    gl.ProgramUniform2iv(cull_, kLevelSize, levels_, &level_size_[0][0]);
-    gl.ProgramUniform1uiv(cull_, kLevelOffset, levels_, level_offset_);
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCommands, stream.staged_commands());
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoxes, boxes_);
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCounts, counts_);
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kPyramid, pyramid_);
-    gl.DispatchCompute(groups(int(n), kGroup1d), 1, 1);
-    // The main pass's indirect draws read the commands; read_counts() reads the counts.
-    gl.MemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-  }
+  gl.NamedBufferData(boxes_, GLsizeiptr(n * sizeof(Box)), scratch_.data(), GL_STREAM_DRAW);
+  gl.MemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  gl.UseProgram(cull_);
+  gl.ProgramUniformMatrix4fv(cull_, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
+  gl.ProgramUniform1ui(cull_, kCount, GLuint(n));
+  gl.ProgramUniform2i(cull_, kFrame, plan.width, plan.height);
+  gl.ProgramUniform1i(cull_, kLevels, levels_);
+  gl.ProgramUniform2iv(cull_, kLevelSize, levels_, &level_size_[0][0]);
+  gl.ProgramUniform1uiv(cull_, kLevelOffset, levels_, level_offset_);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCommands, stream.staged_commands());
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoxes, boxes_);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCounts, counts_);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kPyramid, pyramid_);
+  gl.DispatchCompute(groups(int(n), kGroup1d), 1, 1);
+  // The main pass's indirect draws read the commands; read_counts() reads the counts.
+  gl.MemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   for (GLuint b = 0; b < 4; ++b) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
   gl.UseProgram(0);
 }

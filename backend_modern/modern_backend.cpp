@@ -120,7 +120,7 @@ class ModernBackend final : public core::Backend {
                      plan.submission == core::Submission::kMultiDraw;
     if (hiz) {
       PassTimer t(d_, &frame, core::Pass::kHiZ, req.time_passes);
-      forward_.set_visible(nullptr);
+      forward_.set_visible(nullptr);  // not a former frame's query results
       forward_.prepare(plan, meshes_, stream_);
       hiz_.cull(plan, prepass_.depth_texture(), stream_, forward_.staged_slots());
     }

@@ -44,7 +44,7 @@ struct Pair {
   core::Frame with, without;
 };
 
-// ssao: vo, whose back-face layer Hi-Z culls too, and every AO AOV beside the others.
+// ssao: vo, and every AO AOV beside the others.
 Pair render_both(const core::Scene& s, core::Occlusion with = core::Occlusion::kQueries,
                  bool ssao = false) {
   core::PlanSettings ps;
