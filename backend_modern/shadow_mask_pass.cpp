@@ -1,6 +1,7 @@
 #include "backend_modern/shadow_mask_pass.hpp"
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -19,7 +20,6 @@ enum : GLint {
   kFarSplit = 4,
   kBias = 12,
   kViewToShadow = 20,
-  kFilter = 28,
   kPcfTaps = 29,
   kPcfTile = 33,
 };
@@ -27,14 +27,17 @@ enum : GLint {
 }  // namespace
 
 ShadowMaskPass::~ShadowMaskPass() {
-  d_.gl.DeleteProgram(program_);
+  for (GLuint p : programs_) d_.gl.DeleteProgram(p);
   d_.gl.DeleteVertexArrays(1, &vao_);
 }
 
 core::Status ShadowMaskPass::init() {
-  auto p = build_program(d_, "fullscreen.vert", "shadow_mask.frag", "");
-  if (!p) return p.error();
-  program_ = *p;
+  for (int grid = 0; grid < 2; ++grid) {
+    auto p = build_program(d_, "fullscreen.vert", "shadow_mask.frag",
+                           "#define TL_GRID " + std::to_string(grid) + "\n");
+    if (!p) return p.error();
+    programs_[grid] = *p;
+  }
   d_.gl.CreateVertexArrays(1, &vao_);
   return {};
 }
@@ -58,21 +61,21 @@ void ShadowMaskPass::draw(const core::FramePlan& plan, GLuint depth, GLuint shad
                  .height = plan.height,
                  .cull = GL_NONE,
                  .color_mask = {GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE}});  // g: shadow, a: depth
-  gl.UseProgram(program_);
+  const GLuint program = programs_[s.filter == core::ShadowFilter::kGrid ? 1 : 0];
+  gl.UseProgram(program);
   gl.BindTextureUnit(0, depth);
   gl.BindTextureUnit(1, shadow_array);
-  gl.ProgramUniformMatrix4fv(program_, kInverseProjection, 1, GL_FALSE,
+  gl.ProgramUniformMatrix4fv(program, kInverseProjection, 1, GL_FALSE,
                              glm::value_ptr(plan.inverse_projection));
-  gl.ProgramUniform1i(program_, kCascades, n);
-  gl.ProgramUniform1f(program_, kTexel, 1.0f / float(s.resolution));
-  gl.ProgramUniform4fv(program_, kPcfWeights, 1, s.pcf_weights.data());
-  gl.ProgramUniform1i(program_, kFilter, s.filter == core::ShadowFilter::kGrid ? 0 : 1);
-  gl.ProgramUniform2fv(program_, kPcfTaps, GLsizei(s.pcf_taps.size()), glm::value_ptr(s.pcf_taps[0]));
-  gl.ProgramUniform1fv(program_, kPcfTile, GLsizei(s.pcf_tile.size()), s.pcf_tile.data());
+  gl.ProgramUniform1i(program, kCascades, n);
+  gl.ProgramUniform1f(program, kTexel, 1.0f / float(s.resolution));
+  gl.ProgramUniform4fv(program, kPcfWeights, 1, s.pcf_weights.data());
+  gl.ProgramUniform2fv(program, kPcfTaps, GLsizei(s.pcf_taps.size()), glm::value_ptr(s.pcf_taps[0]));
+  gl.ProgramUniform1fv(program, kPcfTile, GLsizei(s.pcf_tile.size()), s.pcf_tile.data());
   if (n > 0) {
-    gl.ProgramUniform1fv(program_, kFarSplit, n, far_split.data());
-    gl.ProgramUniform3fv(program_, kBias, n, glm::value_ptr(bias[0]));
-    gl.ProgramUniformMatrix4fv(program_, kViewToShadow, n, GL_FALSE, glm::value_ptr(to_shadow[0]));
+    gl.ProgramUniform1fv(program, kFarSplit, n, far_split.data());
+    gl.ProgramUniform3fv(program, kBias, n, glm::value_ptr(bias[0]));
+    gl.ProgramUniformMatrix4fv(program, kViewToShadow, n, GL_FALSE, glm::value_ptr(to_shadow[0]));
   }
   gl.BindVertexArray(vao_);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);

@@ -23,7 +23,8 @@ class ShadowMaskPass {
 
  private:
   GlDevice& d_;
-  GLuint program_ = 0, vao_ = 0;
+  GLuint programs_[2] = {0, 0};  // [0] the rotated taps, [1] the grid
+  GLuint vao_ = 0;
 };
 
 }  // namespace twinlight::modern

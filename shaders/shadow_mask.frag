@@ -10,9 +10,9 @@
 //    cascades (the derivatives mix two maps) or the derivatives are degenerate, the cascade's
 //    static bias is used with no slope.
 // 4. The filter (core/shadows/pcf_pattern.hpp), every tap a hardware 2x2 compare (linear
-//    sampler2DArrayShadow). u_filter 0, the grid: 4x4 taps 1 texel apart weighted by the separable
+//    sampler2DArrayShadow). TL_GRID 1, the grid: 4x4 taps 1 texel apart weighted by the separable
 //    Gaussian of core::ShadowPlan::pcf_weights; the 4 corner taps are taken first, and where they
-//    agree fully the other 12 are skipped. u_filter 1, rotated: the 4 taps of
+//    agree fully the other 12 are skipped. TL_GRID 0, rotated: the 4 taps of
 //    ShadowPlan::pcf_taps, rotated by the pixel's angle in the 4x4 tile, equally weighted; the
 //    bilateral filter after this pass removes the noise. Either way, where the first taps
 //    disagree (a penumbra, or a quad across two surfaces) the slope is taken again from the
@@ -27,7 +27,9 @@ layout(location = 3) uniform vec4 u_pcf_weights;
 layout(location = 4) uniform float u_far_split[8];
 layout(location = 12) uniform vec3 u_bias[8];  // min, max, static (the map's depth units)
 layout(location = 20) uniform mat4 u_view_to_shadow[8];
-layout(location = 28) uniform int u_filter;          // 0 grid, 1 rotated
+// TL_GRID (a define, one program a filter): 1 the grid, 0 the rotated taps. Chosen when the
+// program is built so that a pixel runs only its own filter's taps: a uniform branch would
+// run both on a SIMD rasteriser that masks lanes (llvmpipe).
 layout(location = 29) uniform vec2 u_pcf_taps[4];    // texels, before rotation
 layout(location = 33) uniform float u_pcf_tile[16];  // radians, row-major 4x4
 
@@ -89,8 +91,11 @@ float tap(vec3 s, int ci, vec2 slope, float bias, vec2 o) {
 float first_taps(vec3 s, int ci, vec2 slope, float bias, mat2 rot) {
   float sum = 0.0;
   for (int k = 0; k < 4; ++k) {
-    vec2 o = u_filter == 0 ? vec2((k & 1) != 0 ? 1.5 : -1.5, (k & 2) != 0 ? 1.5 : -1.5)
-                           : rot * u_pcf_taps[k];
+#if TL_GRID
+    vec2 o = vec2((k & 1) != 0 ? 1.5 : -1.5, (k & 2) != 0 ? 1.5 : -1.5);
+#else
+    vec2 o = rot * u_pcf_taps[k];
+#endif
     sum += tap(s, ci, slope, bias, o * u_texel);
   }
   return sum * 0.25;
@@ -141,7 +146,11 @@ void main() {
         slope = own;
         bias = slope_bias(slope, b);
       }
-      lit = u_filter == 0 ? grid_taps(s, ci, slope, bias) : first_taps(s, ci, slope, bias, rot);
+#if TL_GRID
+      lit = grid_taps(s, ci, slope, bias);
+#else
+      lit = first_taps(s, ci, slope, bias, rot);
+#endif
     }
   }
   o_mask = vec4(lit, lit, lit, d < 1.0 ? z : 1e30);
