@@ -1,6 +1,7 @@
 #include "backend_modern/ssao_pass.hpp"
 
 #include <algorithm>
+#include <string>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -28,21 +29,30 @@ enum : GLint {
   kSlices = 134,
   kSteps = 135,
   kConnect = 136,  // ssao.frag
-  kBackFaces = 137,
   kStratumPairs = 138,
-  kPlanePrior = 139,
   kStrata = 140,
   kPriorMargin = 204,
 };
 enum : GLint { kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };  // bilateral.frag
 
+// The defines of the ssao.frag program that evaluates `s` (the dense reference with
+// `reference`); back_faces only where this frame has the back-face layer.
+std::string estimator_defines(const core::SsaoPlan& s, bool reference, bool back_faces) {
+  auto line = [](const char* name, bool on) {
+    return std::string("#define ") + name + (on ? " 1\n" : " 0\n");
+  };
+  if (s.method == core::SsaoMethod::kPoints) return line("TL_POINTS", true);
+  return line("TL_REFERENCE", reference) + line("TL_BACK_FACES", back_faces) +
+         line("TL_PLANE_PRIOR", s.plane_prior) + line("TL_STRATA", s.stratum_pairs > 0) +
+         line("TL_CONNECT", s.connect > 0.0f);
+}
+
 }  // namespace
 
 SsaoPass::~SsaoPass() {
   auto& gl = d_.gl;
-  for (GLuint p : {vo_, vo_packed_, points_, horizon_, reference_, reference_packed_, bilateral_,
-                   layers_})
-    gl.DeleteProgram(p);
+  for (const auto& [defines, p] : estimators_) gl.DeleteProgram(p);
+  for (GLuint p : {horizon_, bilateral_, layers_}) gl.DeleteProgram(p);
   gl.DeleteVertexArrays(1, &vao_);
   gl.DeleteFramebuffers(1, &layers_fbo_);
   gl.DeleteTextures(1, &layers_tex_);
@@ -51,27 +61,19 @@ SsaoPass::~SsaoPass() {
 }
 
 core::Status SsaoPass::init() {
-  auto vo = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 0\n");
-  if (!vo) return vo.error();
-  vo_ = *vo;
-  auto vop = build_program(d_, "fullscreen.vert", "ssao.frag",
-                           "#define TL_REFERENCE 0\n#define TL_PACKED 1\n");
-  if (!vop) return vop.error();
-  vo_packed_ = *vop;
-  auto pts = build_program(d_, "fullscreen.vert", "ssao.frag",
-                           "#define TL_REFERENCE 0\n#define TL_POINTS 1\n");
-  if (!pts) return pts.error();
-  points_ = *pts;
+  // The estimators every default plan uses are built here, so that a shader that does not
+  // compile fails init; other combinations of the plan's switches are built when first asked.
+  for (core::SsaoMethod m : {core::SsaoMethod::kVolumetric, core::SsaoMethod::kVolumetricPlain,
+                             core::SsaoMethod::kPoints}) {
+    const core::SsaoPlan s = core::plan_ssao(m, false, 1.0f, glm::mat4(1.0f), 1);
+    for (bool reference : {false, true}) {
+      auto p = estimator(s, reference, s.back_faces);
+      if (!p) return p.error();
+    }
+  }
   auto hor = build_program(d_, "fullscreen.vert", "ssao_horizon.frag", "");
   if (!hor) return hor.error();
   horizon_ = *hor;
-  auto ref = build_program(d_, "fullscreen.vert", "ssao.frag", "#define TL_REFERENCE 1\n");
-  if (!ref) return ref.error();
-  reference_ = *ref;
-  auto refp = build_program(d_, "fullscreen.vert", "ssao.frag",
-                            "#define TL_REFERENCE 1\n#define TL_PACKED 1\n");
-  if (!refp) return refp.error();
-  reference_packed_ = *refp;
   auto bil = build_program(d_, "fullscreen.vert", "bilateral.frag", "");
   if (!bil) return bil.error();
   bilateral_ = *bil;
@@ -80,6 +82,16 @@ core::Status SsaoPass::init() {
   layers_ = *lay;
   d_.gl.CreateVertexArrays(1, &vao_);  // the full-screen triangle needs no attribute
   return {};
+}
+
+core::Result<GLuint> SsaoPass::estimator(const core::SsaoPlan& s, bool reference,
+                                         bool back_faces) {
+  const std::string defines = estimator_defines(s, reference, back_faces);
+  if (auto it = estimators_.find(defines); it != estimators_.end()) return it->second;
+  auto p = build_program(d_, "fullscreen.vert", "ssao.frag", defines);
+  if (!p) return p.error();
+  estimators_.emplace(defines, *p);
+  return *p;
 }
 
 void SsaoPass::ensure(int width, int height) {
@@ -120,16 +132,11 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
   if (prog != horizon_) {  // ssao.frag's variants; ssao_horizon.frag declares none of these
     gl.ProgramUniform1i(prog, kPairs, int(s.points.size() / 2));
     gl.ProgramUniform1i(prog, kStratumPairs, s.stratum_pairs);
-    gl.ProgramUniform1i(prog, kPlanePrior, s.plane_prior);
     gl.ProgramUniform1f(prog, kPriorMargin, s.prior_margin);
     gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
     gl.ProgramUniform1f(prog, kConnect, s.connect);
   }
-  if (prog == vo_ || prog == reference_ || prog == vo_packed_ || prog == reference_packed_) {
-    gl.ProgramUniform1i(prog, kBackFaces, s.back_faces && back_ != 0);
-    gl.BindTextureUnit(2, back_);
-    gl.BindTextureUnit(3, layers_tex_);
-  }
+  if (packed_) gl.BindTextureUnit(3, layers_tex_);
   if (!s.points.empty()) {
     gl.ProgramUniform2fv(prog, kPoints, GLsizei(std::min<size_t>(s.points.size(), 17)),
                          glm::value_ptr(s.points[0]));
@@ -194,11 +201,13 @@ void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* fram
     PassTimer t(d_, frame, core::Pass::kSsao, time_passes);
     const core::SsaoMethod m = plan.ssao.method;
     if (packed_) pack_layers(plan, depth);
-    estimate(m == core::SsaoMethod::kPoints    ? points_
-             : m == core::SsaoMethod::kHorizon ? horizon_
-             : packed_                         ? vo_packed_
-                                               : vo_,
-             plan, depth, kRaw);
+    if (m == core::SsaoMethod::kHorizon) {
+      estimate(horizon_, plan, depth, kRaw);
+    } else if (auto p = estimator(plan.ssao, false, packed_)) {
+      estimate(*p, plan, depth, kRaw);
+    } else {
+      d_.record(p.error().message);
+    }
   }
   if (write_shadows) write_shadows(fbo_[kRaw]);
   {
@@ -208,7 +217,10 @@ void SsaoPass::draw(const core::FramePlan& plan, GLuint depth, core::Frame* fram
   }
   if (plan.ssao.reference) {
     PassTimer t(d_, frame, core::Pass::kSsaoReference, time_passes);
-    estimate(packed_ ? reference_packed_ : reference_, plan, depth, kReference);
+    if (auto p = estimator(plan.ssao, true, packed_))
+      estimate(*p, plan, depth, kReference);
+    else
+      d_.record(p.error().message);
   }
   gl.BindVertexArray(0);
   gl.BindTextureUnit(0, 0);

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <functional>
+#include <map>
+#include <string>
 
 #include "backend_modern/gl_device.hpp"
 #include "core/base/error.hpp"
@@ -38,8 +40,10 @@ class SsaoPass {
   // Both depth layers, linear, into layers_tex_ (shaders/depth_layers.frag): one fetch a sample.
   void pack_layers(const core::FramePlan& plan, GLuint depth);
   GlDevice& d_;
-  GLuint vo_ = 0, vo_packed_ = 0, points_ = 0, horizon_ = 0, reference_ = 0, reference_packed_ = 0;
-  GLuint bilateral_ = 0, layers_ = 0, vao_ = 0;
+  // The ssao.frag program for `s`'s switches (built the first time a combination is asked for).
+  core::Result<GLuint> estimator(const core::SsaoPlan& s, bool reference, bool back_faces);
+  std::map<std::string, GLuint> estimators_;  // by their defines
+  GLuint horizon_ = 0, bilateral_ = 0, layers_ = 0, vao_ = 0;
   GLuint back_ = 0;
   GLuint layers_tex_ = 0, layers_fbo_ = 0;
   bool packed_ = false;  // this frame's estimates read layers_tex_

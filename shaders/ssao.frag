@@ -11,13 +11,27 @@
 #ifndef TL_POINTS
 #define TL_POINTS 0
 #endif
-// TL_PACKED 1 reads both depth layers from u_layers, linear, in one fetch a sample (the back-face
-// estimator's variant; a run-time switch made llvmpipe fetch both ways).
-#ifndef TL_PACKED
-#define TL_PACKED 0
+// The plan's switches are defines too, one program a combination (backend_modern/ssao_pass.cpp
+// builds each the first time a plan asks for it): a SIMD rasteriser that masks lanes (llvmpipe)
+// runs both sides of a branch on a uniform, so a run-time switch cost every pixel the path it
+// did not take.
+// TL_BACK_FACES 1 (core::SsaoPlan::back_faces): the occupied interval ends at the nearest back
+// face; both depth layers come from u_layers, linear, in one fetch a sample.
+// TL_PLANE_PRIOR 1 (core::SsaoPlan::plane_prior), TL_STRATA 1 (core::SsaoPlan::stratum_pairs > 0),
+// TL_CONNECT 1 (core::SsaoPlan::connect > 0): see pair_value, main and line_share.
+#ifndef TL_BACK_FACES
+#define TL_BACK_FACES 0
+#endif
+#ifndef TL_PLANE_PRIOR
+#define TL_PLANE_PRIOR 0
+#endif
+#ifndef TL_STRATA
+#define TL_STRATA 0
+#endif
+#ifndef TL_CONNECT
+#define TL_CONNECT 0
 #endif
 layout(binding = 0) uniform sampler2D u_depth;  // window depth of the pre-pass
-layout(binding = 2) uniform sampler2D u_back;   // the nearest back face (core::SsaoPlan::back_faces)
 layout(binding = 3) uniform sampler2D u_layers;  // both, linear, one texel (depth_layers.frag)
 
 layout(location = 0) uniform mat4 u_projection;
@@ -32,10 +46,8 @@ layout(location = 25) uniform float u_weights[17];
 layout(location = 42) uniform float u_tile[64];
 layout(location = 106) uniform vec3 u_ball[16];
 layout(location = 136) uniform float u_connect;  // core::SsaoPlan::connect (0: the plain pair rule)
-layout(location = 137) uniform int u_back_faces;  // core::SsaoPlan::back_faces
-layout(location = 138) uniform int u_stratum_pairs;  // core::SsaoPlan::stratum_pairs (0: u_points)
+layout(location = 138) uniform int u_stratum_pairs;  // core::SsaoPlan::stratum_pairs
 layout(location = 140) uniform vec2 u_strata[64];    // core::SsaoPlan::strata
-layout(location = 139) uniform int u_plane_prior;    // core::SsaoPlan::plane_prior
 layout(location = 204) uniform float u_prior_margin; // core::SsaoPlan::prior_margin
 
 // r: AO; g, b: 1 here (the shadow mask and drop shadow passes write them); a: the linear view
@@ -50,7 +62,7 @@ float linear_depth(float d) {
 
 float view_depth(ivec2 p) {
   p = clamp(p, ivec2(0), textureSize(u_depth, 0) - 1);
-#if TL_PACKED
+#if TL_BACK_FACES
   return texelFetch(u_layers, p, 0).r;
 #else
   return linear_depth(texelFetch(u_depth, p, 0).r);
@@ -84,31 +96,28 @@ float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, ou
     valid = false;
     return 0.5;
   }
-#if TL_PACKED
+#if TL_BACK_FACES
+  // The occupied interval is [d, d_back]; no back face behind the front one: open.
   vec2 layers = texelFetch(u_layers, texel, 0).rg;
-  float zs = layers.x;
-#else
-  float zs = view_depth(texel);
-#endif
+  float zs = layers.x, zb = layers.y;
   float d = z * (1.0 - z / zs);
   front = d;
-  if (u_back_faces != 0) {
-    // The occupied interval is [d, d_back]; no back face behind the front one: open, as below.
-#if TL_PACKED
-    float zb = layers.y;
+  float db = zb < 1e29 ? z * (1.0 - z / zb) : 1e30;
+  back = db;
+  valid = db >= -h;
+  if (valid) return clamp((min(h, db) - max(-h, d)) / (2.0 * h), 0.0, 1.0);
 #else
-    float zb = linear_depth(texelFetch(u_back, texel, 0).r);
+  float zs = view_depth(texel);
+  float d = z * (1.0 - z / zs);
+  front = d;
 #endif
-    float db = zb > zs && zb < 1e29 ? z * (1.0 - z / zb) : 1e30;
-    back = db;
-    valid = db >= -h;
-    if (valid) return clamp((min(h, db) - max(-h, d)) / (2.0 * h), 0.0, 1.0);
-  }
   valid = d >= -h;
-  if (!valid && u_connect > 0.0) {
+#if TL_CONNECT
+  if (!valid) {
     float dist = distance(view_point(vec2(texel) + 0.5, zs), view_point(center_px, z));
     solid = clamp(u_connect - dist / u_radius, 0.0, 1.0);
   }
+#endif
   return clamp((h - d) / (2.0 * h), 0.0, 1.0);
 }
 
@@ -131,11 +140,11 @@ float pair_value(vec2 c, float z, float r_px, vec2 p, float w1, float w2) {
   float f1 = line_share(c, z, r_px, p, v1, g1, d1, b1, h);
   float f2 = line_share(c, z, r_px, -p, v2, g2, d2, b2, h);
   if (v1 && v2) {
-    if (u_plane_prior != 0) {
-      float margin = u_prior_margin * h;
-      if (d1 < -d2 - margin) f1 = union_share(d1, b1, -d2, h);
-      if (d2 < -d1 - margin) f2 = union_share(d2, b2, -d1, h);
-    }
+#if TL_PLANE_PRIOR
+    float margin = u_prior_margin * h;
+    if (d1 < -d2 - margin) f1 = union_share(d1, b1, -d2, h);
+    if (d2 < -d1 - margin) f2 = union_share(d2, b2, -d1, h);
+#endif
     return w1 * f1 + w2 * f2;
   }
   float a1 = v1 ? f1 : mix(v2 ? 1.0 - f2 : 0.5, 1.0, g1);
@@ -187,20 +196,19 @@ void main() {
 #else
   int t = u_tile_size;
   int k = (pix.y % t) * t + (pix.x % t);
-  if (u_stratum_pairs > 0) {
-    // One pair a ring of equal volume, this pixel's own radii and angle; no centre sample.
-    float w = 0.5 / float(u_stratum_pairs);
-    for (int i = 0; i < u_stratum_pairs; ++i)
-      ao += pair_value(c, z, r_px, u_strata[k * u_stratum_pairs + i], w, w);
-    o_ao = vec4(ao, 1.0, 1.0, z);
-    return;
-  }
+#if TL_STRATA
+  // One pair a ring of equal volume, this pixel's own radii and angle; no centre sample.
+  float w = 0.5 / float(u_stratum_pairs);
+  for (int i = 0; i < u_stratum_pairs; ++i)
+    ao += pair_value(c, z, r_px, u_strata[k * u_stratum_pairs + i], w, w);
+#else
   float a = u_tile[k];
   mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
   ao = 0.5 * u_weights[0];
   for (int i = 0; i < u_pairs; ++i) {
     ao += pair_value(c, z, r_px, rot * u_points[1 + 2 * i], u_weights[1 + 2 * i], u_weights[2 + 2 * i]);
   }
+#endif
 #endif
   o_ao = vec4(ao, 1.0, 1.0, z);
 }
