@@ -150,7 +150,7 @@ class ModernBackend final : public core::Backend {
       std::function<void(GLuint)> write_shadows;
       if (shadows) {
         write_shadows = [&](GLuint target) {
-          mask_.draw(plan, prepass_.depth_texture(), cascades_.depth_array(), target, &frame,
+          mask_.draw(plan, prepass_.depth_texture(), cascades_.depth_array(), ssao_.raw(), &frame,
                      req.time_passes);
           if (drop)
             drop_.draw_mask(plan, prepass_.depth_texture(), target, &frame, req.time_passes);

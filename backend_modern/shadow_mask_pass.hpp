@@ -17,14 +17,20 @@ class ShadowMaskPass {
   explicit ShadowMaskPass(GlDevice& d) : d_(d) {}
   ~ShadowMaskPass();
   core::Status init();
-  // Draws into `target`'s g channel only (colour mask), full screen.
+  // Draws into the texture `target`'s g and a channels only (colour mask), full screen: the
+  // first look everywhere, then the retake where its taps disagreed.
   void draw(const core::FramePlan& plan, GLuint depth_texture, GLuint shadow_array, GLuint target,
             core::Frame* frame, bool time_passes);
 
  private:
   GlDevice& d_;
-  GLuint programs_[2] = {0, 0};  // [0] the rotated taps, [1] the grid
+  // Draws into `target` and this pass's marks (a depth texture of the frame's size).
+  void ensure(GLuint target, int width, int height);
+  void set_uniforms(GLuint program, const core::FramePlan& plan);  // and uses it
+  GLuint programs_[2][2] = {};  // [retake][grid]: [0] the first look, [1] the retake
   GLuint vao_ = 0;
+  GLuint fbo_ = 0, marks_ = 0, target_ = 0;
+  int width_ = 0, height_ = 0;
 };
 
 }  // namespace twinlight::modern

@@ -16,7 +16,7 @@
 //    ShadowPlan::pcf_taps, rotated by the pixel's angle in the 4x4 tile, equally weighted; the
 //    bilateral filter after this pass removes the noise. Either way, where the first taps
 //    disagree (a penumbra, or a quad across two surfaces) the slope is taken again from the
-//    pixel's own surface and the taps are retaken with it.
+//    pixel's own surface and the taps are retaken with it, in a second draw (TL_RETAKE).
 layout(binding = 0) uniform sampler2D u_depth;               // window depth of the pre-pass
 layout(binding = 1) uniform sampler2DArrayShadow u_shadow;  // one layer per cascade
 
@@ -27,6 +27,11 @@ layout(location = 3) uniform vec4 u_pcf_weights;
 layout(location = 4) uniform float u_far_split[8];
 layout(location = 12) uniform vec3 u_bias[8];  // min, max, static (the map's depth units)
 layout(location = 20) uniform mat4 u_view_to_shadow[8];
+// TL_RETAKE (a define): 0 the first look, which writes the first taps and marks in its depth
+// target the pixels whose taps disagree; 1 the retake, drawn with a depth test that passes only
+// those. Apart, the retake's few pixels run without the whole screen: a SIMD rasteriser that
+// masks lanes (llvmpipe) ran the branch for every pixel, and a GPU gets the penumbra in full
+// waves.
 // TL_GRID (a define, one program a filter): 1 the grid, 0 the rotated taps. Chosen when the
 // program is built so that a pixel runs only its own filter's taps: a uniform branch would
 // run both on a SIMD rasteriser that masks lanes (llvmpipe).
@@ -133,25 +138,32 @@ void main() {
   vec2 slope = vec2(0.0);
   float bias = b.z;
   if (!border && plane_slope(dx, dy, slope)) bias = slope_bias(slope, b);
-  float lit = 1.0;  // the sky, and beyond the last cascade
-  if (d < 1.0 && c < u_cascades) {
-    float a = u_pcf_tile[(pix.y & 3) * 4 + (pix.x & 3)];
-    mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
-    float first = first_taps(s, ci, slope, bias, rot);
-    lit = first;
-    if (first > 0.0 && first < 1.0) {
-      vec2 own;
-      if (plane_slope(surface_step(pix, d, ivec2(1, 0), s, size, ci),
-                      surface_step(pix, d, ivec2(0, 1), s, size, ci), own)) {
-        slope = own;
-        bias = slope_bias(slope, b);
-      }
-#if TL_GRID
-      lit = grid_taps(s, ci, slope, bias);
-#else
-      lit = first_taps(s, ci, slope, bias, rot);
-#endif
-    }
+  float a = u_pcf_tile[(pix.y & 3) * 4 + (pix.x & 3)];
+  mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
+#if TL_RETAKE
+  // Only pixels the first look marked reach here: the depth test against its marks skips every
+  // other block before the shader runs.
+  vec2 own;
+  if (plane_slope(surface_step(pix, d, ivec2(1, 0), s, size, ci),
+                  surface_step(pix, d, ivec2(0, 1), s, size, ci), own)) {
+    slope = own;
+    bias = slope_bias(slope, b);
   }
+#if TL_GRID
+  float lit = grid_taps(s, ci, slope, bias);
+#else
+  float lit = first_taps(s, ci, slope, bias, rot);
+#endif
+  o_mask = vec4(lit, lit, lit, z);  // g only (colour mask): a is the first look's
+#else
+  float lit = 1.0;  // the sky, and beyond the last cascade
+  bool penumbra = false;
+  if (d < 1.0 && c < u_cascades) {
+    lit = first_taps(s, ci, slope, bias, rot);
+    penumbra = lit > 0.0 && lit < 1.0;
+  }
+  // The mark the retake's depth test reads: 0 where the first taps disagree.
+  gl_FragDepth = penumbra ? 0.0 : 1.0;
   o_mask = vec4(lit, lit, lit, d < 1.0 ? z : 1e30);
+#endif
 }
