@@ -58,8 +58,15 @@ void ForwardPass::draw(const core::FramePlan& plan, const MeshCache& meshes, Dra
   auto& gl = d_.gl;
   const bool multi = plan.submission == core::Submission::kMultiDraw;
   const GLuint prog = multi ? multi_[with_aovs] : with_aovs ? with_aovs_ : color_only_;
-  d_.begin_pass({.framebuffer = targets.fbo(), .width = plan.width, .height = plan.height,
-                 .depth_test = true});
+  // Over the pre-pass's depth each pixel passes for its nearest surface only, so it is shaded
+  // once (both vertex shaders' gl_Position is invariant: the same depths, bit for bit).
+  const bool prefilled = targets.depth_prefilled();
+  d_.begin_pass({.framebuffer = targets.fbo(),
+                 .width = plan.width,
+                 .height = plan.height,
+                 .depth_test = true,
+                 .depth_func = GLenum(prefilled ? GL_LEQUAL : GL_LESS),
+                 .depth_write = !prefilled});
   targets.select(with_aovs);
   targets.clear(with_aovs);
   gl.UseProgram(prog);

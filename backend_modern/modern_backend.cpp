@@ -162,6 +162,7 @@ class ModernBackend final : public core::Backend {
     forward_.set_shadow(shadows ? ssao_.filtered() : 0);
     if (query) queries_.read(plan, &frame);
     forward_.set_visible(query ? &queries_.visible() : nullptr);
+    targets_.use_depth(prepassed ? prepass_.depth_texture() : 0);
     {
       PassTimer t(d_, &frame, core::Pass::kMain, req.time_passes);
       forward_.draw(plan, meshes_, stream_, textures_, targets_, keep, ao, aovs);

@@ -28,8 +28,18 @@ void RenderTargets::ensure(int width, int height) {
   gl.CreateRenderbuffers(1, &depth_);
   gl.NamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, width, height);
   gl.NamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  prepass_depth_ = 0;
   width_ = width;
   height_ = height;
+}
+
+void RenderTargets::use_depth(GLuint prepass_depth) {
+  if (prepass_depth == prepass_depth_) return;
+  if (prepass_depth)
+    d_.gl.NamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, prepass_depth, 0);
+  else
+    d_.gl.NamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  prepass_depth_ = prepass_depth;
 }
 
 void RenderTargets::select(bool with_aovs) {
@@ -47,6 +57,7 @@ void RenderTargets::clear(bool with_aovs) {
     for (int i = 1; i < kAttachmentCount; ++i)
       d_.gl.ClearNamedFramebufferfv(fbo_, GL_COLOR, i, zero);
   }
+  if (prepass_depth_) return;
   const float one = 1.0f;
   d_.gl.ClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &one);
 }

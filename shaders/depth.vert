@@ -21,6 +21,9 @@ layout(location = 3) uniform int u_world = 0;  // 1: cascades (model matrix, coo
 layout(location = 0) uniform mat4 u_model_view;
 #endif
 
+// The main pass tests against the pre-pass's depth: both compute it the same way, bit for bit.
+invariant gl_Position;
+
 void main() {
 #if defined(TL_MULTI_DRAW) && TL_MULTI_DRAW
   mat4 model_view = u_world != 0 ? a_model : a_model_view;

@@ -25,6 +25,9 @@ out vec3 v_normal_view;
 out vec3 v_position_view;
 out vec2 v_uv;
 
+// The main pass tests against the pre-pass's depth: both compute it the same way, bit for bit.
+invariant gl_Position;
+
 void main() {
 #if defined(TL_MULTI_DRAW) && TL_MULTI_DRAW
   mat4 model_view = a_model_view;
