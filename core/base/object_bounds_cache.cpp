@@ -32,9 +32,13 @@ void ObjectBoundsCache::rebuild(const Scene& scene) {
   const size_t n = scene.objects.size();
   mesh_.resize(n);
   world_.resize(n);
+  material_.resize(n);
+  cookie_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     mesh_[i] = scene.objects[i].mesh;
     world_[i] = scene.objects[i].world;
+    material_[i] = scene.objects[i].material;
+    cookie_[i] = scene.objects[i].shadow_cookie;
   }
   bounds_ = object_bounds(scene);
   valid_ = true;
@@ -54,15 +58,21 @@ const BoundsSoA& ObjectBoundsCache::update(const Scene& scene) {
     return bounds_;
   }
   rebuilt_ = false;
+  bool repainted = false;
   for (size_t i = 0; i < mesh_.size(); ++i) {
     const Object& o = scene.objects[i];
+    if (material_[i] != o.material || cookie_[i] != uint8_t(o.shadow_cookie)) {
+      material_[i] = o.material;
+      cookie_[i] = o.shadow_cookie;
+      repainted = true;
+    }
     if (mesh_[i] == o.mesh && same_bits(world_[i], o.world)) continue;
     mesh_[i] = o.mesh;
     world_[i] = o.world;
     bounds_.set(i, transform_bounds(scene.meshes[o.mesh].bounds, o.world));
     moved_.push_back(uint32_t(i));
   }
-  if (!moved_.empty()) ++version_;
+  if (!moved_.empty() || repainted) ++version_;
   return bounds_;
 }
 

@@ -1,8 +1,8 @@
 #include "core/plan/batch_culling.hpp"
 
 #include <cmath>
+#include <utility>
 
-#include "core/plan/static_batch_cache.hpp"
 
 namespace twinlight::core {
 
@@ -16,10 +16,10 @@ std::vector<int> batches_in_clip(const StaticBatches& batches, const std::vector
   return out;
 }
 
-LegacyBatchPlan plan_legacy_batches(const Scene& scene, const BatchView& view,
-                                    const LegacyShadowPlan& sun, const StaticBatchSettings& settings) {
+LegacyBatchPlan plan_legacy_batches(const Scene& scene, std::shared_ptr<const StaticBatches> batches,
+                                    const BatchView& view, const LegacyShadowPlan& sun) {
   LegacyBatchPlan p;
-  p.batches = cached_static_batches(scene, settings);
+  p.batches = std::move(batches);
   const StaticBatches& s = *p.batches;
   const size_t n = s.batches.size();
   std::vector<uint8_t> keep(n, 1);

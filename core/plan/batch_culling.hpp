@@ -40,7 +40,8 @@ struct BatchView {
 std::vector<int> batches_in_clip(const StaticBatches& batches, const std::vector<int>& list,
                                  const glm::mat4& clip_from_world);
 
-LegacyBatchPlan plan_legacy_batches(const Scene& scene, const BatchView& view,
-                                    const LegacyShadowPlan& sun, const StaticBatchSettings& settings);
+// `batches`: the scene's (cached_static_batches, or a PlanCache's StaticBatchCache).
+LegacyBatchPlan plan_legacy_batches(const Scene& scene, std::shared_ptr<const StaticBatches> batches,
+                                    const BatchView& view, const LegacyShadowPlan& sun);
 
 }  // namespace twinlight::core

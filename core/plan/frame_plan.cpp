@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -233,7 +234,9 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
     if (settings.legacy_batches.enabled) {
       const BatchView bv{&camera, p.view, p.view_projection, settings.height,
                          settings.main_contribution_px};
-      p.legacy_batches = plan_legacy_batches(scene, bv, p.legacy_shadow, settings.legacy_batches);
+      auto batches = cache ? cache->batches.get(scene, settings.legacy_batches, cache->bounds.version())
+                           : cached_static_batches(scene, settings.legacy_batches);
+      p.legacy_batches = plan_legacy_batches(scene, std::move(batches), bv, p.legacy_shadow);
     }
   }
   if (settings.drop_shadow) p.drop_shadow = plan_drop_shadow(scene, p.view);

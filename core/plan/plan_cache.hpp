@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/base/object_bounds_cache.hpp"
+#include "core/plan/static_batch_cache.hpp"
 #include "core/sh/lookup_table_cache.hpp"
 #include "core/shadows/legacy_scene_box_cache.hpp"
 #include "core/shadows/shadow_caster_cache.hpp"
@@ -16,6 +17,7 @@ struct PlanCache {
   ObjectBoundsCache bounds;             // the objects' world bounds
   LegacySceneBoxCache legacy_scene_box;  // the legacy map's light-space box of the scene
   LookupTableCache tables;              // the legacy sphere tables and sun cubes
+  StaticBatchCache batches;             // the legacy batches, while the objects stay the same
 };
 
 }  // namespace twinlight::core

@@ -58,4 +58,24 @@ std::shared_ptr<const StaticBatches> cached_static_batches(const Scene& scene,
   return built;
 }
 
+std::shared_ptr<const StaticBatches> StaticBatchCache::get(const Scene& scene,
+                                                           const StaticBatchSettings& settings,
+                                                           uint64_t objects_version) {
+  const bool same = batches_ && revision_ == scene.geometry_revision &&
+                    version_ == objects_version && objects_ == scene.objects.size() &&
+                    materials_ == scene.materials.size() && volumes_ == scene.volumes.size() &&
+                    drop_shadow_ == scene.drop_shadow.has_value() &&
+                    cell_size_ == settings.cell_size;
+  if (same) return batches_;
+  batches_ = cached_static_batches(scene, settings);
+  revision_ = scene.geometry_revision;
+  version_ = objects_version;
+  objects_ = scene.objects.size();
+  materials_ = scene.materials.size();
+  volumes_ = scene.volumes.size();
+  drop_shadow_ = scene.drop_shadow.has_value();
+  cell_size_ = settings.cell_size;
+  return batches_;
+}
+
 }  // namespace twinlight::core

@@ -5,6 +5,7 @@
 // so an object moved between frames is rebatched even where the revision was not bumped.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "core/plan/static_batches.hpp"
@@ -14,5 +15,22 @@ namespace twinlight::core {
 // Thread-safe; keeps the last few scenes' batches.
 std::shared_ptr<const StaticBatches> cached_static_batches(const Scene& scene,
                                                            const StaticBatchSettings& settings);
+
+// A PlanCache's hold on its scene's batches. While `objects_version` (ObjectBoundsCache::version,
+// which follows every object's mesh, matrix, material and cookie) and the rest of the key stay
+// the same, the batches are returned without hashing the objects again; otherwise
+// cached_static_batches decides.
+class StaticBatchCache {
+ public:
+  std::shared_ptr<const StaticBatches> get(const Scene& scene, const StaticBatchSettings& settings,
+                                           uint64_t objects_version);
+
+ private:
+  uint64_t revision_ = 0, version_ = 0;
+  size_t objects_ = 0, materials_ = 0, volumes_ = 0;
+  bool drop_shadow_ = false;
+  float cell_size_ = 0.0f;
+  std::shared_ptr<const StaticBatches> batches_;
+};
 
 }  // namespace twinlight::core

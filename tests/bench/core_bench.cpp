@@ -129,12 +129,15 @@ const core::Scene& town_116k() {
 
 // plan_frame over a town, with shadows (3 cascades, alternation through a cache, as a running
 // game plans it) or without; planned for both backends (0), for the modern one alone (1, what
-// `twinlight render --backend modern` plans) and for the legacy one alone (2).
+// `twinlight render --backend modern` plans) and for the legacy one alone (2). The first frame,
+// which fills the cache (the legacy batches, the bounds, the tables), is planned before the
+// clock starts: what is timed is a running game's frame.
 void bench_plan_town(benchmark::State& state, const core::Scene& s) {
   core::PlanSettings ps;
   ps.shadows.enabled = state.range(0) != 0;
   ps.target = core::PlanTarget(state.range(1));
   core::PlanCache cache;
+  benchmark::DoNotOptimize(core::plan_frame(s, s.camera, ps, &cache));
   for (auto _ : state) benchmark::DoNotOptimize(core::plan_frame(s, s.camera, ps, &cache));
   state.counters["objects"] = double(s.objects.size());
 }
@@ -153,6 +156,7 @@ void bench_plan_town_turning(benchmark::State& state, const core::Scene& s) {
     cameras[k].target =
         s.camera.position + glm::vec3(turn * glm::vec4(s.camera.target - s.camera.position, 0));
   }
+  for (const core::Camera& c : cameras) benchmark::DoNotOptimize(core::plan_frame(s, c, ps, &cache));
   int frame = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(core::plan_frame(s, cameras[frame++ % 2], ps, &cache));

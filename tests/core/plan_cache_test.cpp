@@ -1,7 +1,7 @@
 // PlanCache (core/plan/plan_cache.hpp): a plan made with the cache equals, field by field and
-// exactly, the plan made without it, across frames that change nothing, a camera move, a moved
-// object, a turned sun, another rig, other meshes and another scene given to the same cache.
-// The reference plans share the cascades' alternation through their own ShadowCasterCache, fed the
+// exactly, the plan made without it (the legacy batches included), across frames that change
+// nothing, a camera move, a moved, repainted or cookie-toggled object, a turned sun, another rig,
+// other meshes and another scene given to the same cache. The reference plans share the cascades' alternation through their own ShadowCasterCache, fed the
 // same frames, so both sides alternate alike.
 #include <cmath>
 #include <cstring>
@@ -143,6 +143,22 @@ void expect_same_plan(const FramePlan& a, const FramePlan& b) {
   expect_same_cube(a.sun_cube_aov, b.sun_cube_aov, "sun_cube_aov");
   EXPECT_EQ(a.sun_combiner_scale, b.sun_combiner_scale);
 
+  const LegacyBatchPlan &ba = a.legacy_batches, &bb = b.legacy_batches;
+  ASSERT_EQ(ba.batches == nullptr, bb.batches == nullptr);
+  if (ba.batches) {
+    EXPECT_EQ(ba.batches->batch_of_object, bb.batches->batch_of_object);
+    ASSERT_EQ(ba.batches->batches.size(), bb.batches->batches.size());
+    for (size_t k = 0; k < ba.batches->batches.size(); ++k) {
+      const StaticBatch &x = ba.batches->batches[k], &y = bb.batches->batches[k];
+      EXPECT_EQ(x.material, y.material) << k;
+      EXPECT_EQ(x.objects, y.objects) << k;
+      EXPECT_TRUE(x.geometry.positions == y.geometry.positions) << k;
+    }
+  }
+  ASSERT_EQ(ba.main.size(), bb.main.size());
+  for (size_t d = 0; d < ba.main.size(); ++d) expect_same_draw(ba.main[d], bb.main[d], d);
+  EXPECT_EQ(ba.sun_map, bb.sun_map);
+
   ASSERT_EQ(a.draws.size(), b.draws.size());
   for (size_t d = 0; d < a.draws.size(); ++d) expect_same_draw(a.draws[d], b.draws[d], d);
   EXPECT_EQ(a.main_culling.drawn, b.main_culling.drawn);
@@ -194,6 +210,12 @@ TEST(PlanCache, cached_plan_equals_the_uncached_one_across_camera_and_scene_chan
     w.frame(town, moved, "one object moved");
     town.objects[9].mesh = town.objects[8].mesh;
     w.frame(town, moved, "one object's mesh swapped");
+    // The legacy batches follow what a revision bump does not announce either.
+    ASSERT_GT(town.materials.size(), 1u);
+    town.objects[3].material = (town.objects[3].material + 1) % int(town.materials.size());
+    w.frame(town, moved, "one object repainted");
+    town.objects[4].shadow_cookie = !town.objects[4].shadow_cookie;
+    w.frame(town, moved, "one object's shadow cookie toggled");
     town.sun.from = glm::normalize(town.sun.from + glm::vec3(0.1f, 0.0f, 0.0f));
     w.frame(town, moved, "sun turned");
     town.light_rig.axes[RigDesc::kPosY] += glm::vec3(0.2f);
