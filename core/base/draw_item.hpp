@@ -8,13 +8,17 @@ namespace twinlight::core {
 
 struct DrawItem {
   // User-provided, so that a vector of them (one per object, every frame) is not zeroed before
-  // the member initialisers run.
-  DrawItem() {}  // NOLINT(modernize-use-equals-default)
+  // the member initialisers run. The matrices start as identities.
+  DrawItem() : model(1.0f), model_view(1.0f), normal_view(1.0f), query_box_view(1.0f) {}
+  // For plan_frame's loop over every object, which writes the matrices itself: they are left
+  // unset here. Four dead 64-byte stores per object were a third of planning 10k objects.
+  struct Unset {};
+  explicit DrawItem(Unset) {}
   int object = 0;
   int mesh = 0;
-  glm::mat4 model{1.0f};
-  glm::mat4 model_view{1.0f};
-  glm::mat3 normal_view{1.0f};  // inverse transpose of model_view's 3x3
+  glm::mat4 model;
+  glm::mat4 model_view;
+  glm::mat3 normal_view;  // inverse transpose of model_view's 3x3
   glm::vec3 albedo{0.8f};
   int texture = -1;  // base colour, index into *FramePlan::textures (multiplies albedo), or -1
   bool shadow_cookie = false;  // baked to the near plane of every shadow map (Object)
@@ -24,7 +28,7 @@ struct DrawItem {
   // The occlusion query's box: the unit cube [-1, 1]^3 to view space (the world bounds, grown by
   // 1 % and 1 cm so that the box never lies behind its own surface), and whether to query at all
   // (not when the camera's near plane could cut the box: then it is taken as visible).
-  glm::mat4 query_box_view{1.0f};
+  glm::mat4 query_box_view;
   bool query = false;
 };
 

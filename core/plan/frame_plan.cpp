@@ -55,7 +55,7 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
   const Lanes v[4] = {lanes(view[0]), lanes(view[1]), lanes(view[2]), lanes(view[3])};
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
-    DrawItem& d = draws.emplace_back();
+    DrawItem& d = draws.emplace_back(DrawItem::Unset{});
     d.object = static_cast<int>(i);
     d.mesh = o.mesh;
     d.model = o.world;
@@ -66,7 +66,11 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
     // A texture without coordinates cannot be sampled: the factor alone is the albedo.
     if (!has_uvs.at(o.mesh)) d.texture = -1;
     d.main_visible = keep[i] != 0;
-    if (!d.main_visible) continue;
+    if (!d.main_visible) {
+      d.model_view = d.query_box_view = glm::mat4(1.0f);
+      d.normal_view = glm::mat3(1.0f);
+      continue;
+    }
     Lanes mv[4];
     mul(v, d.model, mv);  // view * model
     d.model_view = glm::mat4(to_vec4(mv[0]), to_vec4(mv[1]), to_vec4(mv[2]), to_vec4(mv[3]));
