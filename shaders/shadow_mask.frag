@@ -17,6 +17,12 @@
 //    bilateral filter after this pass removes the noise. Either way, where the first taps
 //    disagree (a penumbra, or a quad across two surfaces) the slope is taken again from the
 //    pixel's own surface and the taps are retaken with it, in a second draw (TL_RETAKE).
+#ifndef TL_GRID
+#define TL_GRID 0
+#endif
+#ifndef TL_RETAKE
+#define TL_RETAKE 0
+#endif
 layout(binding = 0) uniform sampler2D u_depth;               // window depth of the pre-pass
 layout(binding = 1) uniform sampler2DArrayShadow u_shadow;  // one layer per cascade
 
