@@ -66,16 +66,15 @@ void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& mesh
   const GLuint prog = multi ? multi_ : program_;
   gl.UseProgram(prog);
   gl.ProgramUniformMatrix4fv(prog, 1, 1, GL_FALSE, glm::value_ptr(plan.projection));
-  gl.ProgramUniform1i(prog, 2, 0);  // u_depth_mode: plain
   gl.BindVertexArray(meshes.vao());
   if (multi) {
-    gl.ProgramUniform1i(prog, 3, 0);  // u_world: the model-view
     slots_.clear();
     for (size_t i = 0; i < plan.draws.size(); ++i) {
       if (plan.draws[i].main_visible) slots_.push_back(int(i));  // main-camera culling (core)
     }
     stream.draw(plan, meshes, slots_);
   } else {
+    gl.ProgramUniform1i(prog, 2, 0);  // u_depth_mode: plain (the multi-draw variant has none)
     for (const core::DrawItem& d : plan.draws) {
       if (!d.main_visible) continue;  // main-camera culling (core)
       gl.ProgramUniformMatrix4fv(prog, 0, 1, GL_FALSE, glm::value_ptr(d.model_view));

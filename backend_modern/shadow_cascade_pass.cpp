@@ -8,7 +8,7 @@ namespace twinlight::modern {
 namespace {
 
 // Uniform locations fixed by layout(location) in depth.vert.
-enum : GLint { kModelView = 0, kProjection = 1, kDepthMode = 2, kWorld = 3 };
+enum : GLint { kModelView = 0, kProjection = 1, kDepthMode = 2 };
 enum : GLint { kPlain = 0, kVertexClamp = 1, kCookie = 2 };
 
 
@@ -24,7 +24,7 @@ core::Status ShadowCascadePass::init() {
   auto p = build_program(d_, "depth.vert", "depth.frag", "");
   if (!p) return p.error();
   program_ = *p;
-  auto m = build_program(d_, "depth.vert", "depth.frag", "#define TL_MULTI_DRAW 1\n");
+  auto m = build_program(d_, "depth.vert", "depth.frag", "#define TL_MULTI_DRAW 1\n#define TL_WORLD 1\n");
   if (!m) return m.error();
   multi_ = *m;
   return {};
@@ -69,7 +69,6 @@ void ShadowCascadePass::draw(const core::FramePlan& plan, const MeshCache& meshe
   gl.BindVertexArray(meshes.vao());
   if (multi) {
     // Cookies are flattened per draw in depth.vert, from the per-draw buffer.
-    gl.ProgramUniform1i(prog, kWorld, 1);
     gl.ProgramUniform1i(prog, kDepthMode, vertex_clamp ? kVertexClamp : kPlain);
   }
   const float one = 1.0f;
