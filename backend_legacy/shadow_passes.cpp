@@ -41,12 +41,17 @@ void drop_shadow_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayL
   gl.Enable(GL_CLIP_PLANE0);
   gl.Enable(GL_CLIP_PLANE1);
   gl.Color4f(1, 1, 1, 1);
+  // Only where the box can darken: elsewhere the lookup reads lit and the blend keeps the pixel.
+  const glm::ivec4 r = p.screen_rect;
+  gl.Enable(GL_SCISSOR_TEST);
+  gl.Scissor(r.x, r.y, r.z - r.x, r.w - r.y);
   for (const core::DrawItem& item : plan.draws) {
     if (!item.main_visible) continue;
     if (!std::binary_search(p.receivers.begin(), p.receivers.end(), item.object)) continue;
     gl.LoadMatrixf(&item.model_view[0][0]);
     lists.call(item.mesh);
   }
+  gl.Disable(GL_SCISSOR_TEST);
   gl.LoadIdentity();
   gl.Disable(GL_CLIP_PLANE0);
   gl.Disable(GL_CLIP_PLANE1);

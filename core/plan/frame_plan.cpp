@@ -243,7 +243,11 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
       p.legacy_batches = plan_legacy_batches(scene, std::move(batches), bv, p.legacy_shadow);
     }
   }
-  if (settings.drop_shadow) p.drop_shadow = plan_drop_shadow(scene, p.view);
+  if (settings.drop_shadow) {
+    p.drop_shadow = plan_drop_shadow(scene, p.view);
+    p.drop_shadow.screen_rect =
+        drop_shadow_screen_rect(p.drop_shadow, p.projection, settings.width, settings.height);
+  }
   if (settings.volumes) p.volumes = plan_volumes(scene, p.view);
   if (settings.volumes && legacy) {
     p.vertex_blend = plan_vertex_blend(scene, p.draws, bounds);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -115,6 +116,29 @@ DropShadowPlan plan_drop_shadow(const Scene& scene, const glm::mat4& view) {
   p.clip_bottom_view = glm::transpose(inv_view) * glm::vec4(0, 1, 0, -box->bottom_y);
   p.clip_top_view = glm::transpose(inv_view) * glm::vec4(0, -1, 0, box->top_y);
   return p;
+}
+
+glm::ivec4 drop_shadow_screen_rect(const DropShadowPlan& p, const glm::mat4& projection,
+                                   int width, int height) {
+  const glm::ivec4 all(0, 0, width, height);
+  if (!p.enabled) return all;
+  const float g = 1.0f + 4.0f / float(std::max(p.resolution, 1));  // two texels of [-1, 1]
+  glm::vec2 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec4 corner((c & 1) ? g : -g, (c & 2) ? g : -g, (c & 4) ? 1.0f : -1.0f, 1.0f);
+    const glm::vec4 clip = projection * (p.box_model_view * corner);
+    if (!(clip.w > 1e-6f) || clip.z < -clip.w) return all;  // behind the near plane
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    lo = glm::min(lo, ndc);
+    hi = glm::max(hi, ndc);
+  }
+  const glm::vec2 size{float(width), float(height)};
+  // One pixel more each way: a pixel whose centre lies just outside may still be covered.
+  const glm::vec2 a = glm::floor((lo * 0.5f + 0.5f) * size) - 1.0f;
+  const glm::vec2 b = glm::ceil((hi * 0.5f + 0.5f) * size) + 1.0f;
+  const glm::vec2 x0 = glm::clamp(a, glm::vec2(0.0f), size);
+  const glm::vec2 x1 = glm::clamp(b, x0, size);
+  return {int(x0.x), int(x0.y), int(x1.x), int(x1.y)};
 }
 
 }  // namespace twinlight::core

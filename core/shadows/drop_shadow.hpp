@@ -58,9 +58,18 @@ struct DropShadowPlan {
   glm::mat4 box_model_view{1.0f};            // the unit cube [-1, 1]^3 -> the box, in view space
   std::array<glm::vec4, 4> texgen_planes{};  // eye space -> [0, 1]^3 map coords (S, T, R, Q)
   glm::vec4 clip_bottom_view{0.0f}, clip_top_view{0.0f};  // eye planes, >= 0 inside the thickness
+  // The pixels the box can darken, [x0, y0) to [x1, y1) in window coordinates (origin bottom
+  // left), for a scissor: outside them every receiver reads the map's lit border. The box grown
+  // by two map texels (the filter's reach), projected; the whole frame when a corner of it lies
+  // behind the camera's near plane.
+  glm::ivec4 screen_rect{0};
 };
 
 DropShadowPlan plan_drop_shadow(const Scene& scene, const glm::mat4& view);
+
+// DropShadowPlan::screen_rect for a frame of `width` x `height` seen through `projection`.
+glm::ivec4 drop_shadow_screen_rect(const DropShadowPlan& p, const glm::mat4& projection,
+                                   int width, int height);
 
 // Rows of `m` as eye-linear texgen planes (S, T, R, Q).
 std::array<glm::vec4, 4> matrix_rows(const glm::mat4& m);

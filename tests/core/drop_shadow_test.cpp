@@ -105,5 +105,42 @@ TEST(DropShadow, scene_file_drop_shadow_is_read_into_the_scene_and_planned) {
   EXPECT_FALSE(plan_frame(*r, r->camera, off).drop_shadow.enabled);
 }
 
+TEST(DropShadow, screen_rect_holds_the_box_and_is_the_whole_frame_from_inside_it) {
+  const Scene scene = make_builtin_scene("default").value();
+  PlanSettings ps;
+  ps.width = 640;
+  ps.height = 480;
+  const FramePlan plan = plan_frame(scene, scene.camera, ps);
+  ASSERT_TRUE(plan.drop_shadow.enabled);
+  const glm::ivec4 r = plan.drop_shadow.screen_rect;
+  std::printf("rect [%d, %d] to [%d, %d]\n", r.x, r.y, r.z, r.w);
+  EXPECT_GE(r.x, 0);
+  EXPECT_GE(r.y, 0);
+  EXPECT_LE(r.z, 640);
+  EXPECT_LE(r.w, 480);
+  // Every corner of the box (and its ground point) projects inside.
+  for (int c = 0; c < 9; ++c) {
+    const glm::vec4 local = c < 8 ? glm::vec4((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1, 1)
+                                  : glm::vec4(glm::vec3(plan.drop_shadow.view_to_box *
+                                                        plan.view *
+                                                        glm::vec4(plan.drop_shadow.box.ground.point, 1)),
+                                              1);
+    const glm::vec4 clip = plan.projection * (plan.drop_shadow.box_model_view * local);
+    const glm::vec2 px = (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * glm::vec2(640, 480);
+    EXPECT_GE(px.x, float(r.x)) << c;
+    EXPECT_LE(px.x, float(r.z)) << c;
+    EXPECT_GE(px.y, float(r.y)) << c;
+    EXPECT_LE(px.y, float(r.w)) << c;
+  }
+  EXPECT_LT((r.z - r.x) * (r.w - r.y), 640 * 480 / 10);
+  // A camera standing in the box sees it around and behind itself: the whole frame.
+  Camera inside = scene.camera;
+  inside.position = plan.drop_shadow.box.ground.point + glm::vec3(0.0f, 0.3f, 0.0f);
+  inside.target = inside.position + glm::vec3(0.0f, 0.0f, -1.0f);
+  const FramePlan near = plan_frame(scene, inside, ps);
+  ASSERT_TRUE(near.drop_shadow.enabled);
+  EXPECT_EQ(near.drop_shadow.screen_rect, glm::ivec4(0, 0, 640, 480));
+}
+
 }  // namespace
 }  // namespace twinlight::core

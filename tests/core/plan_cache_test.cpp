@@ -132,6 +132,7 @@ void expect_same_plan(const FramePlan& a, const FramePlan& b) {
   EXPECT_EQ(a.drop_shadow.enabled, b.drop_shadow.enabled);
   EXPECT_EQ(a.drop_shadow.receivers, b.drop_shadow.receivers);
   EXPECT_BITS(a.drop_shadow.box_model_view, b.drop_shadow.box_model_view);
+  EXPECT_EQ(a.drop_shadow.screen_rect, b.drop_shadow.screen_rect);
 
   expect_same_lut(a.ambient_lut_aov, b.ambient_lut_aov, "ambient_lut_aov");
   expect_same_lut(a.ambient_lut_color, b.ambient_lut_color, "ambient_lut_color");

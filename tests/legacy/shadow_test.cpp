@@ -240,6 +240,33 @@ TEST_P(DropShadow, shows_inside_world_shadow) {
 
 INSTANTIATE_TEST_SUITE_P(Backends, DropShadow, ::testing::Values("legacy", "modern"));
 
+// The legacy overlay is scissored to DropShadowPlan::screen_rect (core): the frame is the same,
+// colour and shadow AOV byte for byte, as with the scissor at the whole frame, and the rectangle
+// is a part of the frame.
+TEST(LegacyDropShadow, the_scissor_to_the_box_on_screen_changes_no_pixel) {
+  platform::Session s = open_or_fail("legacy", "osmesa", kW, kH);
+  // `most`: the rectangle's largest share of the frame (the overhang scene's box is near).
+  auto check = [&](const core::Scene& scene, const char* name, double most) {
+    SCOPED_TRACE(name);
+    const core::FramePlan cut = plan_of(scene, true);
+    ASSERT_TRUE(cut.drop_shadow.enabled);
+    core::FramePlan whole = cut;
+    whole.drop_shadow.screen_rect = glm::ivec4(0, 0, kW, kH);
+    const glm::ivec4 r = cut.drop_shadow.screen_rect;
+    const double share = double(r.z - r.x) * double(r.w - r.y) / (double(kW) * kH);
+    std::printf("%s: the box's rectangle [%d, %d] to [%d, %d], %.1f %% of the frame\n", name, r.x,
+                r.y, r.z, r.w, 100.0 * share);
+    EXPECT_GT(share, 0.0);
+    EXPECT_LT(share, most);
+    const core::Frame a = render_or_fail(s, cut, {"shadow"});
+    const core::Frame b = render_or_fail(s, whole, {"shadow"});
+    EXPECT_EQ(a.color, b.color);
+    EXPECT_EQ(a.aovs.at(core::AovId::kShadow).data, b.aovs.at(core::AovId::kShadow).data);
+  };
+  check(default_scene(), "builtin:default", 0.1);
+  check(overhang_scene(true), "overhang", 0.5);
+}
+
 }  // namespace
 
 namespace {
