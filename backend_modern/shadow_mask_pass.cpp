@@ -70,38 +70,38 @@ void ShadowMaskPass::draw(const core::FramePlan& plan, GLuint depth, GLuint shad
   ensure(target, plan.width, plan.height);
   auto& gl = d_.gl;
   const int grid = plan.shadows.filter == core::ShadowFilter::kGrid ? 1 : 0;
+  const GLuint programs[2] = {programs_[0][grid], programs_[1][grid]};  // first look, retake
+  set_uniforms(programs, plan);
   // The first look writes every pixel (g: shadow, a: depth) and its mark: depth 0 where its taps
   // disagree, 1 elsewhere. The full-screen triangle lies at depth 0.5, so the retake's GL_GREATER
-  // passes the marked pixels only.
-  d_.begin_pass({.framebuffer = fbo_,
-                 .width = plan.width,
-                 .height = plan.height,
-                 .depth_test = true,
-                 .depth_func = GL_ALWAYS,
-                 .cull = GL_NONE,
-                 .color_mask = {GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE}});
-  set_uniforms(programs_[0][grid], plan);
+  // passes the marked pixels only, and writes g alone.
+  PassState state{.framebuffer = fbo_,
+                  .width = plan.width,
+                  .height = plan.height,
+                  .depth_test = true,
+                  .depth_func = GL_ALWAYS,
+                  .cull = GL_NONE,
+                  .color_mask = {GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE}};
   gl.BindTextureUnit(0, depth);
   gl.BindTextureUnit(1, shadow_array);
   gl.BindVertexArray(vao_);
-  gl.DrawArrays(GL_TRIANGLES, 0, 3);
-  d_.begin_pass({.framebuffer = fbo_,
-                 .width = plan.width,
-                 .height = plan.height,
-                 .depth_test = true,
-                 .depth_func = GL_GREATER,
-                 .depth_write = false,
-                 .cull = GL_NONE,
-                 .color_mask = {GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE}});
-  set_uniforms(programs_[1][grid], plan);
-  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  for (int retake = 0; retake < 2; ++retake) {
+    if (retake) {
+      state.depth_func = GL_GREATER;
+      state.depth_write = false;
+      state.color_mask[3] = GL_FALSE;
+    }
+    d_.begin_pass(state);
+    gl.UseProgram(programs[retake]);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  }
   gl.BindVertexArray(0);
   gl.BindTextureUnit(0, 0);
   gl.BindTextureUnit(1, 0);
   gl.UseProgram(0);
 }
 
-void ShadowMaskPass::set_uniforms(GLuint program, const core::FramePlan& plan) {
+void ShadowMaskPass::set_uniforms(const GLuint programs[2], const core::FramePlan& plan) {
   const core::ShadowPlan& s = plan.shadows;
   auto& gl = d_.gl;
   const int n = std::min<int>(int(s.cascades.size()), core::kMaxCascades);
@@ -113,18 +113,22 @@ void ShadowMaskPass::set_uniforms(GLuint program, const core::FramePlan& plan) {
     bias[c] = {s.cascades[c].bias_min, s.cascades[c].bias_max, s.cascades[c].static_bias};
     to_shadow[c] = s.cascades[c].view_to_shadow;
   }
-  gl.UseProgram(program);
-  gl.ProgramUniformMatrix4fv(program, kInverseProjection, 1, GL_FALSE,
-                             glm::value_ptr(plan.inverse_projection));
-  gl.ProgramUniform1i(program, kCascades, n);
-  gl.ProgramUniform1f(program, kTexel, 1.0f / float(s.resolution));
-  gl.ProgramUniform4fv(program, kPcfWeights, 1, s.pcf_weights.data());
-  gl.ProgramUniform2fv(program, kPcfTaps, GLsizei(s.pcf_taps.size()), glm::value_ptr(s.pcf_taps[0]));
-  gl.ProgramUniform1fv(program, kPcfTile, GLsizei(s.pcf_tile.size()), s.pcf_tile.data());
-  if (n > 0) {
-    gl.ProgramUniform1fv(program, kFarSplit, n, far_split.data());
-    gl.ProgramUniform3fv(program, kBias, n, glm::value_ptr(bias[0]));
-    gl.ProgramUniformMatrix4fv(program, kViewToShadow, n, GL_FALSE, glm::value_ptr(to_shadow[0]));
+  for (int k = 0; k < 2; ++k) {
+    const GLuint program = programs[k];
+    gl.ProgramUniformMatrix4fv(program, kInverseProjection, 1, GL_FALSE,
+                               glm::value_ptr(plan.inverse_projection));
+    gl.ProgramUniform1i(program, kCascades, n);
+    gl.ProgramUniform1f(program, kTexel, 1.0f / float(s.resolution));
+    gl.ProgramUniform4fv(program, kPcfWeights, 1, s.pcf_weights.data());
+    gl.ProgramUniform2fv(program, kPcfTaps, GLsizei(s.pcf_taps.size()),
+                         glm::value_ptr(s.pcf_taps[0]));
+    gl.ProgramUniform1fv(program, kPcfTile, GLsizei(s.pcf_tile.size()), s.pcf_tile.data());
+    if (n > 0) {
+      gl.ProgramUniform1fv(program, kFarSplit, n, far_split.data());
+      gl.ProgramUniform3fv(program, kBias, n, glm::value_ptr(bias[0]));
+      gl.ProgramUniformMatrix4fv(program, kViewToShadow, n, GL_FALSE,
+                                 glm::value_ptr(to_shadow[0]));
+    }
   }
 }
 

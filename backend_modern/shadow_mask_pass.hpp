@@ -26,7 +26,7 @@ class ShadowMaskPass {
   GlDevice& d_;
   // Draws into `target` and this pass's marks (a depth texture of the frame's size).
   void ensure(GLuint target, int width, int height);
-  void set_uniforms(GLuint program, const core::FramePlan& plan);  // and uses it
+  void set_uniforms(const GLuint programs[2], const core::FramePlan& plan);  // to both
   GLuint programs_[2][2] = {};  // [retake][grid]: [0] the first look, [1] the retake
   GLuint vao_ = 0;
   GLuint fbo_ = 0, marks_ = 0, target_ = 0;
