@@ -34,7 +34,8 @@ void RenderTargets::ensure(int width, int height) {
 }
 
 void RenderTargets::use_depth(GLuint prepass_depth) {
-  if (prepass_depth == prepass_depth_) return;
+  // Attached every frame, not only when the name changes: a pre-pass texture made again may
+  // come back under the same name.
   if (prepass_depth)
     d_.gl.NamedFramebufferTexture(fbo_, GL_DEPTH_ATTACHMENT, prepass_depth, 0);
   else
