@@ -17,6 +17,14 @@
 //    bilateral filter after this pass removes the noise. Either way, where the first taps
 //    disagree (a penumbra, or a quad across two surfaces) the slope is taken again from the
 //    pixel's own surface and the taps are retaken with it, in a second draw (TL_RETAKE).
+// TL_RETAKE (a define): 0 the first look, which writes the first taps and marks in its depth
+// target the pixels whose taps disagree; 1 the retake, drawn with a depth test that passes only
+// those. Apart, the retake's few pixels run without the whole screen: a SIMD rasteriser that
+// masks lanes (llvmpipe) ran the branch for every pixel, and a GPU gets the penumbra in full
+// waves.
+// TL_GRID (a define, one program a filter): 1 the grid, 0 the rotated taps. Chosen when the
+// program is built so that a pixel runs only its own filter's taps: a uniform branch would
+// run both on a SIMD rasteriser that masks lanes (llvmpipe).
 #ifndef TL_GRID
 #define TL_GRID 0
 #endif
@@ -33,14 +41,6 @@ layout(location = 3) uniform vec4 u_pcf_weights;
 layout(location = 4) uniform float u_far_split[8];
 layout(location = 12) uniform vec3 u_bias[8];  // min, max, static (the map's depth units)
 layout(location = 20) uniform mat4 u_view_to_shadow[8];
-// TL_RETAKE (a define): 0 the first look, which writes the first taps and marks in its depth
-// target the pixels whose taps disagree; 1 the retake, drawn with a depth test that passes only
-// those. Apart, the retake's few pixels run without the whole screen: a SIMD rasteriser that
-// masks lanes (llvmpipe) ran the branch for every pixel, and a GPU gets the penumbra in full
-// waves.
-// TL_GRID (a define, one program a filter): 1 the grid, 0 the rotated taps. Chosen when the
-// program is built so that a pixel runs only its own filter's taps: a uniform branch would
-// run both on a SIMD rasteriser that masks lanes (llvmpipe).
 layout(location = 29) uniform vec2 u_pcf_taps[4];    // texels, before rotation
 layout(location = 33) uniform float u_pcf_tile[16];  // radians, row-major 4x4
 

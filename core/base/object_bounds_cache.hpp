@@ -1,9 +1,9 @@
 // object_bounds_cache.hpp: the objects' world bounds (object_bounds) kept across frames. Each
 // frame the scene is checked against what the bounds were made from: its geometry revision, every
 // mesh's bounds and every object's mesh and world matrix, compared bit for bit (and its material
-// and cookie, which version() follows too). An object that
-// moved gets its bounds again; any other difference (another scene, a mesh changed, objects added
-// or removed) rebuilds them all. The bounds are then exactly object_bounds(scene).
+// and cookie, which version() follows too). An object that moved gets its bounds again; any other
+// difference (another scene, a mesh changed, objects added or removed) rebuilds them all. The
+// bounds are then exactly object_bounds(scene).
 #pragma once
 
 #include <cstdint>

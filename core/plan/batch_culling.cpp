@@ -3,7 +3,6 @@
 #include <cmath>
 #include <utility>
 
-
 namespace twinlight::core {
 
 std::vector<int> batches_in_clip(const StaticBatches& batches, const std::vector<int>& list,

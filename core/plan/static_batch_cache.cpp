@@ -8,8 +8,6 @@
 namespace twinlight::core {
 namespace {
 
-using Key = std::tuple<uint64_t, uint64_t, size_t, size_t, size_t, bool, float>;
-
 // Every object's placement, mesh, material and cookie, hashed from their bits: an object moved
 // or repainted without a revision bump must not be drawn from its old batch. A pass over the
 // objects' matrices (0.6 MB for 10k objects) is far cheaper than drawing a stale town.
@@ -29,9 +27,11 @@ uint64_t placements_hash(const Scene& scene) {
   return h;
 }
 
-Key key_of(const Scene& scene, const StaticBatchSettings& settings) {
-  return {scene.geometry_revision, placements_hash(scene), scene.objects.size(),
-          scene.materials.size(),  scene.volumes.size(),   scene.drop_shadow.has_value(),
+// `objects`: what names the objects' placements (a hash of them, or a cache's version).
+StaticBatchKey key_of(const Scene& scene, const StaticBatchSettings& settings, uint64_t objects) {
+  return {scene.geometry_revision, objects,
+          scene.objects.size(),    scene.materials.size(),
+          scene.volumes.size(),    scene.drop_shadow.has_value(),
           settings.cell_size};
 }
 
@@ -44,8 +44,8 @@ constexpr size_t kKept = 2;
 std::shared_ptr<const StaticBatches> cached_static_batches(const Scene& scene,
                                                            const StaticBatchSettings& settings) {
   static std::mutex mutex;
-  static std::deque<std::pair<Key, std::shared_ptr<const StaticBatches>>> kept;
-  const Key key = key_of(scene, settings);
+  static std::deque<std::pair<StaticBatchKey, std::shared_ptr<const StaticBatches>>> kept;
+  const StaticBatchKey key = key_of(scene, settings, placements_hash(scene));
   {
     std::lock_guard<std::mutex> lock(mutex);
     for (const auto& [k, batches] : kept)
@@ -61,20 +61,10 @@ std::shared_ptr<const StaticBatches> cached_static_batches(const Scene& scene,
 std::shared_ptr<const StaticBatches> StaticBatchCache::get(const Scene& scene,
                                                            const StaticBatchSettings& settings,
                                                            uint64_t objects_version) {
-  const bool same = batches_ && revision_ == scene.geometry_revision &&
-                    version_ == objects_version && objects_ == scene.objects.size() &&
-                    materials_ == scene.materials.size() && volumes_ == scene.volumes.size() &&
-                    drop_shadow_ == scene.drop_shadow.has_value() &&
-                    cell_size_ == settings.cell_size;
-  if (same) return batches_;
+  const StaticBatchKey key = key_of(scene, settings, objects_version);
+  if (batches_ && key == key_) return batches_;
   batches_ = cached_static_batches(scene, settings);
-  revision_ = scene.geometry_revision;
-  version_ = objects_version;
-  objects_ = scene.objects.size();
-  materials_ = scene.materials.size();
-  volumes_ = scene.volumes.size();
-  drop_shadow_ = scene.drop_shadow.has_value();
-  cell_size_ = settings.cell_size;
+  key_ = key;
   return batches_;
 }
 

@@ -7,10 +7,15 @@
 
 #include <cstdint>
 #include <memory>
+#include <tuple>
 
 #include "core/plan/static_batches.hpp"
 
 namespace twinlight::core {
+
+// What batches are kept by: the geometry revision, what names the objects' placements, the
+// object, material and volume counts, whether a drop shadow is planned, the cell size.
+using StaticBatchKey = std::tuple<uint64_t, uint64_t, size_t, size_t, size_t, bool, float>;
 
 // Thread-safe; keeps the last few scenes' batches.
 std::shared_ptr<const StaticBatches> cached_static_batches(const Scene& scene,
@@ -26,10 +31,7 @@ class StaticBatchCache {
                                            uint64_t objects_version);
 
  private:
-  uint64_t revision_ = 0, version_ = 0;
-  size_t objects_ = 0, materials_ = 0, volumes_ = 0;
-  bool drop_shadow_ = false;
-  float cell_size_ = 0.0f;
+  StaticBatchKey key_{};  // with the objects' version in the placements' place
   std::shared_ptr<const StaticBatches> batches_;
 };
 
