@@ -4,6 +4,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -37,6 +38,8 @@ SceneRaycaster::SceneRaycaster(const Scene& scene) : impl_(std::make_unique<Impl
     rtcReleaseGeometry(g);
     ++impl_->geometries;
   }
+  // inside() gathers every crossing through the context's filter.
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
   rtcCommitScene(impl_->scene);
 }
 
@@ -45,28 +48,51 @@ SceneRaycaster::~SceneRaycaster() {
   rtcReleaseDevice(impl_->device);
 }
 
+namespace {
+
+// An intersection context that records every crossing and rejects it, so that one traversal
+// visits them all: faces that coincide (a wall's top under the roof of the same mesh, a box
+// standing on another) are crossed at the same distance, and a walk that steps past each nearest
+// hit counts one of them and reads the parity wrong over a whole prism of points behind them.
+struct CrossingContext {
+  RTCIntersectContext context;  // first: Embree hands this pointer back to the filter
+  std::vector<std::pair<unsigned, unsigned>> crossings;  // (object, triangle)
+};
+
+void record_crossing(const RTCFilterFunctionNArguments* a) {
+  auto* c = reinterpret_cast<CrossingContext*>(a->context);
+  for (unsigned i = 0; i < a->N; ++i) {
+    if (a->valid[i] == 0) continue;
+    c->crossings.emplace_back(RTCHitN_geomID(a->hit, a->N, i), RTCHitN_primID(a->hit, a->N, i));
+    a->valid[i] = 0;
+  }
+}
+
+}  // namespace
+
 bool SceneRaycaster::inside(const glm::vec3& p) const {
   // Parity of crossings per object along one ray; an irrational-looking direction avoids edges.
   static const glm::vec3 dir = glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5404f));
-  std::vector<uint8_t> parity(impl_->geometries, 0);
-  RTCIntersectContext ctx;
-  float tnear = 0.0f;
-  for (int hits = 0; hits < 256; ++hits) {
-    RTCRayHit rh{};
-    rh.ray.org_x = p.x, rh.ray.org_y = p.y, rh.ray.org_z = p.z;
-    rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
-    rh.ray.tnear = tnear;
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.mask = ~0u;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcInitIntersectContext(&ctx);
-    rtcIntersect1(impl_->scene, &ctx, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
-    parity[rh.hit.geomID] ^= 1;
-    tnear = rh.ray.tfar * (1.0f + 1e-6f) + 1e-6f;
-  }
-  for (uint8_t b : parity) {
-    if (b) return true;
+  thread_local CrossingContext c;
+  c.crossings.clear();
+  rtcInitIntersectContext(&c.context);
+  c.context.filter = record_crossing;
+  RTCRayHit rh{};
+  rh.ray.org_x = p.x, rh.ray.org_y = p.y, rh.ray.org_z = p.z;
+  rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = std::numeric_limits<float>::infinity();
+  rh.ray.mask = ~0u;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &c.context, &rh);
+  // A triangle the hierarchy holds in two leaves is reported twice; it is crossed once.
+  std::sort(c.crossings.begin(), c.crossings.end());
+  c.crossings.erase(std::unique(c.crossings.begin(), c.crossings.end()), c.crossings.end());
+  for (size_t i = 0; i < c.crossings.size();) {
+    size_t j = i;
+    while (j < c.crossings.size() && c.crossings[j].first == c.crossings[i].first) ++j;
+    if ((j - i) % 2 == 1) return true;  // inside this object
+    i = j;
   }
   return false;
 }

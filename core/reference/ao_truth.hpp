@@ -2,8 +2,9 @@
 // (docs/ssao.md, ao_truth). For each pixel's surface point (from a linear-depth AOV), the
 // share of the ball of radius R around it that lies inside closed geometry: N low-discrepancy
 // points in the ball (a Halton sequence turned per pixel), each tested for insideness by ray
-// parity with Embree. Parity is counted per object (one Embree geometry each), a point inside any
-// object is inside, so objects may overlap; parts merged into one mesh that overlap each other
+// parity with Embree. Parity is counted per object (one Embree geometry each) over every crossing
+// of the ray, coincident faces included (a wall's top under its roof, a box standing on another);
+// a point inside any object is inside, so objects may overlap; parts merged into one mesh that overlap each other
 // would read outside in their overlap (builtin:default's room corners and the Hero's neck, a few
 // cm^3). It knows what a depth buffer cannot: what lies behind a foreground object.
 #pragma once
