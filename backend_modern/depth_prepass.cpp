@@ -5,6 +5,18 @@
 #include "backend_modern/program.hpp"
 
 namespace twinlight::modern {
+namespace {
+constexpr GLint kShift = 5;  // depth.vert's u_shift (TL_SHIFT)
+// A depth layer's pass: test and write, culling `cull`.
+PassState layer_pass(const core::FramePlan& plan, GLuint fbo, GLenum cull) {
+  return {.framebuffer = fbo,
+          .width = plan.width,
+          .height = plan.height,
+          .depth_test = true,
+          .cull = cull};
+}
+
+}  // namespace
 
 DepthPrepass::~DepthPrepass() {
   d_.gl.DeleteProgram(program_);
@@ -13,6 +25,10 @@ DepthPrepass::~DepthPrepass() {
   d_.gl.DeleteTextures(1, &depth_);
   d_.gl.DeleteFramebuffers(1, &back_fbo_);
   d_.gl.DeleteTextures(1, &back_);
+  d_.gl.DeleteProgram(abutting_);
+  d_.gl.DeleteProgram(abutting_multi_);
+  d_.gl.DeleteFramebuffers(1, &abutting_fbo_);
+  d_.gl.DeleteTextures(1, &abutting_tex_);
 }
 
 core::Status DepthPrepass::init() {
@@ -22,6 +38,13 @@ core::Status DepthPrepass::init() {
   auto m = build_program(d_, "depth.vert", "depth.frag", "#define TL_MULTI_DRAW 1\n");
   if (!m) return m.error();
   multi_ = *m;
+  auto a = build_program(d_, "depth.vert", "depth_abutting.frag", "#define TL_SHIFT 1\n");
+  if (!a) return a.error();
+  abutting_ = *a;
+  auto am = build_program(d_, "depth.vert", "depth_abutting.frag",
+                          "#define TL_MULTI_DRAW 1\n#define TL_SHIFT 1\n");
+  if (!am) return am.error();
+  abutting_multi_ = *am;
   return {};
 }
 
@@ -36,6 +59,12 @@ void DepthPrepass::ensure(int width, int height) {
   fbo_ = d_.create_framebuffer(depth_, true);
   back_ = d_.create_texture({.format = GL_DEPTH_COMPONENT32F, .width = width, .height = height});
   back_fbo_ = d_.create_framebuffer(back_, true);
+  gl.DeleteFramebuffers(1, &abutting_fbo_);
+  gl.DeleteTextures(1, &abutting_tex_);
+  // A mark a pixel, tested against the back-face layer's depth, which it does not write.
+  abutting_tex_ = d_.create_texture({.format = GL_R8, .width = width, .height = height});
+  abutting_fbo_ = d_.create_framebuffer(abutting_tex_, false);
+  gl.NamedFramebufferTexture(abutting_fbo_, GL_DEPTH_ATTACHMENT, back_, 0);
   width_ = width;
   height_ = height;
 }
@@ -43,27 +72,46 @@ void DepthPrepass::ensure(int width, int height) {
 void DepthPrepass::draw(const core::FramePlan& plan, const MeshCache& meshes,
                         DrawStream& stream) {
   ensure(plan.width, plan.height);
-  draw_layer(plan, meshes, stream, fbo_, GL_BACK);
+  draw_layer(plan, meshes, stream, layer_pass(plan, fbo_, GL_BACK), program_, multi_);
 }
 
 void DepthPrepass::draw_back(const core::FramePlan& plan, const MeshCache& meshes,
                              DrawStream& stream) {
   ensure(plan.width, plan.height);
-  draw_layer(plan, meshes, stream, back_fbo_, GL_FRONT);
+  draw_layer(plan, meshes, stream, layer_pass(plan, back_fbo_, GL_FRONT), program_, multi_);
+}
+
+void DepthPrepass::draw_abutting(const core::FramePlan& plan, const MeshCache& meshes,
+                                 DrawStream& stream) {
+  ensure(plan.width, plan.height);
+  auto& gl = d_.gl;
+  gl.BindTextureUnit(0, depth_);
+  for (GLuint p : {abutting_, abutting_multi_})
+    gl.ProgramUniform1f(p, kShift, plan.ssao.abutting_gap);
+  const float none = 0.0f;
+  gl.ClearNamedFramebufferfv(abutting_fbo_, GL_COLOR, 0, &none);
+  draw_layer(plan, meshes, stream,
+             {.framebuffer = abutting_fbo_,
+              .width = plan.width,
+              .height = plan.height,
+              .depth_test = true,
+              .depth_func = GL_LEQUAL,
+              .depth_write = false,
+              .cull = GL_BACK},
+             abutting_, abutting_multi_);
 }
 
 void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& meshes,
-                              DrawStream& stream, GLuint fbo, GLenum cull) {
+                              DrawStream& stream, const PassState& pass, GLuint single,
+                              GLuint multi_program) {
   auto& gl = d_.gl;
-  d_.begin_pass({.framebuffer = fbo,
-                 .width = plan.width,
-                 .height = plan.height,
-                 .depth_test = true,
-                 .cull = cull});
-  const float one = 1.0f;
-  gl.ClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
+  d_.begin_pass(pass);
+  if (pass.depth_write) {
+    const float one = 1.0f;
+    gl.ClearNamedFramebufferfv(pass.framebuffer, GL_DEPTH, 0, &one);
+  }
   const bool multi = plan.submission == core::Submission::kMultiDraw;
-  const GLuint prog = multi ? multi_ : program_;
+  const GLuint prog = multi ? multi_program : single;
   gl.UseProgram(prog);
   gl.ProgramUniformMatrix4fv(prog, 1, 1, GL_FALSE, glm::value_ptr(plan.projection));
   gl.BindVertexArray(meshes.vao());

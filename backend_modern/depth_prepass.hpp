@@ -27,16 +27,21 @@ class DepthPrepass {
   void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
   GLuint depth_texture() const { return depth_; }
   GLuint back_texture() const { return back_; }
+  // After draw_back: front faces that begin before the first object seen has ended
+  // (SsaoPlan::abutting_gap, shaders/depth_abutting.frag); an R8 mark of 1 at such a pixel.
+  void draw_abutting(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
+  GLuint abutting_texture() const { return abutting_tex_; }
   GLuint fbo() const { return fbo_; }
 
  private:
   void ensure(int width, int height);
   GlDevice& d_;
   void draw_layer(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
-                  GLuint fbo, GLenum cull);
+                  const PassState& pass, GLuint single, GLuint multi_program);
   std::vector<int> slots_;
   GLuint multi_ = 0;  // depth.vert with TL_MULTI_DRAW
   GLuint program_ = 0, fbo_ = 0, depth_ = 0, back_fbo_ = 0, back_ = 0;
+  GLuint abutting_ = 0, abutting_multi_ = 0, abutting_fbo_ = 0, abutting_tex_ = 0;
   int width_ = 0, height_ = 0;
 };
 

@@ -128,8 +128,11 @@ class ModernBackend final : public core::Backend {
     if (back) {
       PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);
       prepass_.draw_back(plan, meshes_, stream_);
+      if (plan.ssao.abutting_gap > 0.0f) prepass_.draw_abutting(plan, meshes_, stream_);
     }
     ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
+    ssao_.set_abutting_depth(back && plan.ssao.abutting_gap > 0.0f ? prepass_.abutting_texture()
+                                                                   : 0);
     // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.
     const bool query = plan.occlusion == core::Occlusion::kQueries && prepassed;
     if (query) {

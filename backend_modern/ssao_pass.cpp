@@ -52,7 +52,7 @@ std::string estimator_defines(const core::SsaoPlan& s, bool reference, bool back
 SsaoPass::~SsaoPass() {
   auto& gl = d_.gl;
   for (const auto& [defines, p] : estimators_) gl.DeleteProgram(p);
-  for (GLuint p : {horizon_, bilateral_, layers_}) gl.DeleteProgram(p);
+  for (GLuint p : {horizon_, bilateral_, layers_, layers_abutting_}) gl.DeleteProgram(p);
   gl.DeleteVertexArrays(1, &vao_);
   gl.DeleteFramebuffers(1, &layers_fbo_);
   gl.DeleteTextures(1, &layers_tex_);
@@ -80,6 +80,9 @@ core::Status SsaoPass::init() {
   auto lay = build_program(d_, "fullscreen.vert", "depth_layers.frag", "");
   if (!lay) return lay.error();
   layers_ = *lay;
+  auto lab = build_program(d_, "fullscreen.vert", "depth_layers.frag", "#define TL_ABUTTING 1\n");
+  if (!lab) return lab.error();
+  layers_abutting_ = *lab;
   d_.gl.CreateVertexArrays(1, &vao_);  // the full-screen triangle needs no attribute
   return {};
 }
@@ -168,10 +171,12 @@ void SsaoPass::pack_layers(const core::FramePlan& plan, GLuint depth) {
   auto& gl = d_.gl;
   d_.begin_pass({.framebuffer = layers_fbo_, .width = plan.width, .height = plan.height, .cull = GL_NONE});
   gl.BindVertexArray(vao_);
-  gl.UseProgram(layers_);
+  const GLuint prog = abutting_ ? layers_abutting_ : layers_;
+  gl.UseProgram(prog);
   gl.BindTextureUnit(0, depth);
   gl.BindTextureUnit(2, back_);
-  gl.ProgramUniformMatrix4fv(layers_, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
+  if (abutting_) gl.BindTextureUnit(4, abutting_);
+  gl.ProgramUniformMatrix4fv(prog, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 

@@ -60,6 +60,12 @@ struct SsaoPlan {
   // floating occluder leaves no halo. Where no back face lies behind the front one (open meshes,
   // the background) the interval is open as before.
   bool back_faces = false;
+  // With back_faces: solids that touch. A wall standing on the floor ends, seen from above, at
+  // its underside, a back face, though the floor goes on below it; two walls meeting at a corner
+  // and the merged parts of one mesh do the same. Where a front face begins behind the first
+  // surface seen, and before its nearest back face or within abutting_gap (metres) behind it, the
+  // interval is open. 0: off.
+  float abutting_gap = 0.0f;
   // kVolumetric: the stratified estimator (core/ssao/ssao_strata.hpp). Tile entry k draws one
   // mirrored pair in each of stratum_pairs rings of equal volume, strata[k * stratum_pairs + i]
   // (the rotation already applied), each sample weighted 1 / (2 stratum_pairs), no centre sample;

@@ -285,6 +285,55 @@ TEST(Ssao, a_ball_resting_on_the_floor_darkens_it_nearer_the_truth_with_the_plan
   EXPECT_LT(rmse_v[1], 0.8 * rmse_v[0]);
 }
 
+// A wall standing on the floor, its underside on the floor's top: seen from above, a line through
+// the wall's foot meets the underside, a back face, though the floor goes on below it. Without the
+// abutting layer (core::SsaoPlan::abutting_gap) that line reads the wall as ending there, and the
+// foot brighter than the ray-cast truth.
+TEST(Ssao, a_wall_standing_on_the_floor_reads_nearer_the_truth_with_the_abutting_layer) {
+  core::Scene s = empty_scene();
+  add_box(s, {40, 2, 40}, glm::translate(glm::mat4(1), {0, -2.0f, -5.0f}));  // floor top y = -1
+  add_box(s, {40, 2, 0.6f}, glm::translate(glm::mat4(1), {0, 0.0f, -5.3f}));  // on it, face z = -5
+  s.camera.position = {0, 1.2f, 0};
+  s.camera.target = {0, -0.8f, -5};
+  ++s.geometry_revision;
+  core::PlanSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  ps.ssao = core::SsaoMethod::kVolumetric;
+  const glm::mat4 to_world = glm::inverse(core::plan_frame(s, s.camera, ps).view);
+  std::array<double, 2> rmse_v{};
+  std::array<int, 2> pixels{};
+  for (int abutting = 0; abutting < 2; ++abutting) {
+    platform::Session session = open_or_fail("modern", "egl", kW, kH);
+    core::FramePlan plan = core::plan_frame(s, s.camera, ps);
+    ASSERT_GT(plan.ssao.abutting_gap, 0.0f);  // vo's default
+    if (abutting == 0) plan.ssao.abutting_gap = 0.0f;
+    const core::Frame f = render_or_fail(session, plan, {"ao", "depth"});
+    const core::Aov& depth = f.aovs.at(core::AovId::kDepth);
+    const core::Aov truth = core::ao_truth(s, plan, depth, kR, 256);
+    double sq = 0;
+    int n = 0;
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
+        if (depth.data[y * kW + x] <= 0) continue;
+        const glm::vec3 p = glm::vec3(to_world * glm::vec4(view_position(plan, depth, x, y), 1));
+        // The wall and the floor within the sphere's reach of the foot.
+        if (std::max(p.y + 1.0f, std::abs(p.z + 5.0f)) > kR) continue;
+        const auto v = [](double a) { return std::clamp(2.0 * (1.0 - a), 0.0, 1.0); };
+        sq += std::pow(v(f.aovs.at(core::AovId::kAo).data[y * kW + x]) - v(truth.data[y * kW + x]), 2);
+        ++n;
+      }
+    }
+    ASSERT_GT(n, 2000);
+    rmse_v[abutting] = std::sqrt(sq / n);
+    pixels[abutting] = n;
+  }
+  std::printf("a wall's foot: RMSE v against the truth %.4f without the abutting layer, %.4f with "
+              "it (%d px)\n",
+              rmse_v[0], rmse_v[1], pixels[1]);
+  EXPECT_LT(rmse_v[1], 0.8 * rmse_v[0]);
+}
+
 TEST(Ssao, the_filter_keeps_a_depth_step_sharp) {
   // A depth step: a near plane on the left half of the view, a far one behind it everywhere.
   core::Scene s = empty_scene();
