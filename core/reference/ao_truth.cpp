@@ -71,8 +71,12 @@ void record_crossing(const RTCFilterFunctionNArguments* a) {
 }  // namespace
 
 bool SceneRaycaster::inside(const glm::vec3& p) const {
-  // Parity of crossings per object along one ray; an irrational-looking direction avoids edges.
+  // An irrational-looking direction avoids edges.
   static const glm::vec3 dir = glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5404f));
+  return inside_along(p, dir);
+}
+
+bool SceneRaycaster::inside_along(const glm::vec3& p, const glm::vec3& dir) const {
   thread_local CrossingContext c;
   c.crossings.clear();
   rtcInitIntersectContext(&c.context);

@@ -24,6 +24,9 @@ class SceneRaycaster {
   SceneRaycaster(const SceneRaycaster&) = delete;
   SceneRaycaster& operator=(const SceneRaycaster&) = delete;
   bool inside(const glm::vec3& p) const;
+  // Parity along the ray from p in `dir` (unit). For closed meshes every direction agrees, which
+  // makes the parity a ground truth; an open mesh's answer depends on the direction.
+  bool inside_along(const glm::vec3& p, const glm::vec3& dir) const;
   // The nearest hit along org + t dir, t in (tnear, tfar): t, the object index (objects are
   // Embree geometries in Scene::objects order) and the unit geometric normal (world), or
   // object = -1 when nothing is hit. Shared by shadow_reference and the drop shadow's ground.

@@ -11,6 +11,7 @@
 
 #include "core/base/mesh_builder.hpp"
 #include "core/reference/ao_truth.hpp"
+#include "core/scene_io/scene_loader.hpp"
 
 namespace twinlight::core {
 namespace {
@@ -78,6 +79,49 @@ TEST(SceneRaycaster, inside_counts_both_crossings_where_two_boxes_of_one_mesh_sh
 
 TEST(SceneRaycaster, inside_counts_both_crossings_where_a_box_stands_on_another_object) {
   expect_every_point_as_the_boxes_say(false);
+}
+
+// The share of points near the scene's surfaces (a random vertex, moved up to 0.5 m each way)
+// whose insideness differs between three parity directions.
+double parity_disagreement(const Scene& s, int points) {
+  const SceneRaycaster caster(s);
+  const glm::vec3 dirs[3] = {glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5404f)),
+                             glm::normalize(glm::vec3(-0.6412f, 0.4871f, -0.5933f)),
+                             glm::normalize(glm::vec3(0.3217f, -0.7841f, 0.5303f))};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-0.5f, 0.5f);
+  int differ = 0;
+  for (int i = 0; i < points; ++i) {
+    const Object& o = s.objects[rng() % s.objects.size()];
+    const Mesh& m = s.meshes[o.mesh];
+    const glm::vec3 v = glm::vec3(o.world * glm::vec4(m.positions[rng() % m.positions.size()], 1));
+    const glm::vec3 p = v + glm::vec3(u(rng), u(rng), u(rng));
+    const bool a = caster.inside_along(p, dirs[0]);
+    differ += a != caster.inside_along(p, dirs[1]) || a != caster.inside_along(p, dirs[2]);
+  }
+  return double(differ) / points;
+}
+
+// builtin:default is closed meshes only, some of them boxes merged with shared and overlapping
+// faces: ao_truth's parity is the same along every direction, so it is a ground truth there.
+TEST(SceneRaycaster, every_parity_direction_agrees_on_builtin_default) {
+  Result<Scene> s = load_scene("builtin:default");
+  ASSERT_TRUE(s) << s.error().message;
+  const double d = parity_disagreement(*s, 20000);
+  std::printf("builtin:default: parity directions disagree at %.3f %% of points\n", 100 * d);
+  EXPECT_LE(d, 1e-3);  // points within float rounding of a face
+}
+
+// JapaneseTemple is one open mesh (17,873 boundary edges, 5,031 edges shared by more than two
+// triangles): inside and outside are not defined, and its parity changes with the direction.
+// Its ao_truth is the answer of one direction, not a ground truth (docs/ssao.md).
+TEST(SceneRaycaster, the_open_japanese_temple_reads_differently_along_each_direction) {
+  Result<Scene> s = load_scene(std::string(TWINLIGHT_TEST_SCENES) +
+                               "/assets/japanese_temple.scene.json");
+  ASSERT_TRUE(s) << s.error().message;
+  const double d = parity_disagreement(*s, 20000);
+  std::printf("JapaneseTemple: parity directions disagree at %.2f %% of points\n", 100 * d);
+  EXPECT_GE(d, 0.01);
 }
 
 }  // namespace
