@@ -107,6 +107,7 @@ double parity_disagreement(const Scene& s, int points) {
 TEST(SceneRaycaster, every_parity_direction_agrees_on_builtin_default) {
   Result<Scene> s = load_scene("builtin:default");
   ASSERT_TRUE(s) << s.error().message;
+  EXPECT_TRUE(SceneRaycaster(*s).closed());
   const double d = parity_disagreement(*s, 20000);
   std::printf("builtin:default: parity directions disagree at %.3f %% of points\n", 100 * d);
   EXPECT_LE(d, 1e-3);  // points within float rounding of a face
@@ -119,6 +120,7 @@ TEST(SceneRaycaster, the_open_japanese_temple_reads_differently_along_each_direc
   Result<Scene> s = load_scene(std::string(TWINLIGHT_TEST_SCENES) +
                                "/assets/japanese_temple.scene.json");
   ASSERT_TRUE(s) << s.error().message;
+  EXPECT_FALSE(SceneRaycaster(*s).closed());
   const double d = parity_disagreement(*s, 20000);
   std::printf("JapaneseTemple: parity directions disagree at %.2f %% of points\n", 100 * d);
   EXPECT_GE(d, 0.01);
