@@ -236,6 +236,39 @@ TEST(Ssao, concave_edge_follows_the_dense_reference_and_the_filter_cuts_its_nois
   EXPECT_LT(gap_v[2], gap_v[1]);
 }
 
+// RMSE of v against v(ao_truth) over the covered pixels whose world point `keep` accepts, after
+// rendering `plan` (a vo plan with one switch changed by the caller); `pixels` gets their count.
+template <typename Keep>
+double rmse_v_where(const core::Scene& s, const core::FramePlan& plan, Keep keep, int* pixels) {
+  platform::Session session = open_or_fail("modern", "egl", kW, kH);
+  const core::Frame f = render_or_fail(session, plan, {"ao", "depth"});
+  const core::Aov& depth = f.aovs.at(core::AovId::kDepth);
+  const core::Aov truth = core::ao_truth(s, plan, depth, kR, 256);
+  const glm::mat4 to_world = glm::inverse(plan.view);
+  const auto v = [](double a) { return std::clamp(2.0 * (1.0 - a), 0.0, 1.0); };
+  double sq = 0;
+  int n = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      if (depth.data[y * kW + x] <= 0) continue;
+      const glm::vec3 p = glm::vec3(to_world * glm::vec4(view_position(plan, depth, x, y), 1));
+      if (!keep(p)) continue;
+      sq += std::pow(v(f.aovs.at(core::AovId::kAo).data[y * kW + x]) - v(truth.data[y * kW + x]), 2);
+      ++n;
+    }
+  }
+  *pixels = n;
+  return n > 0 ? std::sqrt(sq / n) : 0.0;
+}
+
+core::FramePlan vo_plan(const core::Scene& s) {
+  core::PlanSettings ps;
+  ps.width = kW;
+  ps.height = kH;
+  ps.ssao = core::SsaoMethod::kVolumetric;
+  return core::plan_frame(s, s.camera, ps);
+}
+
 // A ball resting on the floor: the floor beside it, seen past the ball's front, goes on behind the
 // ball. core::SsaoPlan::plane_prior takes it to; without it the back-face layer reads the floor
 // behind the ball as empty, brighter than the ray-cast truth.
@@ -249,35 +282,18 @@ TEST(Ssao, a_ball_resting_on_the_floor_darkens_it_nearer_the_truth_with_the_plan
   s.camera.position = {0, 0.6f, 0};
   s.camera.target = {0, -0.8f, -5};
   ++s.geometry_revision;
-  core::PlanSettings ps;
-  ps.width = kW;
-  ps.height = kH;
-  ps.ssao = core::SsaoMethod::kVolumetric;
-  const glm::mat4 to_world = glm::inverse(core::plan_frame(s, s.camera, ps).view);
+  // The floor within the sphere's reach of the ball.
+  const auto floor_near_ball = [&](const glm::vec3& p) {
+    return p.y <= -0.99f && std::hypot(p.x, p.z + 5.0f) <= kBall + kR;
+  };
   std::array<double, 2> rmse_v{};
   for (int prior = 0; prior < 2; ++prior) {
-    platform::Session session = open_or_fail("modern", "egl", kW, kH);
-    core::FramePlan plan = core::plan_frame(s, s.camera, ps);
+    core::FramePlan plan = vo_plan(s);
     ASSERT_TRUE(plan.ssao.plane_prior);  // vo's default
     plan.ssao.plane_prior = prior == 1;
-    const core::Frame f = render_or_fail(session, plan, {"ao", "depth"});
-    const core::Aov& depth = f.aovs.at(core::AovId::kDepth);
-    const core::Aov truth = core::ao_truth(s, plan, depth, kR, 256);
-    double sq = 0;
     int n = 0;
-    for (int y = 0; y < kH; ++y) {
-      for (int x = 0; x < kW; ++x) {
-        if (depth.data[y * kW + x] <= 0) continue;
-        const glm::vec3 p = glm::vec3(to_world * glm::vec4(view_position(plan, depth, x, y), 1));
-        // The floor within the sphere's reach of the ball.
-        if (p.y > -0.99f || std::hypot(p.x, p.z + 5.0f) > kBall + kR) continue;
-        const auto v = [](double a) { return std::clamp(2.0 * (1.0 - a), 0.0, 1.0); };
-        sq += std::pow(v(f.aovs.at(core::AovId::kAo).data[y * kW + x]) - v(truth.data[y * kW + x]), 2);
-        ++n;
-      }
-    }
+    rmse_v[prior] = rmse_v_where(s, plan, floor_near_ball, &n);
     ASSERT_GT(n, 1000);
-    rmse_v[prior] = std::sqrt(sq / n);
   }
   std::printf("floor beside a resting ball: RMSE v against the truth %.4f without the plane prior, "
               "%.4f with it\n",
@@ -296,41 +312,22 @@ TEST(Ssao, a_wall_standing_on_the_floor_reads_nearer_the_truth_with_the_abutting
   s.camera.position = {0, 1.2f, 0};
   s.camera.target = {0, -0.8f, -5};
   ++s.geometry_revision;
-  core::PlanSettings ps;
-  ps.width = kW;
-  ps.height = kH;
-  ps.ssao = core::SsaoMethod::kVolumetric;
-  const glm::mat4 to_world = glm::inverse(core::plan_frame(s, s.camera, ps).view);
+  // The wall and the floor within the sphere's reach of the foot.
+  const auto near_foot = [](const glm::vec3& p) {
+    return std::max(p.y + 1.0f, std::abs(p.z + 5.0f)) <= kR;
+  };
   std::array<double, 2> rmse_v{};
-  std::array<int, 2> pixels{};
+  int n = 0;
   for (int abutting = 0; abutting < 2; ++abutting) {
-    platform::Session session = open_or_fail("modern", "egl", kW, kH);
-    core::FramePlan plan = core::plan_frame(s, s.camera, ps);
+    core::FramePlan plan = vo_plan(s);
     ASSERT_GT(plan.ssao.abutting_gap, 0.0f);  // vo's default
     if (abutting == 0) plan.ssao.abutting_gap = 0.0f;
-    const core::Frame f = render_or_fail(session, plan, {"ao", "depth"});
-    const core::Aov& depth = f.aovs.at(core::AovId::kDepth);
-    const core::Aov truth = core::ao_truth(s, plan, depth, kR, 256);
-    double sq = 0;
-    int n = 0;
-    for (int y = 0; y < kH; ++y) {
-      for (int x = 0; x < kW; ++x) {
-        if (depth.data[y * kW + x] <= 0) continue;
-        const glm::vec3 p = glm::vec3(to_world * glm::vec4(view_position(plan, depth, x, y), 1));
-        // The wall and the floor within the sphere's reach of the foot.
-        if (std::max(p.y + 1.0f, std::abs(p.z + 5.0f)) > kR) continue;
-        const auto v = [](double a) { return std::clamp(2.0 * (1.0 - a), 0.0, 1.0); };
-        sq += std::pow(v(f.aovs.at(core::AovId::kAo).data[y * kW + x]) - v(truth.data[y * kW + x]), 2);
-        ++n;
-      }
-    }
+    rmse_v[abutting] = rmse_v_where(s, plan, near_foot, &n);
     ASSERT_GT(n, 2000);
-    rmse_v[abutting] = std::sqrt(sq / n);
-    pixels[abutting] = n;
   }
   std::printf("a wall's foot: RMSE v against the truth %.4f without the abutting layer, %.4f with "
               "it (%d px)\n",
-              rmse_v[0], rmse_v[1], pixels[1]);
+              rmse_v[0], rmse_v[1], n);
   EXPECT_LT(rmse_v[1], 0.8 * rmse_v[0]);
 }
 
