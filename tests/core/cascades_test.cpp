@@ -247,8 +247,9 @@ TEST(ShadowPlan, cascade_contribution_counts_pixels_of_a_720_line_frame_at_any_f
     cull_boxes(bounds, f, frustum.data());
     const std::vector<int>& kept = a.shadows.cascades[c].casters;
     for (size_t i = 0; i < bounds.size(); ++i) {
-      if (big[i] && frustum[i])
+      if (big[i] && frustum[i]) {
         EXPECT_TRUE(std::binary_search(kept.begin(), kept.end(), int(i))) << "object " << i;
+      }
     }
   }
 }

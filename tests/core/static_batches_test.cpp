@@ -53,7 +53,9 @@ TEST(StaticBatches, hero_drop_receivers_cookies_and_volume_objects_keep_their_ow
     EXPECT_EQ(own[size_t(r)], core::OwnList::kDropShadowReceiver);
   // Exactly the draws that get a per-vertex blend are the volume ones (or hero, receiver).
   for (size_t d = 0; d < plan.draws.size(); ++d) {
-    if (!plan.vertex_blend[d].empty()) EXPECT_NE(own[d], core::OwnList::kNo) << d;
+    if (!plan.vertex_blend[d].empty()) {
+      EXPECT_NE(own[d], core::OwnList::kNo) << d;
+    }
   }
   const core::StaticBatches s = core::build_static_batches(scene, {});
   size_t free = 0;
@@ -61,8 +63,11 @@ TEST(StaticBatches, hero_drop_receivers_cookies_and_volume_objects_keep_their_ow
   ASSERT_LT(free, own.size());
   scene.objects[free].shadow_cookie = true;
   EXPECT_EQ(core::own_list_reasons(scene)[free], core::OwnList::kShadowCookie);
-  for (size_t i = 0; i < own.size(); ++i)
-    if (own[i] != core::OwnList::kNo) EXPECT_FALSE(s.batched(int(i)));
+  for (size_t i = 0; i < own.size(); ++i) {
+    if (own[i] != core::OwnList::kNo) {
+      EXPECT_FALSE(s.batched(int(i)));
+    }
+  }
 }
 
 TEST(StaticBatches, built_once_per_geometry_revision) {
