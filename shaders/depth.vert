@@ -19,7 +19,9 @@ layout(location = 2) uniform int u_depth_mode = 0;
 #ifndef TL_SHIFT
 #define TL_SHIFT 0
 #endif
+#if TL_SHIFT
 layout(location = 5) uniform float u_shift;
+#endif
 
 #ifndef TL_WORLD
 #define TL_WORLD 0

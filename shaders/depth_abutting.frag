@@ -9,14 +9,7 @@
 // a SIMD rasteriser skips the shader there, and this shader drops the first object's own face.
 layout(binding = 0) uniform sampler2D u_depth;  // window depth of the pre-pass
 
-layout(location = 1) uniform mat4 u_projection;
-
 layout(location = 0) out float o_abutting;
-
-float linear_depth(float d) {
-  float ndc = 2.0 * d - 1.0;  // invert the GL perspective depth
-  return u_projection[3][2] / (ndc + u_projection[2][2]);
-}
 
 void main() {
   // Drawn the gap nearer: behind the front surface by more than the gap.

@@ -17,11 +17,22 @@ namespace twinlight::core {
 struct SceneRaycaster::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  unsigned geometries = 0;
   bool closed = true;
 };
 
 namespace {
+
+// A ray from org along dir over (tnear, tfar), no hit yet.
+RTCRayHit ray_hit(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) {
+  RTCRayHit rh{};
+  rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
+  rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
+  rh.ray.tnear = tnear;
+  rh.ray.tfar = tfar;
+  rh.ray.mask = ~0u;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
 
 // A mesh bounds a volume when its triangles' edges cancel: every directed edge a -> b (vertices
 // welded by position) is matched by as many b -> a. Then the signed crossings of any ray give the
@@ -74,7 +85,6 @@ SceneRaycaster::SceneRaycaster(const Scene& scene) : impl_(std::make_unique<Impl
     rtcCommitGeometry(g);
     rtcAttachGeometry(impl_->scene, g);
     rtcReleaseGeometry(g);
-    ++impl_->geometries;
   }
   std::vector<int8_t> closed(scene.meshes.size(), -1);
   for (const Object& o : scene.objects) {
@@ -133,13 +143,7 @@ void gather_crossings(RTCScene scene, CrossingContext& c, const glm::vec3& p,
   c.crossings.clear();
   rtcInitIntersectContext(&c.context);
   c.context.filter = record_crossing;
-  RTCRayHit rh{};
-  rh.ray.org_x = p.x, rh.ray.org_y = p.y, rh.ray.org_z = p.z;
-  rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = ~0u;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = ray_hit(p, dir, 0.0f, std::numeric_limits<float>::infinity());
   rtcIntersect1(scene, &c.context, &rh);
   // A triangle the hierarchy holds in two leaves is reported twice; it is crossed once.
   std::sort(c.crossings.begin(), c.crossings.end());
@@ -209,13 +213,7 @@ SceneRaycaster::Hit SceneRaycaster::cast(const glm::vec3& org, const glm::vec3& 
                                          float tfar) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRayHit rh{};
-  rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
-  rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
-  rh.ray.tnear = tnear;
-  rh.ray.tfar = tfar;
-  rh.ray.mask = ~0u;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = ray_hit(org, dir, tnear, tfar);
   rtcIntersect1(impl_->scene, &ctx, &rh);
   Hit h;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
@@ -229,12 +227,7 @@ bool SceneRaycaster::occluded(const glm::vec3& org, const glm::vec3& dir, float 
                               float tfar) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRay r{};
-  r.org_x = org.x, r.org_y = org.y, r.org_z = org.z;
-  r.dir_x = dir.x, r.dir_y = dir.y, r.dir_z = dir.z;
-  r.tnear = tnear;
-  r.tfar = tfar;
-  r.mask = ~0u;
+  RTCRay r = ray_hit(org, dir, tnear, tfar).ray;
   rtcOccluded1(impl_->scene, &ctx, &r);
   return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
 }

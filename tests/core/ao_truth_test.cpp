@@ -44,7 +44,7 @@ Scene stacked(bool one_mesh) {
 void expect_every_point_as_the_boxes_say(bool one_mesh) {
   const Scene s = stacked(one_mesh);
   const SceneRaycaster caster(s);
-  // Points whose parity ray passes through the shared face y = 1, from inside the lower box and
+  // Points whose ray passes through the shared face y = 1, from inside the lower box and
   // from the space below and beside it, plus points spread over the whole neighbourhood.
   const glm::vec3 dir = glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5404f));
   std::mt19937 rng(7);
@@ -82,8 +82,8 @@ TEST(SceneRaycaster, inside_counts_both_crossings_where_a_box_stands_on_another_
 }
 
 // The share of points near the scene's surfaces (a random vertex, moved up to 0.5 m each way)
-// whose insideness differs between three parity directions.
-double parity_disagreement(const Scene& s, int points) {
+// whose insideness differs between three ray directions (SceneRaycaster::inside_along).
+double direction_disagreement(const Scene& s, int points) {
   const SceneRaycaster caster(s);
   const glm::vec3 dirs[3] = {glm::normalize(glm::vec3(0.5773f, 0.6123f, 0.5404f)),
                              glm::normalize(glm::vec3(-0.6412f, 0.4871f, -0.5933f)),
@@ -103,26 +103,26 @@ double parity_disagreement(const Scene& s, int points) {
 }
 
 // builtin:default is closed meshes only, some of them boxes merged with shared and overlapping
-// faces: ao_truth's parity is the same along every direction, so it is a ground truth there.
-TEST(SceneRaycaster, every_parity_direction_agrees_on_builtin_default) {
+// faces: ao_truth's insideness is the same along every direction, so it is a ground truth there.
+TEST(SceneRaycaster, every_ray_direction_agrees_on_builtin_default) {
   Result<Scene> s = load_scene("builtin:default");
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_TRUE(SceneRaycaster(*s).closed());
-  const double d = parity_disagreement(*s, 20000);
-  std::printf("builtin:default: parity directions disagree at %.3f %% of points\n", 100 * d);
+  const double d = direction_disagreement(*s, 20000);
+  std::printf("builtin:default: ray directions disagree at %.3f %% of points\n", 100 * d);
   EXPECT_LE(d, 1e-3);  // points within float rounding of a face
 }
 
 // JapaneseTemple is one open mesh (17,873 boundary edges, 5,031 edges shared by more than two
-// triangles): inside and outside are not defined, and its parity changes with the direction.
+// triangles): inside and outside are not defined, and one ray's answer changes with its direction.
 // Its ao_truth is the answer of one direction, not a ground truth (docs/ssao.md).
 TEST(SceneRaycaster, the_open_japanese_temple_reads_differently_along_each_direction) {
   Result<Scene> s = load_scene(std::string(TWINLIGHT_TEST_SCENES) +
                                "/assets/japanese_temple.scene.json");
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_FALSE(SceneRaycaster(*s).closed());
-  const double d = parity_disagreement(*s, 20000);
-  std::printf("JapaneseTemple: parity directions disagree at %.2f %% of points\n", 100 * d);
+  const double d = direction_disagreement(*s, 20000);
+  std::printf("JapaneseTemple: ray directions disagree at %.2f %% of points\n", 100 * d);
   EXPECT_GE(d, 0.01);
 }
 
