@@ -6,7 +6,6 @@
 
 namespace twinlight::modern {
 namespace {
-constexpr GLint kShift = 5;  // depth.vert's u_shift (TL_SHIFT)
 // A depth layer's pass: test and write, culling `cull`.
 PassState layer_pass(const core::FramePlan& plan, GLuint fbo, GLenum cull) {
   return {.framebuffer = fbo,
@@ -25,10 +24,10 @@ DepthPrepass::~DepthPrepass() {
   d_.gl.DeleteTextures(1, &depth_);
   d_.gl.DeleteFramebuffers(1, &back_fbo_);
   d_.gl.DeleteTextures(1, &back_);
-  d_.gl.DeleteProgram(abutting_);
-  d_.gl.DeleteProgram(abutting_multi_);
-  d_.gl.DeleteFramebuffers(1, &abutting_fbo_);
-  d_.gl.DeleteTextures(1, &abutting_tex_);
+  d_.gl.DeleteProgram(second_);
+  d_.gl.DeleteProgram(second_multi_);
+  d_.gl.DeleteFramebuffers(1, &second_fbo_);
+  d_.gl.DeleteTextures(1, &second_tex_);
 }
 
 core::Status DepthPrepass::init() {
@@ -38,13 +37,13 @@ core::Status DepthPrepass::init() {
   auto m = build_program(d_, "depth.vert", "depth.frag", "#define TL_MULTI_DRAW 1\n");
   if (!m) return m.error();
   multi_ = *m;
-  auto a = build_program(d_, "depth.vert", "depth_abutting.frag", "#define TL_SHIFT 1\n");
+  auto a = build_program(d_, "depth.vert", "depth_second_front.frag", "");
   if (!a) return a.error();
-  abutting_ = *a;
-  auto am = build_program(d_, "depth.vert", "depth_abutting.frag",
-                          "#define TL_MULTI_DRAW 1\n#define TL_SHIFT 1\n");
+  second_ = *a;
+  auto am = build_program(d_, "depth.vert", "depth_second_front.frag",
+                          "#define TL_MULTI_DRAW 1\n");
   if (!am) return am.error();
-  abutting_multi_ = *am;
+  second_multi_ = *am;
   return {};
 }
 
@@ -59,12 +58,12 @@ void DepthPrepass::ensure(int width, int height) {
   fbo_ = d_.create_framebuffer(depth_, true);
   back_ = d_.create_texture({.format = GL_DEPTH_COMPONENT32F, .width = width, .height = height});
   back_fbo_ = d_.create_framebuffer(back_, true);
-  gl.DeleteFramebuffers(1, &abutting_fbo_);
-  gl.DeleteTextures(1, &abutting_tex_);
-  // A mark a pixel, tested against the back-face layer's depth, which it does not write.
-  abutting_tex_ = d_.create_texture({.format = GL_R8, .width = width, .height = height});
-  abutting_fbo_ = d_.create_framebuffer(abutting_tex_, false);
-  gl.NamedFramebufferTexture(abutting_fbo_, GL_DEPTH_ATTACHMENT, back_, 0);
+  gl.DeleteFramebuffers(1, &second_fbo_);
+  gl.DeleteTextures(1, &second_tex_);
+  // Tested against the pre-pass's depth, which it does not write.
+  second_tex_ = d_.create_texture({.format = GL_R32F, .width = width, .height = height});
+  second_fbo_ = d_.create_framebuffer(second_tex_, false);
+  gl.NamedFramebufferTexture(second_fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
   width_ = width;
   height_ = height;
 }
@@ -81,24 +80,23 @@ void DepthPrepass::draw_back(const core::FramePlan& plan, const MeshCache& meshe
   draw_layer(plan, meshes, stream, layer_pass(plan, back_fbo_, GL_FRONT), program_, multi_);
 }
 
-void DepthPrepass::draw_abutting(const core::FramePlan& plan, const MeshCache& meshes,
-                                 DrawStream& stream) {
+void DepthPrepass::draw_second_front(const core::FramePlan& plan, const MeshCache& meshes,
+                                     DrawStream& stream) {
   ensure(plan.width, plan.height);
   auto& gl = d_.gl;
-  gl.BindTextureUnit(0, depth_);
-  for (GLuint p : {abutting_, abutting_multi_})
-    gl.ProgramUniform1f(p, kShift, plan.ssao.abutting_gap);
-  const float none = 0.0f;
-  gl.ClearNamedFramebufferfv(abutting_fbo_, GL_COLOR, 0, &none);
+  const float none = 1.0f;
+  gl.ClearNamedFramebufferfv(second_fbo_, GL_COLOR, 0, &none);
   draw_layer(plan, meshes, stream,
-             {.framebuffer = abutting_fbo_,
+             {.framebuffer = second_fbo_,
               .width = plan.width,
               .height = plan.height,
               .depth_test = true,
-              .depth_func = GL_LEQUAL,
+              .depth_func = GL_GREATER,
               .depth_write = false,
-              .cull = GL_BACK},
-             abutting_, abutting_multi_);
+              .cull = GL_BACK,
+              .blend = true,
+              .blend_equation = GL_MIN},
+             second_, second_multi_);
 }
 
 void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& meshes,

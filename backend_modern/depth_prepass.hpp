@@ -27,10 +27,10 @@ class DepthPrepass {
   void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
   GLuint depth_texture() const { return depth_; }
   GLuint back_texture() const { return back_; }
-  // After draw_back: front faces that begin before the first object seen has ended
-  // (SsaoPlan::abutting_gap, shaders/depth_abutting.frag); an R8 mark of 1 at such a pixel.
-  void draw_abutting(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
-  GLuint abutting_texture() const { return abutting_tex_; }
+  // After draw: the nearest front face behind the first surface seen (SsaoPlan::second_front,
+  // shaders/depth_second_front.frag), an R32F window depth a pixel (1: none).
+  void draw_second_front(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
+  GLuint second_front_texture() const { return second_tex_; }
   GLuint fbo() const { return fbo_; }
 
  private:
@@ -41,7 +41,7 @@ class DepthPrepass {
   std::vector<int> slots_;
   GLuint multi_ = 0;  // depth.vert with TL_MULTI_DRAW
   GLuint program_ = 0, fbo_ = 0, depth_ = 0, back_fbo_ = 0, back_ = 0;
-  GLuint abutting_ = 0, abutting_multi_ = 0, abutting_fbo_ = 0, abutting_tex_ = 0;
+  GLuint second_ = 0, second_multi_ = 0, second_fbo_ = 0, second_tex_ = 0;
   int width_ = 0, height_ = 0;
 };
 

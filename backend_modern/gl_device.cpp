@@ -46,6 +46,7 @@ void GlDevice::begin_pass(const PassState& s) {
   s.depth_clamp ? gl.Enable(GL_DEPTH_CLAMP) : gl.Disable(GL_DEPTH_CLAMP);
   s.blend ? gl.Enable(GL_BLEND) : gl.Disable(GL_BLEND);
   gl.BlendFunc(s.blend_src, s.blend_dst);
+  gl.BlendEquation(s.blend_equation);
   gl.ColorMask(s.color_mask[0], s.color_mask[1], s.color_mask[2], s.color_mask[3]);
 }
 

@@ -26,6 +26,7 @@ struct PassState {
   bool depth_clamp = false;
   bool blend = false;
   GLenum blend_src = GL_ONE, blend_dst = GL_ZERO;
+  GLenum blend_equation = GL_FUNC_ADD;  // GL_MIN / GL_MAX ignore the factors
   std::array<GLboolean, 4> color_mask{GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
 };
 

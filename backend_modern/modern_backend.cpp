@@ -125,14 +125,14 @@ class ModernBackend final : public core::Backend {
       hiz_.cull(plan, prepass_.depth_texture(), stream_, forward_.staged_slots());
     }
     const bool back = ssao && plan.ssao.back_faces;
-    const bool abutting = back && plan.ssao.abutting_gap > 0.0f;
+    const bool second = back && plan.ssao.second_front;
     if (back) {
       PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);
       prepass_.draw_back(plan, meshes_, stream_);
-      if (abutting) prepass_.draw_abutting(plan, meshes_, stream_);
+      if (second) prepass_.draw_second_front(plan, meshes_, stream_);
     }
     ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
-    ssao_.set_abutting_depth(abutting ? prepass_.abutting_texture() : 0);
+    ssao_.set_second_front(second ? prepass_.second_front_texture() : 0);
     // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.
     const bool query = plan.occlusion == core::Occlusion::kQueries && prepassed;
     if (query) {

@@ -31,7 +31,6 @@ enum : GLint {
   kConnect = 136,  // ssao.frag
   kStratumPairs = 138,
   kStrata = 140,
-  kPriorMargin = 204,
 };
 enum : GLint { kDirection = 1, kThreshold = 2, kBilateralWeights = 3 };  // bilateral.frag
 
@@ -43,8 +42,9 @@ std::string estimator_defines(const core::SsaoPlan& s, bool reference, bool back
   };
   if (s.method == core::SsaoMethod::kPoints) return line("TL_POINTS", true);
   return line("TL_REFERENCE", reference) + line("TL_BACK_FACES", back_faces) +
-         line("TL_PLANE_PRIOR", s.plane_prior) + line("TL_STRATA", s.stratum_pairs > 0) +
-         line("TL_CONNECT", s.connect > 0.0f);
+         line("TL_STRATA", s.stratum_pairs > 0) +
+         line("TL_CONNECT", s.connect > 0.0f) +
+         line("TL_SECOND_FRONT", back_faces && s.second_front);
 }
 
 }  // namespace
@@ -52,7 +52,7 @@ std::string estimator_defines(const core::SsaoPlan& s, bool reference, bool back
 SsaoPass::~SsaoPass() {
   auto& gl = d_.gl;
   for (const auto& [defines, p] : estimators_) gl.DeleteProgram(p);
-  for (GLuint p : {horizon_, bilateral_, layers_, layers_abutting_}) gl.DeleteProgram(p);
+  for (GLuint p : {horizon_, bilateral_, layers_, layers_second_}) gl.DeleteProgram(p);
   gl.DeleteVertexArrays(1, &vao_);
   gl.DeleteFramebuffers(1, &layers_fbo_);
   gl.DeleteTextures(1, &layers_tex_);
@@ -80,9 +80,9 @@ core::Status SsaoPass::init() {
   auto lay = build_program(d_, "fullscreen.vert", "depth_layers.frag", "");
   if (!lay) return lay.error();
   layers_ = *lay;
-  auto lab = build_program(d_, "fullscreen.vert", "depth_layers.frag", "#define TL_ABUTTING 1\n");
-  if (!lab) return lab.error();
-  layers_abutting_ = *lab;
+  auto lsf = build_program(d_, "fullscreen.vert", "depth_layers.frag", "#define TL_SECOND_FRONT 1\n");
+  if (!lsf) return lsf.error();
+  layers_second_ = *lsf;
   d_.gl.CreateVertexArrays(1, &vao_);  // the full-screen triangle needs no attribute
   return {};
 }
@@ -104,7 +104,7 @@ void SsaoPass::ensure(int width, int height) {
   gl.DeleteTextures(kTargets, tex_);
   gl.DeleteFramebuffers(1, &layers_fbo_);
   gl.DeleteTextures(1, &layers_tex_);
-  layers_tex_ = d_.create_texture({.format = GL_RG32F, .width = width, .height = height});
+  layers_tex_ = d_.create_texture({.format = GL_RGBA32F, .width = width, .height = height});
   layers_fbo_ = d_.create_framebuffer(layers_tex_, false);
   for (int i = 0; i < kTargets; ++i) {
     // Half floats hold the three terms in [0, 1] to 1/2048 and the view depth the filter
@@ -135,7 +135,6 @@ void SsaoPass::estimate(GLuint prog, const core::FramePlan& plan, GLuint depth, 
   if (prog != horizon_) {  // ssao.frag's variants; ssao_horizon.frag declares none of these
     gl.ProgramUniform1i(prog, kPairs, int(s.points.size() / 2));
     gl.ProgramUniform1i(prog, kStratumPairs, s.stratum_pairs);
-    gl.ProgramUniform1f(prog, kPriorMargin, s.prior_margin);
     gl.ProgramUniform1i(prog, kGrid, s.reference_grid);
     gl.ProgramUniform1f(prog, kConnect, s.connect);
   }
@@ -171,11 +170,11 @@ void SsaoPass::pack_layers(const core::FramePlan& plan, GLuint depth) {
   auto& gl = d_.gl;
   d_.begin_pass({.framebuffer = layers_fbo_, .width = plan.width, .height = plan.height, .cull = GL_NONE});
   gl.BindVertexArray(vao_);
-  const GLuint prog = abutting_ ? layers_abutting_ : layers_;
+  const GLuint prog = second_ ? layers_second_ : layers_;
   gl.UseProgram(prog);
   gl.BindTextureUnit(0, depth);
   gl.BindTextureUnit(2, back_);
-  if (abutting_) gl.BindTextureUnit(4, abutting_);
+  if (second_) gl.BindTextureUnit(4, second_);
   gl.ProgramUniformMatrix4fv(prog, kProjection, 1, GL_FALSE, glm::value_ptr(plan.projection));
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }

@@ -28,8 +28,8 @@ class SsaoPass {
             const std::function<void(GLuint target)>& write_shadows = {});
   // The back-face depth layer for this frame (SsaoPlan::back_faces), or 0.
   void set_back_depth(GLuint texture) { back_ = texture; }
-  // The abutting layer for this frame (SsaoPlan::abutting_gap), or 0.
-  void set_abutting_depth(GLuint texture) { abutting_ = texture; }
+  // The second front layer for this frame (SsaoPlan::second_front), or 0.
+  void set_second_front(GLuint texture) { second_ = texture; }
   GLuint raw() const { return tex_[kRaw]; }
   GLuint filtered() const { return tex_[kFiltered]; }
   GLuint reference() const { return tex_[kReference]; }
@@ -46,7 +46,7 @@ class SsaoPass {
   core::Result<GLuint> estimator(const core::SsaoPlan& s, bool reference, bool back_faces);
   std::map<std::string, GLuint> estimators_;  // by their defines
   GLuint horizon_ = 0, bilateral_ = 0, layers_ = 0, vao_ = 0;
-  GLuint back_ = 0, abutting_ = 0, layers_abutting_ = 0;
+  GLuint back_ = 0, second_ = 0, layers_second_ = 0;
   GLuint layers_tex_ = 0, layers_fbo_ = 0;
   bool packed_ = false;  // this frame's estimates read layers_tex_
   GLuint tex_[kTargets] = {}, fbo_[kTargets] = {};

@@ -13,16 +13,6 @@ layout(location = 0) in vec3 a_position;
 
 layout(location = 1) uniform mat4 u_projection;
 layout(location = 2) uniform int u_depth_mode = 0;
-// TL_SHIFT 1 (the abutting layer, shaders/depth_abutting.frag): every vertex in front of the eye
-// u_shift metres of view depth nearer, along its own view ray, so that it stays where it was on
-// screen (a shift along the view axis moved silhouettes by up to a pixel).
-#ifndef TL_SHIFT
-#define TL_SHIFT 0
-#endif
-#if TL_SHIFT
-layout(location = 5) uniform float u_shift;
-#endif
-
 #ifndef TL_WORLD
 #define TL_WORLD 0
 #endif
@@ -52,13 +42,7 @@ void main() {
   mat4 model_view = u_model_view;
   int mode = u_depth_mode;
 #endif
-#if TL_SHIFT
-  vec4 v = model_view * vec4(a_position, 1.0);
-  if (v.z < 0.0) v.xyz *= max(0.0, 1.0 - u_shift / -v.z);
-  gl_Position = u_projection * v;
-#else
   gl_Position = u_projection * (model_view * vec4(a_position, 1.0));
-#endif
 #if TL_PANCAKE
   if (mode == 1) gl_Position.z = max(gl_Position.z, -gl_Position.w);
   if (mode == 2) gl_Position.z = -gl_Position.w;

@@ -1,20 +1,20 @@
 #version 450 core
-// vo's two depth layers in one texel (core::SsaoPlan::back_faces): r, the linear view depth of
-// the front surface (1e30: background); g, that of the nearest back face behind it (1e30: none).
-// Read once a sample by shaders/ssao.frag, where the two depth textures took two fetches and two
-// conversions a sample.
-// TL_ABUTTING 1 (core::SsaoPlan::abutting_gap): where another solid's front face begins before the
-// first one ends (shaders/depth_abutting.frag marked the pixel), the back face is no end.
-#ifndef TL_ABUTTING
-#define TL_ABUTTING 0
+// vo's depth layers in one texel (core::SsaoPlan::back_faces), linear view depths: r, the front
+// surface (1e30: background); g, the nearest back face behind it (1e30: none, or no end); b, the
+// second front layer (1e30: none, or not asked for). Read once a sample by shaders/ssao.frag,
+// where the depth textures took a fetch and a conversion each a sample.
+// TL_SECOND_FRONT 1 (core::SsaoPlan::second_front): b is the nearest front face behind the first
+// surface (shaders/depth_second_front.frag).
+#ifndef TL_SECOND_FRONT
+#define TL_SECOND_FRONT 0
 #endif
 layout(binding = 0) uniform sampler2D u_depth;  // window depth of the pre-pass
 layout(binding = 2) uniform sampler2D u_back;   // window depth of the back-face pass
-layout(binding = 4) uniform sampler2D u_abutting;  // the abutting layer's mark (0: none)
+layout(binding = 4) uniform sampler2D u_second;  // window depth of the second front layer
 
 layout(location = 0) uniform mat4 u_projection;
 
-layout(location = 0) out vec2 o_layers;
+layout(location = 0) out vec4 o_layers;
 
 float linear_depth(float d) {
   if (d >= 1.0) return 1e30;
@@ -26,8 +26,10 @@ void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   float zs = linear_depth(texelFetch(u_depth, p, 0).r);
   float zb = linear_depth(texelFetch(u_back, p, 0).r);
-#if TL_ABUTTING
-  if (texelFetch(u_abutting, p, 0).r > 0.5) zb = 1e30;
+  zb = zb > zs && zb < 1e29 ? zb : 1e30;
+  float zf = 1e30;
+#if TL_SECOND_FRONT
+  zf = linear_depth(texelFetch(u_second, p, 0).r);
 #endif
-  o_layers = vec2(zs, zb > zs && zb < 1e29 ? zb : 1e30);
+  o_layers = vec4(zs, zb, zf, 0.0);
 }

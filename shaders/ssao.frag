@@ -16,14 +16,16 @@
 // runs both sides of a branch on a uniform, so a run-time switch cost every pixel the path it
 // did not take.
 // TL_BACK_FACES 1 (core::SsaoPlan::back_faces): the occupied interval ends at the nearest back
-// face; both depth layers come from u_layers, linear, in one fetch a sample.
-// TL_PLANE_PRIOR 1 (core::SsaoPlan::plane_prior), TL_STRATA 1 (core::SsaoPlan::stratum_pairs > 0),
+// face; the depth layers come from u_layers, linear, in one fetch a sample.
+// TL_SECOND_FRONT 1 (core::SsaoPlan::second_front): a line the first object reaches is occupied
+// from the second front layer on as well.
+// TL_STRATA 1 (core::SsaoPlan::stratum_pairs > 0),
 // TL_CONNECT 1 (core::SsaoPlan::connect > 0): see pair_value, main and line_share.
 #ifndef TL_BACK_FACES
 #define TL_BACK_FACES 0
 #endif
-#ifndef TL_PLANE_PRIOR
-#define TL_PLANE_PRIOR 0
+#ifndef TL_SECOND_FRONT
+#define TL_SECOND_FRONT 0
 #endif
 #ifndef TL_STRATA
 #define TL_STRATA 0
@@ -32,7 +34,7 @@
 #define TL_CONNECT 0
 #endif
 layout(binding = 0) uniform sampler2D u_depth;  // window depth of the pre-pass
-layout(binding = 3) uniform sampler2D u_layers;  // both, linear, one texel (depth_layers.frag)
+layout(binding = 3) uniform sampler2D u_layers;  // every layer, linear, one texel (depth_layers.frag)
 
 layout(location = 0) uniform mat4 u_projection;
 layout(location = 1) uniform float u_radius;
@@ -48,7 +50,6 @@ layout(location = 106) uniform vec3 u_ball[16];
 layout(location = 136) uniform float u_connect;  // core::SsaoPlan::connect (0: the plain pair rule)
 layout(location = 138) uniform int u_stratum_pairs;  // core::SsaoPlan::stratum_pairs
 layout(location = 140) uniform vec2 u_strata[64];    // core::SsaoPlan::strata
-layout(location = 204) uniform float u_prior_margin; // core::SsaoPlan::prior_margin
 
 // r: AO; g, b: 1 here (the shadow mask and drop shadow passes write them); a: the linear view
 // depth the bilateral filter tests (1e30: background).
@@ -76,17 +77,21 @@ vec3 view_point(vec2 px, float z) {
               z * (ndc.y + u_projection[2][1]) / u_projection[1][1], -z);
 }
 
+// The share of [-h, h] inside [a0, a1] or [b0, infinity).
+float union_share(float a0, float a1, float b0, float h) {
+  float a = max(0.0, min(h, a1) - max(-h, a0));
+  float b = max(0.0, h - max(-h, b0));
+  float both = max(0.0, min(h, a1) - max(-h, max(a0, b0)));
+  return clamp((a + b - both) / (2.0 * h), 0.0, 1.0);
+}
+
 // The occupied share of the line at unit-disk offset `p`; `valid` false when it lies in front.
 // For a sample in front, `solid` is how surely it hides solid matter rather than empty space
 // (core/ssao/ssao_plan.hpp, connect): 1 when the surface seen there lies within (connect - 1) R of
-// the centre's point, 0 from connect R on. `front` and `back` bound the occupied interval along
-// the line, `h` is its half-length (0 at the centre, + behind).
-float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, out float solid,
-                 out float front, out float back, out float h) {
+// the centre's point, 0 from connect R on.
+float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, out float solid) {
   solid = 0.0;
-  h = u_radius * sqrt(max(0.0, 1.0 - dot(p, p)));
-  front = 0.0;
-  back = 1e30;
+  float h = u_radius * sqrt(max(0.0, 1.0 - dot(p, p)));  // the line's half-length in the sphere
   // The fetched point lies on the view ray through the sample's texel; the line is parallel to
   // the view axis. Where the surface, taken planar from the centre to that point, crosses the
   // line: d = z (1 - z / z_s), by similar triangles (core/ssao/ssao_plan.hpp). A sample off the
@@ -98,18 +103,23 @@ float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, ou
   }
 #if TL_BACK_FACES
   // The occupied interval is [d, d_back]; no back face behind the front one: open.
-  vec2 layers = texelFetch(u_layers, texel, 0).rg;
+  vec4 layers = texelFetch(u_layers, texel, 0);
   float zs = layers.x, zb = layers.y;
   float d = z * (1.0 - z / zs);
-  front = d;
   float db = zb < 1e29 ? z * (1.0 - z / zb) : 1e30;
-  back = db;
+#if TL_SECOND_FRONT
+  // ... and from the second front layer on: the line is known up to its second back face, which
+  // is taken to lie behind the sphere. An object wholly in front is no guess any more.
+  float d2 = layers.z < 1e29 ? z * (1.0 - z / layers.z) : 1e30;
+  valid = true;
+  return union_share(d, db, d2, h);
+#else
   valid = db >= -h;
   if (valid) return clamp((min(h, db) - max(-h, d)) / (2.0 * h), 0.0, 1.0);
+#endif
 #else
   float zs = view_depth(texel);
   float d = z * (1.0 - z / zs);
-  front = d;
 #endif
   valid = d >= -h;
 #if TL_CONNECT
@@ -121,32 +131,13 @@ float line_share(vec2 center_px, float z, float r_px, vec2 p, out bool valid, ou
   return clamp((h - d) / (2.0 * h), 0.0, 1.0);
 }
 
-// The share of [-h, h] inside [a0, a1] or [b0, infinity).
-float union_share(float a0, float a1, float b0, float h) {
-  float a = max(0.0, min(h, a1) - max(-h, a0));
-  float b = max(0.0, h - max(-h, b0));
-  float both = max(0.0, min(h, a1) - max(-h, max(a0, b0)));
-  return clamp((a + b - both) / (2.0 * h), 0.0, 1.0);
-}
-
 // A mirrored pair of samples with weights w1, w2: the pair rule for invalid samples (1 minus the
 // partner's share, 0.5 when both are invalid), moved toward fully occupied by `solid`.
-// core::SsaoPlan::plane_prior: where a sample's surface lies in front of the centre's plane (the
-// partner's crossing, mirrored), the receiver is taken to go on behind it, solid from that plane
-// back, as the pair rule takes it for an object wholly in front.
 float pair_value(vec2 c, float z, float r_px, vec2 p, float w1, float w2) {
   bool v1, v2;
-  float g1, g2, d1, d2, b1, b2, h;
-  float f1 = line_share(c, z, r_px, p, v1, g1, d1, b1, h);
-  float f2 = line_share(c, z, r_px, -p, v2, g2, d2, b2, h);
-  if (v1 && v2) {
-#if TL_PLANE_PRIOR
-    float margin = u_prior_margin * h;
-    if (d1 < -d2 - margin) f1 = union_share(d1, b1, -d2, h);
-    if (d2 < -d1 - margin) f2 = union_share(d2, b2, -d1, h);
-#endif
-    return w1 * f1 + w2 * f2;
-  }
+  float g1, g2;
+  float f1 = line_share(c, z, r_px, p, v1, g1);
+  float f2 = line_share(c, z, r_px, -p, v2, g2);
   float a1 = v1 ? f1 : mix(v2 ? 1.0 - f2 : 0.5, 1.0, g1);
   float a2 = v2 ? f2 : mix(v1 ? 1.0 - f1 : 0.5, 1.0, g2);
   return w1 * a1 + w2 * a2;

@@ -69,7 +69,7 @@ if(TWINLIGHT_GL)
     # (shadow_mask.frag), vo with every option (ssao.frag), the cascades' depth.vert.
     add_test(NAME shaders.${name}.switches_on
              COMMAND ${GLSLANG_VALIDATOR} -l -DTL_MULTI_DRAW=1 -DTL_WORLD=1 -DTL_GRID=1 -DTL_RETAKE=1
-                     -DTL_BACK_FACES=1 -DTL_PLANE_PRIOR=1 -DTL_STRATA=1 -DTL_CONNECT=1 ${shader})
+                     -DTL_BACK_FACES=1 -DTL_SECOND_FRONT=1 -DTL_STRATA=1 -DTL_CONNECT=1 ${shader})
     set_tests_properties(shaders.${name}.switches_on PROPERTIES LABELS shaders)
   endforeach()
 endif()

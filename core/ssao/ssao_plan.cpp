@@ -39,8 +39,7 @@ SsaoPlan plan_ssao(SsaoMethod method, bool reference, float radius, const glm::m
   }
   s.back_faces = method == SsaoMethod::kVolumetric;
   if (method == SsaoMethod::kVolumetric) {
-    s.plane_prior = true;
-    s.abutting_gap = 0.05f * radius;
+    s.second_front = true;
     s.stratum_pairs = 3;  // 6 lines a pixel, as the talk's pattern has beside its free centre
     s.strata = ssao_stratified_points(s.tile_angles, s.stratum_pairs);
     return s;

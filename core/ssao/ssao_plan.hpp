@@ -60,12 +60,17 @@ struct SsaoPlan {
   // floating occluder leaves no halo. Where no back face lies behind the front one (open meshes,
   // the background) the interval is open as before.
   bool back_faces = false;
-  // With back_faces: solids that touch. A wall standing on the floor ends, seen from above, at
-  // its underside, a back face, though the floor goes on below it; two walls meeting at a corner
-  // and the merged parts of one mesh do the same. Where a front face begins behind the first
-  // surface seen, and before its nearest back face or within abutting_gap (metres) behind it, the
-  // interval is open. 0: off.
-  float abutting_gap = 0.0f;
+  // With back_faces: a third layer, the nearest front face behind the first surface seen. Every
+  // line on screen is then measured, occupied over [front, back] and from the second front face
+  // on (its own back face taken to lie behind the sphere); only a line off the screen is left to
+  // the pair rule. Under an eave the eave's underside is no end of matter, for the wall behind it
+  // begins within the sphere; behind a ball resting on the floor the floor goes on; an object
+  // wholly in front shows what lies behind it instead of being guessed at, so a floating occluder
+  // leaves no halo because the wall behind it is seen.
+  // Solids that touch follow from it: a wall standing on the floor ends, seen from above, at its
+  // underside, a back face, but the floor's top face begins there, so the line stays occupied;
+  // two walls meeting at a corner and the overlapping parts of one mesh do the same.
+  bool second_front = false;
   // kVolumetric: the stratified estimator (core/ssao/ssao_strata.hpp). Tile entry k draws one
   // mirrored pair in each of stratum_pairs rings of equal volume, strata[k * stratum_pairs + i]
   // (the rotation already applied), each sample weighted 1 / (2 stratum_pairs), no centre sample;
@@ -74,15 +79,6 @@ struct SsaoPlan {
   // pixel to pixel, and the filter averages them into a finer quadrature. 0: the fixed pattern.
   int stratum_pairs = 0;
   std::vector<glm::vec2> strata;
-  // kVolumetric, with back_faces: what lies behind an object in front of the receiver. Where a
-  // sample's front surface lies in front of the centre's own plane (its mirrored partner's
-  // crossing, negated: on a plane d(-p) = -d(p)) by more than prior_margin h, the receiver is taken
-  // to go on behind it: the line is occupied over [front, back] and from that plane back. Without
-  // it a ball resting on the floor, or a post before a wall, leaves the floor or the wall behind it
-  // empty, and reads brighter than the truth. On a plane, at a concave edge and around a floating
-  // occluder (wholly in front: the pair rule) it changes nothing.
-  bool plane_prior = false;
-  float prior_margin = 0.1f;
   // kPoints: 16 points of the unit ball (8 Halton 2, 3, 5 and their mirrors, so that a plane reads
   // 0.5: the rival at its best), turned per pixel about the view axis by
   // the same tile; a point is occluded when the depth buffer's surface there is in front of it.

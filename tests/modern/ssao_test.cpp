@@ -270,9 +270,10 @@ core::FramePlan vo_plan(const core::Scene& s) {
 }
 
 // A ball resting on the floor: the floor beside it, seen past the ball's front, goes on behind the
-// ball. core::SsaoPlan::plane_prior takes it to; without it the back-face layer reads the floor
-// behind the ball as empty, brighter than the ray-cast truth.
-TEST(Ssao, a_ball_resting_on_the_floor_darkens_it_nearer_the_truth_with_the_plane_prior) {
+// ball. With the back faces alone, a line through the ball reads empty behind it, and the floor
+// brighter than the ray-cast truth; the second front layer (core::SsaoPlan::second_front) sees the
+// floor there.
+TEST(Ssao, a_ball_resting_on_the_floor_darkens_it_nearer_the_truth_with_the_second_front_layer) {
   core::Scene s = empty_scene();
   add_box(s, {40, 2, 40}, glm::translate(glm::mat4(1), {0, -2.0f, -5.0f}));  // floor top y = -1
   constexpr float kBall = 0.4f;
@@ -287,25 +288,24 @@ TEST(Ssao, a_ball_resting_on_the_floor_darkens_it_nearer_the_truth_with_the_plan
     return p.y <= -0.99f && std::hypot(p.x, p.z + 5.0f) <= kBall + kR;
   };
   std::array<double, 2> rmse_v{};
-  for (int prior = 0; prior < 2; ++prior) {
+  for (int second = 0; second < 2; ++second) {
     core::FramePlan plan = vo_plan(s);
-    ASSERT_TRUE(plan.ssao.plane_prior);  // vo's default
-    plan.ssao.plane_prior = prior == 1;
+    plan.ssao.second_front = second == 1;
     int n = 0;
-    rmse_v[prior] = rmse_v_where(s, plan, floor_near_ball, &n);
+    rmse_v[second] = rmse_v_where(s, plan, floor_near_ball, &n);
     ASSERT_GT(n, 1000);
   }
-  std::printf("floor beside a resting ball: RMSE v against the truth %.4f without the plane prior, "
-              "%.4f with it\n",
+  std::printf("floor beside a resting ball: RMSE v against the truth %.4f without the second front "
+              "layer, %.4f with it\n",
               rmse_v[0], rmse_v[1]);
   EXPECT_LT(rmse_v[1], 0.8 * rmse_v[0]);
 }
 
 // A wall standing on the floor, its underside on the floor's top: seen from above, a line through
 // the wall's foot meets the underside, a back face, though the floor goes on below it. Without the
-// abutting layer (core::SsaoPlan::abutting_gap) that line reads the wall as ending there, and the
-// foot brighter than the ray-cast truth.
-TEST(Ssao, a_wall_standing_on_the_floor_reads_nearer_the_truth_with_the_abutting_layer) {
+// second front layer (core::SsaoPlan::second_front: the floor's top face begins there) that
+// line reads the wall as ending there, and the foot brighter than the ray-cast truth.
+TEST(Ssao, a_wall_standing_on_the_floor_reads_nearer_the_truth_with_the_second_front_layer) {
   core::Scene s = empty_scene();
   add_box(s, {40, 2, 40}, glm::translate(glm::mat4(1), {0, -2.0f, -5.0f}));  // floor top y = -1
   add_box(s, {40, 2, 0.6f}, glm::translate(glm::mat4(1), {0, 0.0f, -5.3f}));  // on it, face z = -5
@@ -318,17 +318,50 @@ TEST(Ssao, a_wall_standing_on_the_floor_reads_nearer_the_truth_with_the_abutting
   };
   std::array<double, 2> rmse_v{};
   int n = 0;
-  for (int abutting = 0; abutting < 2; ++abutting) {
+  for (int second = 0; second < 2; ++second) {
     core::FramePlan plan = vo_plan(s);
-    ASSERT_GT(plan.ssao.abutting_gap, 0.0f);  // vo's default
-    if (abutting == 0) plan.ssao.abutting_gap = 0.0f;
-    rmse_v[abutting] = rmse_v_where(s, plan, near_foot, &n);
+    ASSERT_TRUE(plan.ssao.second_front);  // vo's default
+    plan.ssao.second_front = second == 1;
+    rmse_v[second] = rmse_v_where(s, plan, near_foot, &n);
     ASSERT_GT(n, 2000);
   }
-  std::printf("a wall's foot: RMSE v against the truth %.4f without the abutting layer, %.4f with "
-              "it (%d px)\n",
+  std::printf("a wall's foot: RMSE v against the truth %.4f without the second front layer, %.4f "
+              "with it (%d px)\n",
               rmse_v[0], rmse_v[1], n);
   EXPECT_LT(rmse_v[1], 0.8 * rmse_v[0]);
+}
+
+// A wall under an eave, seen from above: a line through the eave meets its underside, a back
+// face, and then the wall behind it, hidden. With the back faces alone that line reads empty past
+// the eave, and the wall below it brighter than the ray-cast truth; the second front layer
+// (core::SsaoPlan::second_front) knows where the wall begins.
+TEST(Ssao, a_wall_under_an_eave_reads_nearer_the_truth_with_the_second_front_layer) {
+  core::Scene s = empty_scene();
+  add_box(s, {40, 2, 40}, glm::translate(glm::mat4(1), {0, -2.0f, -5.0f}));   // floor top y = -1
+  add_box(s, {40, 4, 0.6f}, glm::translate(glm::mat4(1), {0, 1.0f, -5.3f}));  // face z = -5
+  constexpr float kEave = 0.45f;                                               // its underside
+  // 5 cm thick, 30 cm deep: a line through it reaches the sphere of a point below, and the wall
+  // behind its underside begins within that sphere.
+  add_box(s, {40, 0.05f, 0.3f}, glm::translate(glm::mat4(1), {0, kEave + 0.025f, -4.85f}));
+  s.camera.position = {0, 3.0f, 0};
+  s.camera.target = {0, -0.3f, -5};
+  ++s.geometry_revision;
+  // The wall's face within the sphere's reach below the eave.
+  const auto under_eave = [](const glm::vec3& p) {
+    return std::abs(p.z + 5.0f) < 0.01f && p.y < kEave && p.y > kEave - kR;
+  };
+  std::array<double, 2> rmse_v{};
+  int n = 0;
+  for (int second = 0; second < 2; ++second) {
+    core::FramePlan plan = vo_plan(s);
+    plan.ssao.second_front = second == 1;
+    rmse_v[second] = rmse_v_where(s, plan, under_eave, &n);
+    ASSERT_GT(n, 1000);
+  }
+  std::printf("a wall under an eave: RMSE v against the truth %.4f without the second front layer, "
+              "%.4f with it (%d px)\n",
+              rmse_v[0], rmse_v[1], n);
+  EXPECT_LT(rmse_v[1], 0.85 * rmse_v[0]);
 }
 
 TEST(Ssao, the_filter_keeps_a_depth_step_sharp) {
