@@ -100,7 +100,9 @@ TEST(Volume, plan_gives_per_vertex_blend_only_where_a_proxy_reaches) {
       EXPECT_NEAR(mx, 1.0f, 1e-6f);  // the room's inner faces sit inside the delayed falloff
     }
   }
-  const FramePlan off = plan_frame(s, s.camera, PlanSettings{.volumes = false});
+  PlanSettings no_volumes;
+  no_volumes.volumes = false;
+  const FramePlan off = plan_frame(s, s.camera, no_volumes);
   EXPECT_TRUE(off.volumes.empty());
   ASSERT_EQ(off.vertex_blend.size(), off.draws.size());
   for (size_t d = 0; d < off.draws.size(); ++d) EXPECT_TRUE(off.vertex_blend[d].empty());

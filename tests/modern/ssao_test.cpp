@@ -269,6 +269,25 @@ core::FramePlan vo_plan(const core::Scene& s) {
   return core::plan_frame(s, s.camera, ps);
 }
 
+// RMSE of v over the pixels `keep` accepts (more than `min_pixels` of them), without and with vo's
+// second front layer (core::SsaoPlan::second_front, vo's default); printed under `what`.
+template <typename Keep>
+std::array<double, 2> without_and_with_second_front(const core::Scene& s, Keep keep, int min_pixels,
+                                                    const char* what) {
+  std::array<double, 2> rmse_v{};
+  for (int second = 0; second < 2; ++second) {
+    core::FramePlan plan = vo_plan(s);
+    EXPECT_TRUE(plan.ssao.second_front);
+    plan.ssao.second_front = second == 1;
+    int n = 0;
+    rmse_v[second] = rmse_v_where(s, plan, keep, &n);
+    EXPECT_GT(n, min_pixels);
+  }
+  std::printf("%s: RMSE v against the truth %.4f without the second front layer, %.4f with it\n",
+              what, rmse_v[0], rmse_v[1]);
+  return rmse_v;
+}
+
 // A ball resting on the floor: the floor beside it, seen past the ball's front, goes on behind the
 // ball. With the back faces alone, a line through the ball reads empty behind it, and the floor
 // brighter than the ray-cast truth; the second front layer (core::SsaoPlan::second_front) sees the
@@ -287,17 +306,8 @@ TEST(Ssao, a_ball_resting_on_the_floor_darkens_it_nearer_the_truth_with_the_seco
   const auto floor_near_ball = [&](const glm::vec3& p) {
     return p.y <= -0.99f && std::hypot(p.x, p.z + 5.0f) <= kBall + kR;
   };
-  std::array<double, 2> rmse_v{};
-  for (int second = 0; second < 2; ++second) {
-    core::FramePlan plan = vo_plan(s);
-    plan.ssao.second_front = second == 1;
-    int n = 0;
-    rmse_v[second] = rmse_v_where(s, plan, floor_near_ball, &n);
-    ASSERT_GT(n, 1000);
-  }
-  std::printf("floor beside a resting ball: RMSE v against the truth %.4f without the second front "
-              "layer, %.4f with it\n",
-              rmse_v[0], rmse_v[1]);
+  const auto rmse_v =
+      without_and_with_second_front(s, floor_near_ball, 1000, "floor beside a resting ball");
   EXPECT_LT(rmse_v[1], 0.8 * rmse_v[0]);
 }
 
@@ -316,18 +326,7 @@ TEST(Ssao, a_wall_standing_on_the_floor_reads_nearer_the_truth_with_the_second_f
   const auto near_foot = [](const glm::vec3& p) {
     return std::max(p.y + 1.0f, std::abs(p.z + 5.0f)) <= kR;
   };
-  std::array<double, 2> rmse_v{};
-  int n = 0;
-  for (int second = 0; second < 2; ++second) {
-    core::FramePlan plan = vo_plan(s);
-    ASSERT_TRUE(plan.ssao.second_front);  // vo's default
-    plan.ssao.second_front = second == 1;
-    rmse_v[second] = rmse_v_where(s, plan, near_foot, &n);
-    ASSERT_GT(n, 2000);
-  }
-  std::printf("a wall's foot: RMSE v against the truth %.4f without the second front layer, %.4f "
-              "with it (%d px)\n",
-              rmse_v[0], rmse_v[1], n);
+  const auto rmse_v = without_and_with_second_front(s, near_foot, 2000, "a wall's foot");
   EXPECT_LT(rmse_v[1], 0.8 * rmse_v[0]);
 }
 
@@ -350,17 +349,7 @@ TEST(Ssao, a_wall_under_an_eave_reads_nearer_the_truth_with_the_second_front_lay
   const auto under_eave = [](const glm::vec3& p) {
     return std::abs(p.z + 5.0f) < 0.01f && p.y < kEave && p.y > kEave - kR;
   };
-  std::array<double, 2> rmse_v{};
-  int n = 0;
-  for (int second = 0; second < 2; ++second) {
-    core::FramePlan plan = vo_plan(s);
-    plan.ssao.second_front = second == 1;
-    rmse_v[second] = rmse_v_where(s, plan, under_eave, &n);
-    ASSERT_GT(n, 1000);
-  }
-  std::printf("a wall under an eave: RMSE v against the truth %.4f without the second front layer, "
-              "%.4f with it (%d px)\n",
-              rmse_v[0], rmse_v[1], n);
+  const auto rmse_v = without_and_with_second_front(s, under_eave, 1000, "a wall under an eave");
   EXPECT_LT(rmse_v[1], 0.85 * rmse_v[0]);
 }
 
