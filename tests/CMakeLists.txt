@@ -17,7 +17,13 @@ gtest_discover_tests(core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60 PROPERT
 find_package(benchmark REQUIRED)
 add_executable(core_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/core_bench.cpp)
 target_link_libraries(core_bench PRIVATE twinlight_core twinlight_reference benchmark::benchmark)
-add_test(NAME bench.core_bench_runs COMMAND core_bench --benchmark_min_time=0.01)
+# Under the sanitizers it is a memory check, not a timing: the largest sizes (the 116k-object
+# town, a million spheres, a 4k map) run the same code as the smaller ones and only add minutes.
+set(bench_filter "")
+if(TWINLIGHT_SANITIZE)
+  set(bench_filter "--benchmark_filter=-(116k|1000000|4096)")
+endif()
+add_test(NAME bench.core_bench_runs COMMAND core_bench --benchmark_min_time=0.01 ${bench_filter})
 set_tests_properties(bench.core_bench_runs PROPERTIES LABELS bench)
 
 if(TWINLIGHT_GL)
