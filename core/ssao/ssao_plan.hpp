@@ -49,7 +49,8 @@ struct SsaoPlan {
   // surface, the invalid sample's value moves from the pair rule's toward 1 (occupied) by
   // clamp(connect - s / R, 0, 1): fully at s <= (connect - 1) R, not at all from connect R on. On
   // a plane an in-front sample's surface is always farther than R (s^2 > (rR)^2 + h^2 = R^2), and
-  // an occluder floating more than connect R in front leaves no halo. 0 turns it off.
+  // an occluder floating more than connect R in front leaves no halo. 0 turns it off. With
+  // second_front no line on the screen is left to the pair rule, so it changes nothing there.
   float connect = 0.0f;
   // kVolumetric: a second depth layer, the nearest back face (front faces culled), bounds each
   // line's occupied interval: [front, back] instead of [front, infinity). A sample whose front

@@ -236,7 +236,8 @@ void add_bench_command(CLI::App& app, int* exit_code) {
                 "time off, vo, points and horizon in one run and print their RMSE table");
   cmd->add_option("--plot", o->plot, "with --ssao-compare: write RMSE against ms to FILE.png");
   cmd->add_option("--ssao-connect", o->ssao_connect,
-                  "with --ssao-compare: vo's continuity test, in radii (0: the plain pair rule)")
+                  "with --ssao-compare: the pair rule's continuity test, in radii (0: off); "
+                  "it changes vo_plain, for vo measures every line on the screen")
       ->check(CLI::Range(0.0f, 10.0f));
   cmd->add_option("--truth-samples", o->truth_samples,
                   "ao_truth points a pixel for the SSAO error figures, 1..4096 (default 64; "
