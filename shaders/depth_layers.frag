@@ -1,6 +1,6 @@
 #version 450 core
 // vo's depth layers in one texel (core::SsaoPlan::back_faces), linear view depths: r, the front
-// surface (1e30: background); g, the nearest back face behind it (1e30: none, or no end); b, the
+// surface (1e30: background); g, the nearest back face behind it (1e30: none); b, the
 // second front layer (1e30: none, or not asked for). Read once a sample by shaders/ssao.frag,
 // where the depth textures took a fetch and a conversion each a sample.
 // TL_SECOND_FRONT 1 (core::SsaoPlan::second_front): b is the nearest front face behind the first

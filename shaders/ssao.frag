@@ -17,8 +17,8 @@
 // did not take.
 // TL_BACK_FACES 1 (core::SsaoPlan::back_faces): the occupied interval ends at the nearest back
 // face; the depth layers come from u_layers, linear, in one fetch a sample.
-// TL_SECOND_FRONT 1 (core::SsaoPlan::second_front): a line the first object reaches is occupied
-// from the second front layer on as well.
+// TL_SECOND_FRONT 1 (core::SsaoPlan::second_front): every line on the screen is measured, occupied
+// from the second front layer on as well; only a line off the screen takes the pair rule.
 // TL_STRATA 1 (core::SsaoPlan::stratum_pairs > 0),
 // TL_CONNECT 1 (core::SsaoPlan::connect > 0): see pair_value, main and line_share.
 #ifndef TL_BACK_FACES
@@ -85,7 +85,8 @@ float union_share(float a0, float a1, float b0, float h) {
   return clamp((a + b - both) / (2.0 * h), 0.0, 1.0);
 }
 
-// The occupied share of the line at unit-disk offset `p`; `valid` false when it lies in front.
+// The occupied share of the line at unit-disk offset `p`; `valid` false when it lies in front
+// (with TL_SECOND_FRONT, only when it lies off the screen).
 // For a sample in front, `solid` is how surely it hides solid matter rather than empty space
 // (core/ssao/ssao_plan.hpp, connect): 1 when the surface seen there lies within (connect - 1) R of
 // the centre's point, 0 from connect R on.

@@ -10,6 +10,7 @@
 
 #include "core/reference/ao_cosine_truth.hpp"
 #include "core/reference/ao_truth.hpp"
+#include "core/reference/ssao_error.hpp"
 #include "core/base/mesh_builder.hpp"
 #include "gl_test_support.hpp"
 
@@ -243,9 +244,9 @@ double rmse_v_where(const core::Scene& s, const core::FramePlan& plan, Keep keep
   platform::Session session = open_or_fail("modern", "egl", kW, kH);
   const core::Frame f = render_or_fail(session, plan, {"ao", "depth"});
   const core::Aov& depth = f.aovs.at(core::AovId::kDepth);
-  const core::Aov truth = core::ao_truth(s, plan, depth, kR, 256);
+  const core::Aov v = core::ao_visibility(f.aovs.at(core::AovId::kAo));
+  const core::Aov v_truth = core::ao_visibility(core::ao_truth(s, plan, depth, kR, 256));
   const glm::mat4 to_world = glm::inverse(plan.view);
-  const auto v = [](double a) { return std::clamp(2.0 * (1.0 - a), 0.0, 1.0); };
   double sq = 0;
   int n = 0;
   for (int y = 0; y < kH; ++y) {
@@ -253,7 +254,7 @@ double rmse_v_where(const core::Scene& s, const core::FramePlan& plan, Keep keep
       if (depth.data[y * kW + x] <= 0) continue;
       const glm::vec3 p = glm::vec3(to_world * glm::vec4(view_position(plan, depth, x, y), 1));
       if (!keep(p)) continue;
-      sq += std::pow(v(f.aovs.at(core::AovId::kAo).data[y * kW + x]) - v(truth.data[y * kW + x]), 2);
+      sq += std::pow(double(v.data[y * kW + x]) - double(v_truth.data[y * kW + x]), 2);
       ++n;
     }
   }
