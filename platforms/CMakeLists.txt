@@ -2,7 +2,8 @@
 # dlopen'ed, never linked) and opens the backend chosen at run time; apps/ holds the programs on
 # top (the `twinlight` command line and the desktop demo).
 add_library(twinlight_platform STATIC context/gl_context.cpp context/egl_context.cpp
-            context/osmesa_context.cpp context/session.cpp context/frame_memory.cpp)
+            context/osmesa_context.cpp context/session.cpp context/frame_memory.cpp
+            context/heap_retention.cpp)
 add_library(twinlight::platform ALIAS twinlight_platform)
 target_include_directories(twinlight_platform PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                      $<INSTALL_INTERFACE:include/twinlight>)

@@ -7,6 +7,7 @@
 #include "backend_modern/modern_backend.hpp"
 #include "core/plan/null_backend.hpp"
 #include "platforms/context/frame_memory.hpp"
+#include "platforms/context/heap_retention.hpp"
 
 namespace twinlight::platform {
 namespace {
@@ -107,6 +108,7 @@ core::Result<Session> open_session(const SessionDesc& desc) {
                                  legacy ? kLegacyBytesPerPixel : kModernBytesPerPixel,
                                  legacy ? "legacy" : "modern");
   if (!fits) return fits.error();
+  if (desc.retain_freed_memory) retain_freed_heap();
   std::string why;
   if (desc.backend != BackendChoice::kAuto) {
     const bool modern = desc.backend == BackendChoice::kModern;

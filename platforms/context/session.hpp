@@ -30,6 +30,10 @@ struct SessionDesc {
   PlatformChoice platform = PlatformChoice::kAuto;  // kAuto defers to TWINLIGHT_PLATFORM
   int width = 640;
   int height = 480;
+  // Keep freed memory in the process (platforms/context/heap_retention.hpp): a software
+  // rasteriser otherwise faults its pass memory in again every pass. Process-wide; a host
+  // application that tunes its own allocator sets this false.
+  bool retain_freed_memory = true;
 };
 
 struct Session {
