@@ -71,17 +71,18 @@ void DepthPrepass::ensure(int width, int height) {
 void DepthPrepass::draw(const core::FramePlan& plan, const MeshCache& meshes,
                         DrawStream& stream) {
   ensure(plan.width, plan.height);
-  draw_layer(plan, meshes, stream, layer_pass(plan, fbo_, GL_BACK), program_, multi_);
+  draw_layer(plan, meshes, stream, layer_pass(plan, fbo_, GL_BACK), program_, multi_, false);
 }
 
 void DepthPrepass::draw_back(const core::FramePlan& plan, const MeshCache& meshes,
-                             DrawStream& stream) {
+                             DrawStream& stream, bool culled) {
   ensure(plan.width, plan.height);
-  draw_layer(plan, meshes, stream, layer_pass(plan, back_fbo_, GL_FRONT), program_, multi_);
+  draw_layer(plan, meshes, stream, layer_pass(plan, back_fbo_, GL_FRONT), program_, multi_,
+             culled);
 }
 
 void DepthPrepass::draw_second_front(const core::FramePlan& plan, const MeshCache& meshes,
-                                     DrawStream& stream) {
+                                     DrawStream& stream, bool culled) {
   ensure(plan.width, plan.height);
   auto& gl = d_.gl;
   const float none = 1.0f;
@@ -96,12 +97,12 @@ void DepthPrepass::draw_second_front(const core::FramePlan& plan, const MeshCach
               .cull = GL_BACK,
               .blend = true,
               .blend_equation = GL_MIN},
-             second_, second_multi_);
+             second_, second_multi_, culled);
 }
 
 void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& meshes,
                               DrawStream& stream, const PassState& pass, GLuint single,
-                              GLuint multi_program) {
+                              GLuint multi_program, bool culled) {
   auto& gl = d_.gl;
   d_.begin_pass(pass);
   if (pass.depth_write) {
@@ -113,7 +114,9 @@ void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& mesh
   gl.UseProgram(prog);
   gl.ProgramUniformMatrix4fv(prog, 1, 1, GL_FALSE, glm::value_ptr(plan.projection));
   gl.BindVertexArray(meshes.vao());
-  if (multi) {
+  if (multi && culled) {
+    stream.draw_layer_staged();
+  } else if (multi) {
     slots_.clear();
     for (size_t i = 0; i < plan.draws.size(); ++i) {
       if (plan.draws[i].main_visible) slots_.push_back(int(i));  // main-camera culling (core)

@@ -2,9 +2,10 @@
 // volume, SSAO and shadow-mask passes rebuild view-space positions. Runs only when the plan has a
 // pass that needs it. draw_back() fills a second layer with front faces culled: the nearest back
 // face, where a closed object seen in front ends (SsaoPlan::back_faces). Both layers draw every
-// main-visible object in one multi-draw call, or one call each (FramePlan::submission). The back
-// layer does not draw Hi-Z's culled list: that made the 1,600-block town's main pass 2.5x slower
-// on llvmpipe (docs/performance.md, "Occlusion culling").
+// main-visible object in one multi-draw call, or one call each (FramePlan::submission). Under
+// Hi-Z the two layers vo adds draw the stream's layer list instead, culled with boxes grown by the
+// SSAO radius (HizCulling), since a draw farther than R from every visible point reaches no
+// sample.
 #pragma once
 
 #include <vector>
@@ -24,12 +25,15 @@ class DepthPrepass {
   core::Status init();
   // `stream` holds this frame's per-draw data when the plan submits by multi-draw.
   void draw(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
-  void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
+  // `culled`: draw the stream's layer list (DrawStream::layer_commands), culled by HizCulling.
+  void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
+                 bool culled);
   GLuint depth_texture() const { return depth_; }
   GLuint back_texture() const { return back_; }
   // After draw: the nearest front face behind the first surface seen (SsaoPlan::second_front,
   // shaders/depth_second_front.frag), an R32F window depth a pixel (1: none).
-  void draw_second_front(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
+  void draw_second_front(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
+                         bool culled);
   GLuint second_front_texture() const { return second_tex_; }
   GLuint fbo() const { return fbo_; }
 
@@ -37,7 +41,7 @@ class DepthPrepass {
   void ensure(int width, int height);
   GlDevice& d_;
   void draw_layer(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
-                  const PassState& pass, GLuint single, GLuint multi_program);
+                  const PassState& pass, GLuint single, GLuint multi_program, bool culled);
   std::vector<int> slots_;
   GLuint multi_ = 0;  // depth.vert with TL_MULTI_DRAW
   GLuint program_ = 0, fbo_ = 0, depth_ = 0, back_fbo_ = 0, back_ = 0;

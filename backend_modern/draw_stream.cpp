@@ -38,6 +38,7 @@ DrawStream::~DrawStream() {
   d_.gl.DeleteBuffers(1, &data_);
   d_.gl.DeleteBuffers(1, &commands_);
   d_.gl.DeleteBuffers(1, &staged_);
+  d_.gl.DeleteBuffers(1, &layer_staged_);
 }
 
 void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao) {
@@ -46,6 +47,7 @@ void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao
     gl.CreateBuffers(1, &data_);
     gl.CreateBuffers(1, &commands_);
     gl.CreateBuffers(1, &staged_);
+    gl.CreateBuffers(1, &layer_staged_);
     const DrawData none{};
     gl.NamedBufferData(data_, sizeof none, &none, GL_STREAM_DRAW);
   }
@@ -110,13 +112,17 @@ void DrawStream::draw_commands(GLuint buffer, size_t first, size_t count) {
 }
 
 void DrawStream::stage(const core::FramePlan& plan, const MeshCache& meshes,
-                       const std::vector<int>& slots) {
+                       const std::vector<int>& slots, bool layer_copy) {
   fill(plan, meshes, slots);
   staged_count_ = command_scratch_.size();
   if (staged_count_ > 0) upload_commands(staged_);
+  layer_staged_count_ = layer_copy ? staged_count_ : 0;
+  if (layer_staged_count_ > 0) upload_commands(layer_staged_);
 }
 
 void DrawStream::draw_staged(size_t first, size_t count) { draw_commands(staged_, first, count); }
+
+void DrawStream::draw_layer_staged() { draw_commands(layer_staged_, 0, layer_staged_count_); }
 
 void DrawStream::draw(const core::FramePlan& plan, const MeshCache& meshes,
                       const std::vector<int>& slots) {

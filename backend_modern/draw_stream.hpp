@@ -42,11 +42,16 @@ class DrawStream {
   // program must be bound.
   void draw(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
   // The main pass's commands, written ahead of it so that a compute pass may cull them in place
-  // (HizCulling): stage() uploads a command per slot, draw_staged() draws a range of them.
-  void stage(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
+  // (HizCulling): stage() uploads a command per slot, draw_staged() draws a range of them. With
+  // `layer_copy`, a second copy of them is kept for vo's depth layers, which the compute pass
+  // culls by its own rule (draw_layer_staged() draws it whole).
+  void stage(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots,
+             bool layer_copy = false);
   GLuint staged_commands() const { return staged_; }
   size_t staged_count() const { return staged_count_; }
   void draw_staged(size_t first, size_t count);
+  GLuint layer_commands() const { return layer_staged_count_ ? layer_staged_ : 0; }
+  void draw_layer_staged();
 
   // One indirect command (GL's DrawElementsIndirectCommand), 20 bytes.
   struct Command {
@@ -57,8 +62,8 @@ class DrawStream {
 
  private:
   GlDevice& d_;
-  GLuint data_ = 0, commands_ = 0, attached_ = 0, staged_ = 0;
-  size_t staged_count_ = 0;
+  GLuint data_ = 0, commands_ = 0, attached_ = 0, staged_ = 0, layer_staged_ = 0;
+  size_t staged_count_ = 0, layer_staged_count_ = 0;
   std::vector<DrawData> data_scratch_;
   std::vector<Command> command_scratch_;
   void fill(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);

@@ -118,7 +118,7 @@ void ForwardPass::draw_each(const core::FramePlan& plan, const MeshCache& meshes
 }
 
 void ForwardPass::prepare(const core::FramePlan& plan, const MeshCache& meshes,
-                          DrawStream& stream) {
+                          DrawStream& stream, bool layer_copy) {
   // A call for each run of draws that share a texture, in plan order: grouping all of one
   // texture together would let coplanar surfaces of two groups tie otherwise than a call per
   // object does (measured: a few pixels of the textured test scene).
@@ -131,7 +131,7 @@ void ForwardPass::prepare(const core::FramePlan& plan, const MeshCache& meshes,
     ++runs_.back().count;
     slots_.push_back(int(i));
   }
-  stream.stage(plan, meshes, slots_);
+  stream.stage(plan, meshes, slots_, layer_copy);
   prepared_ = true;
 }
 

@@ -18,10 +18,11 @@ enum : GLint {
   kFrame = 2,
   kLevels = 3,
   kLevelSize = 4,
-  kLevelOffset = 20
+  kLevelOffset = 20,
+  kLayerPad = 36
 };
 // Storage bindings.
-enum : GLuint { kCommands = 0, kBoxes = 1, kCounts = 2, kPyramid = 3 };
+enum : GLuint { kCommands = 0, kBoxes = 1, kCounts = 2, kPyramid = 3, kLayerCommands = 4 };
 constexpr int kGroup2d = 8, kGroup1d = 64;  // the shaders' local sizes
 
 GLuint groups(int n, int size) { return GLuint((n + size - 1) / size); }
@@ -52,7 +53,7 @@ core::Status HizCulling::init() {
   gl.CreateBuffers(1, &pyramid_);
   gl.CreateBuffers(1, &boxes_);
   gl.CreateBuffers(1, &counts_);
-  const GLuint zero[2] = {0, 0};
+  const GLuint zero[3] = {0, 0, 0};
   gl.NamedBufferData(counts_, sizeof zero, zero, GL_DYNAMIC_READ);
   return {};
 }
@@ -81,7 +82,7 @@ void HizCulling::ensure(int width, int height) {
 void HizCulling::cull(const core::FramePlan& plan, GLuint depth, DrawStream& stream,
                       const std::vector<int>& slots) {
   auto& gl = d_.gl;
-  const GLuint zero[2] = {0, 0};
+  const GLuint zero[3] = {0, 0, 0};
   gl.NamedBufferSubData(counts_, 0, sizeof zero, zero);
   culled_ = true;
   const size_t n = stream.staged_count();
@@ -122,6 +123,12 @@ void HizCulling::cull(const core::FramePlan& plan, GLuint depth, DrawStream& str
   gl.ProgramUniform1i(cull_, kLevels, levels_);
   gl.ProgramUniform2iv(cull_, kLevelSize, levels_, &level_size_[0][0]);
   gl.ProgramUniform1uiv(cull_, kLevelOffset, levels_, level_offset_);
+  // vo's depth layers: their own copy of the commands, culled with boxes grown by the SSAO
+  // radius (hiz_cull.comp).
+  const GLuint layers = stream.layer_commands();
+  layers_culled_ = layers != 0;
+  gl.ProgramUniform1f(cull_, kLayerPad, layers ? plan.ssao.radius : 0.0f);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kLayerCommands, layers);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCommands, stream.staged_commands());
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoxes, boxes_);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCounts, counts_);
@@ -129,18 +136,19 @@ void HizCulling::cull(const core::FramePlan& plan, GLuint depth, DrawStream& str
   gl.DispatchCompute(groups(int(n), kGroup1d), 1, 1);
   // The main pass's indirect draws read the commands; read_counts() reads the counts.
   gl.MemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-  for (GLuint b = 0; b < 4; ++b) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
+  for (GLuint b = 0; b < 5; ++b) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
   gl.UseProgram(0);
 }
 
 void HizCulling::read_counts(core::Frame* frame) {
   if (!culled_) return;
   culled_ = false;
-  GLuint counts[2] = {0, 0};
+  GLuint counts[3] = {0, 0, 0};
   d_.gl.GetNamedBufferSubData(counts_, 0, sizeof counts, counts);
   if (frame) {
     frame->counters["hiz_tested"] = counts[0];
     frame->counters["occluded"] = counts[1];
+    if (layers_culled_) frame->counters["layer_occluded"] = counts[2];
   }
 }
 

@@ -3,8 +3,9 @@
 // the levels one after another in a storage buffer); then a compute pass tests each staged
 // main-pass command's box (DrawItem::query_box_view) against the pyramid level where the box
 // spans at most 5x5 texels, and sets the command of every box found behind it to draw no
-// instance. Nothing goes back to the CPU before the main pass; the two counts (tested, occluded)
-// are read after it.
+// instance. When the stream holds a copy of the commands for vo's depth layers, the same
+// dispatch culls it with each box grown by the SSAO radius. Nothing goes back to the CPU before
+// the main pass; the counts (tested, occluded, layer_occluded) are read after it.
 #pragma once
 
 #include <vector>
@@ -26,7 +27,8 @@ class HizCulling {
   // commands `stream` has staged, whose draws are `slots` (indices into plan.draws), in order.
   void cull(const core::FramePlan& plan, GLuint depth, DrawStream& stream,
             const std::vector<int>& slots);
-  // After the main pass: adds hiz_tested and occluded to frame->counters.
+  // After the main pass: adds hiz_tested and occluded to frame->counters, and layer_occluded
+  // when the stream kept a copy of the commands for the depth layers.
   void read_counts(core::Frame* frame);
   int levels() const { return levels_; }
 
@@ -38,7 +40,7 @@ class HizCulling {
   int width_ = 0, height_ = 0, levels_ = 0;
   int level_size_[kMaxLevels][2] = {};
   GLuint level_offset_[kMaxLevels] = {};
-  bool culled_ = false;
+  bool culled_ = false, layers_culled_ = false;
   struct Box {
     float box_view[16];
     GLuint flags[4];  // [0]: tested

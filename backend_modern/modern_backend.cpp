@@ -118,18 +118,19 @@ class ModernBackend final : public core::Backend {
     // Hi-Z writes the main pass's commands now; the main pass draws them as they are.
     const bool hiz = plan.occlusion == core::Occlusion::kHiZ && prepassed &&
                      plan.submission == core::Submission::kMultiDraw;
+    const bool back = ssao && plan.ssao.back_faces;
+    const bool second = back && plan.ssao.second_front;
     if (hiz) {
       PassTimer t(d_, &frame, core::Pass::kHiZ, req.time_passes);
       forward_.set_visible(nullptr);  // not a former frame's query results
-      forward_.prepare(plan, meshes_, stream_);
+      // The depth layers draw the main list (every main-visible draw) culled by their own rule.
+      forward_.prepare(plan, meshes_, stream_, back);
       hiz_.cull(plan, prepass_.depth_texture(), stream_, forward_.staged_slots());
     }
-    const bool back = ssao && plan.ssao.back_faces;
-    const bool second = back && plan.ssao.second_front;
     if (back) {
       PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);
-      prepass_.draw_back(plan, meshes_, stream_);
-      if (second) prepass_.draw_second_front(plan, meshes_, stream_);
+      prepass_.draw_back(plan, meshes_, stream_, hiz);
+      if (second) prepass_.draw_second_front(plan, meshes_, stream_, hiz);
     }
     ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
     ssao_.set_second_front(second ? prepass_.second_front_texture() : 0);

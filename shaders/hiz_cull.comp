@@ -4,7 +4,10 @@
 // level where the box's pixel rectangle spans at most 5x5 texels (TL_FINER) gives the farthest
 // pre-pass depth over it; a box whose nearest depth lies behind that is hidden, and its command
 // draws no instance. A box the near plane could cut (flag 0, or a corner before the near plane)
-// is drawn untested.
+// is drawn untested. With u_layer_pad > 0 the same box, grown by that much in view space, culls a
+// second list (vo's depth layers, SsaoPlan::back_faces): a draw wholly behind the first surface
+// by more than the SSAO radius lies farther than R from every visible point, and no sample's
+// chord reaches it.
 layout(local_size_x = 64) in;
 #ifndef TL_FINER
 #define TL_FINER 2  // levels below the one where the box spans 2x2 texels: it spans 5x5 at most
@@ -21,7 +24,8 @@ struct Box {
   uvec4 flags;  // x: tested
 };
 layout(std430, binding = 1) readonly buffer Boxes { Box boxes[]; };
-layout(std430, binding = 2) buffer Counts { uint tested, occluded; };
+layout(std430, binding = 2) buffer Counts { uint tested, occluded, layer_occluded; };
+layout(std430, binding = 4) buffer LayerCommands { Command layer_commands[]; };
 
 // Level l: a texel per 2^(l+1) pixels a side, rows first, from hiz[u_level_offset[l]].
 layout(std430, binding = 3) readonly buffer Pyramid { float hiz[]; };
@@ -31,25 +35,20 @@ layout(location = 2) uniform ivec2 u_size;  // the pre-pass's pixels
 layout(location = 3) uniform int u_levels;
 layout(location = 4) uniform ivec2 u_level_size[16];
 layout(location = 20) uniform uint u_level_offset[16];
+layout(location = 36) uniform float u_layer_pad;  // view-space metres; 0: no layer list
 
-void main() {
-  const uint j = gl_GlobalInvocationID.x;
-  if (j >= u_count || boxes[j].flags.x == 0u) return;
+// The farthest first-surface depth over the pixels a box's corners (view space) cover, or -1
+// where a corner lies before the near plane; `nearest` is the box's nearest window depth.
+float farthest_behind(const vec3 corners[8], out float nearest) {
   vec3 lo = vec3(1e30), hi = vec3(-1e30);
-  bool crosses_near = false;
   for (int c = 0; c < 8; ++c) {
-    const vec4 corner = vec4((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
-                             (c & 4) != 0 ? 1.0 : -1.0, 1.0);
-    const vec4 clip = u_projection * (boxes[j].box_view * corner);
-    crosses_near = crosses_near || clip.w <= 0.0 || clip.z < -clip.w;
+    const vec4 clip = u_projection * vec4(corners[c], 1.0);
+    if (clip.w <= 0.0 || clip.z < -clip.w) return -1.0;
     const vec3 ndc = clip.xyz / clip.w;
     lo = min(lo, ndc);
     hi = max(hi, ndc);
   }
-  atomicAdd(tested, 1u);
-  // A corner before the near plane or behind the eye projects to nowhere useful: a large box
-  // (a floor under the camera) is drawn without a test.
-  if (crosses_near) return;
+  nearest = lo.z * 0.5 + 0.5;
   // Every pixel whose centre the box covers lies in [floor(lo), floor(hi)].
   const vec2 px_lo = (lo.xy * 0.5 + 0.5) * vec2(u_size), px_hi = (hi.xy * 0.5 + 0.5) * vec2(u_size);
   const ivec2 a = clamp(ivec2(floor(px_lo)), ivec2(0), u_size - 1);
@@ -63,8 +62,39 @@ void main() {
   float farthest = 0.0;
   for (int y = ta.y; y <= tb.y; ++y)
     for (int x = ta.x; x <= tb.x; ++x) farthest = max(farthest, hiz[base + uint(y * size.x + x)]);
-  if (lo.z * 0.5 + 0.5 > farthest) {
-    commands[j].instance_count = 0u;
-    atomicAdd(occluded, 1u);
+  return farthest;
+}
+
+void main() {
+  const uint j = gl_GlobalInvocationID.x;
+  if (j >= u_count || boxes[j].flags.x == 0u) return;
+  vec3 corners[8];
+  vec3 lo = vec3(1e30), hi = vec3(-1e30);
+  for (int c = 0; c < 8; ++c) {
+    const vec4 corner = vec4((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
+                             (c & 4) != 0 ? 1.0 : -1.0, 1.0);
+    corners[c] = (boxes[j].box_view * corner).xyz;
+    lo = min(lo, corners[c]);
+    hi = max(hi, corners[c]);
   }
+  atomicAdd(tested, 1u);
+  // A corner before the near plane or behind the eye projects to nowhere useful: a large box
+  // (a floor under the camera) is drawn without a test.
+  float nearest;
+  const float farthest = farthest_behind(corners, nearest);
+  if (farthest < 0.0 || nearest <= farthest) return;
+  commands[j].instance_count = 0u;
+  atomicAdd(occluded, 1u);
+  if (u_layer_pad <= 0.0) return;
+  // The view-space bounds of the box, grown by the pad: they hold every point within the pad of
+  // the box, whatever the box's shape in view space.
+  lo -= u_layer_pad;
+  hi += u_layer_pad;
+  for (int c = 0; c < 8; ++c)
+    corners[c] = vec3((c & 1) != 0 ? hi.x : lo.x, (c & 2) != 0 ? hi.y : lo.y,
+                      (c & 4) != 0 ? hi.z : lo.z);
+  const float farthest_grown = farthest_behind(corners, nearest);
+  if (farthest_grown < 0.0 || nearest <= farthest_grown) return;
+  layer_commands[j].instance_count = 0u;
+  atomicAdd(layer_occluded, 1u);
 }

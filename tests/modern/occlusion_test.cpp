@@ -161,11 +161,20 @@ TEST(HizCulling, a_town_renders_the_same_and_hiz_hides_no_draw_the_queries_keep)
 }
 
 TEST(HizCulling, leaves_ssao_and_every_ao_aov_unchanged) {
+  // vo's depth layers draw the draws whose box, grown by the SSAO radius, Hi-Z finds visible: a
+  // draw farther than R from every visible point reaches no sample, so the AO is the unculled
+  // one to the bit. On the town some layer draws must be culled for that to mean anything.
   for (const char* spec : {"builtin:default", "builtin:town?blocks=16&seed=1"}) {
     const core::Scene scene = core::load_scene(spec).value();
     const Pair p = render_both(scene, core::Occlusion::kHiZ, true);
-    std::printf("%s with vo: Hi-Z %.0f of %.0f occluded\n", spec, p.with.counters.at("occluded"),
-                p.with.counters.at("hiz_tested"));
+    ASSERT_EQ(p.with.counters.count("layer_occluded"), 1u) << spec;
+    const double main = p.with.counters.at("occluded"), layers = p.with.counters.at("layer_occluded");
+    std::printf("%s with vo: Hi-Z %.0f of %.0f occluded, %.0f of them in the depth layers too\n",
+                spec, main, p.with.counters.at("hiz_tested"), layers);
+    EXPECT_LE(layers, main) << spec;  // a grown box hides no more than the box
+    if (scene.objects.size() > 100) {
+      EXPECT_GT(layers, 0.0) << spec;
+    }
     EXPECT_EQ(p.with.aovs.size(), 9u) << spec;
     expect_same(p);
   }
