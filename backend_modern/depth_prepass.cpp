@@ -69,16 +69,24 @@ void DepthPrepass::ensure(int width, int height) {
 }
 
 void DepthPrepass::draw(const core::FramePlan& plan, const MeshCache& meshes,
-                        DrawStream& stream) {
+                        DrawStream& stream, bool occluders_only) {
   ensure(plan.width, plan.height);
-  draw_layer(plan, meshes, stream, layer_pass(plan, fbo_, GL_BACK), program_, multi_, false);
+  draw_layer(plan, meshes, stream, layer_pass(plan, fbo_, GL_BACK), program_, multi_,
+             occluders_only ? Source::kOccluders : Source::kMainVisible);
+}
+
+void DepthPrepass::draw_rest(const core::FramePlan& plan, const MeshCache& meshes,
+                             DrawStream& stream) {
+  // On top of the occluders' depth: not cleared.
+  draw_layer(plan, meshes, stream, layer_pass(plan, fbo_, GL_BACK), program_, multi_,
+             Source::kRestList, false);
 }
 
 void DepthPrepass::draw_back(const core::FramePlan& plan, const MeshCache& meshes,
                              DrawStream& stream, bool culled) {
   ensure(plan.width, plan.height);
   draw_layer(plan, meshes, stream, layer_pass(plan, back_fbo_, GL_FRONT), program_, multi_,
-             culled);
+             culled ? Source::kLayerList : Source::kMainVisible);
 }
 
 void DepthPrepass::draw_second_front(const core::FramePlan& plan, const MeshCache& meshes,
@@ -97,15 +105,15 @@ void DepthPrepass::draw_second_front(const core::FramePlan& plan, const MeshCach
               .cull = GL_BACK,
               .blend = true,
               .blend_equation = GL_MIN},
-             second_, second_multi_, culled);
+             second_, second_multi_, culled ? Source::kLayerList : Source::kMainVisible);
 }
 
 void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& meshes,
                               DrawStream& stream, const PassState& pass, GLuint single,
-                              GLuint multi_program, bool culled) {
+                              GLuint multi_program, Source source, bool clear) {
   auto& gl = d_.gl;
   d_.begin_pass(pass);
-  if (pass.depth_write) {
+  if (pass.depth_write && clear) {
     const float one = 1.0f;
     gl.ClearNamedFramebufferfv(pass.framebuffer, GL_DEPTH, 0, &one);
   }
@@ -114,18 +122,24 @@ void DepthPrepass::draw_layer(const core::FramePlan& plan, const MeshCache& mesh
   gl.UseProgram(prog);
   gl.ProgramUniformMatrix4fv(prog, 1, 1, GL_FALSE, glm::value_ptr(plan.projection));
   gl.BindVertexArray(meshes.vao());
-  if (multi && culled) {
+  // Main-camera culling (core); the occluders first under Hi-Z (DrawItem::occluder).
+  const auto wanted = [&](const core::DrawItem& d) {
+    return d.main_visible && (source != Source::kOccluders || d.occluder);
+  };
+  if (multi && source == Source::kLayerList) {
     stream.draw_layer_staged();
+  } else if (multi && source == Source::kRestList) {
+    stream.draw_rest_staged();
   } else if (multi) {
     slots_.clear();
     for (size_t i = 0; i < plan.draws.size(); ++i) {
-      if (plan.draws[i].main_visible) slots_.push_back(int(i));  // main-camera culling (core)
+      if (wanted(plan.draws[i])) slots_.push_back(int(i));
     }
     stream.draw(plan, meshes, slots_);
   } else {
     gl.ProgramUniform1i(prog, 2, 0);  // u_depth_mode: plain (the multi-draw variant has none)
     for (const core::DrawItem& d : plan.draws) {
-      if (!d.main_visible) continue;  // main-camera culling (core)
+      if (!wanted(d)) continue;
       gl.ProgramUniformMatrix4fv(prog, 0, 1, GL_FALSE, glm::value_ptr(d.model_view));
       meshes.draw(d.mesh);
     }

@@ -23,8 +23,12 @@ class DepthPrepass {
   explicit DepthPrepass(GlDevice& d) : d_(d) {}
   ~DepthPrepass();
   core::Status init();
-  // `stream` holds this frame's per-draw data when the plan submits by multi-draw.
-  void draw(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
+  // `stream` holds this frame's per-draw data when the plan submits by multi-draw. With
+  // `occluders_only`, the occluders alone (DrawItem::occluder): draw_rest() then adds the rest
+  // list HizCulling culled against their pyramid (DrawStream::rest_commands).
+  void draw(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
+            bool occluders_only = false);
+  void draw_rest(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream);
   // `culled`: draw the stream's layer list (DrawStream::layer_commands), culled by HizCulling.
   void draw_back(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
                  bool culled);
@@ -39,9 +43,13 @@ class DepthPrepass {
 
  private:
   void ensure(int width, int height);
+  // What a depth pass draws: every main-visible draw, the occluders among them, or a list the
+  // stream staged and HizCulling culled.
+  enum class Source { kMainVisible, kOccluders, kLayerList, kRestList };
   GlDevice& d_;
   void draw_layer(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
-                  const PassState& pass, GLuint single, GLuint multi_program, bool culled);
+                  const PassState& pass, GLuint single, GLuint multi_program, Source source,
+                  bool clear = true);
   std::vector<int> slots_;
   GLuint multi_ = 0;  // depth.vert with TL_MULTI_DRAW
   GLuint program_ = 0, fbo_ = 0, depth_ = 0, back_fbo_ = 0, back_ = 0;

@@ -39,6 +39,7 @@ DrawStream::~DrawStream() {
   d_.gl.DeleteBuffers(1, &commands_);
   d_.gl.DeleteBuffers(1, &staged_);
   d_.gl.DeleteBuffers(1, &layer_staged_);
+  d_.gl.DeleteBuffers(1, &rest_staged_);
 }
 
 void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao) {
@@ -48,6 +49,7 @@ void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao
     gl.CreateBuffers(1, &commands_);
     gl.CreateBuffers(1, &staged_);
     gl.CreateBuffers(1, &layer_staged_);
+    gl.CreateBuffers(1, &rest_staged_);
     const DrawData none{};
     gl.NamedBufferData(data_, sizeof none, &none, GL_STREAM_DRAW);
   }
@@ -112,17 +114,29 @@ void DrawStream::draw_commands(GLuint buffer, size_t first, size_t count) {
 }
 
 void DrawStream::stage(const core::FramePlan& plan, const MeshCache& meshes,
-                       const std::vector<int>& slots, bool layer_copy) {
+                       const std::vector<int>& slots, StagedCopies copies) {
   fill(plan, meshes, slots);
   staged_count_ = command_scratch_.size();
-  if (staged_count_ > 0) upload_commands(staged_);
-  layer_staged_count_ = layer_copy ? staged_count_ : 0;
-  if (layer_staged_count_ > 0) upload_commands(layer_staged_);
+  copies_ = staged_count_ > 0 ? copies : StagedCopies{};
+  if (staged_count_ == 0) return;
+  upload_commands(staged_);
+  if (copies_.layers) upload_commands(layer_staged_);
+  if (copies_.prepass_rest) {
+    for (size_t j = 0; j < slots.size(); ++j)
+      if (plan.draws[size_t(slots[j])].occluder) command_scratch_[j].instance_count = 0;
+    upload_commands(rest_staged_);
+  }
 }
 
 void DrawStream::draw_staged(size_t first, size_t count) { draw_commands(staged_, first, count); }
 
-void DrawStream::draw_layer_staged() { draw_commands(layer_staged_, 0, layer_staged_count_); }
+void DrawStream::draw_layer_staged() {
+  if (copies_.layers) draw_commands(layer_staged_, 0, staged_count_);
+}
+
+void DrawStream::draw_rest_staged() {
+  if (copies_.prepass_rest) draw_commands(rest_staged_, 0, staged_count_);
+}
 
 void DrawStream::draw(const core::FramePlan& plan, const MeshCache& meshes,
                       const std::vector<int>& slots) {

@@ -31,6 +31,13 @@ struct DrawData {
 static_assert(sizeof(DrawData) == 208 && offsetof(DrawData, shadow_cookie) == 192,
               "std430: the normal matrix's columns padded, the ints packed after albedo");
 
+// Copies of the staged commands that DrawStream keeps beside them, each culled by HizCulling by
+// its own rule and drawn whole.
+struct StagedCopies {
+  bool layers = false;        // vo's depth layers (DrawStream::draw_layer_staged)
+  bool prepass_rest = false;  // the pre-pass's draws that are not occluders (draw_rest_staged)
+};
+
 class DrawStream {
  public:
   explicit DrawStream(GlDevice& d) : d_(d) {}
@@ -42,16 +49,18 @@ class DrawStream {
   // program must be bound.
   void draw(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
   // The main pass's commands, written ahead of it so that a compute pass may cull them in place
-  // (HizCulling): stage() uploads a command per slot, draw_staged() draws a range of them. With
-  // `layer_copy`, a second copy of them is kept for vo's depth layers, which the compute pass
-  // culls by its own rule (draw_layer_staged() draws it whole).
+  // (HizCulling): stage() uploads a command per slot, draw_staged() draws a range of them.
+  // `copies`: copies of the list, each culled by the compute pass by its own rule.
   void stage(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots,
-             bool layer_copy = false);
+             StagedCopies copies = {});
   GLuint staged_commands() const { return staged_; }
   size_t staged_count() const { return staged_count_; }
   void draw_staged(size_t first, size_t count);
-  GLuint layer_commands() const { return layer_staged_count_ ? layer_staged_ : 0; }
+  GLuint layer_commands() const { return copies_.layers ? layer_staged_ : 0; }
   void draw_layer_staged();
+  // The rest list starts with every occluder's command at no instance (DrawItem::occluder).
+  GLuint rest_commands() const { return copies_.prepass_rest ? rest_staged_ : 0; }
+  void draw_rest_staged();
 
   // One indirect command (GL's DrawElementsIndirectCommand), 20 bytes.
   struct Command {
@@ -62,8 +71,9 @@ class DrawStream {
 
  private:
   GlDevice& d_;
-  GLuint data_ = 0, commands_ = 0, attached_ = 0, staged_ = 0, layer_staged_ = 0;
-  size_t staged_count_ = 0, layer_staged_count_ = 0;
+  GLuint data_ = 0, commands_ = 0, attached_ = 0, staged_ = 0, layer_staged_ = 0, rest_staged_ = 0;
+  size_t staged_count_ = 0;
+  StagedCopies copies_;
   std::vector<DrawData> data_scratch_;
   std::vector<Command> command_scratch_;
   void fill(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);

@@ -118,7 +118,7 @@ void ForwardPass::draw_each(const core::FramePlan& plan, const MeshCache& meshes
 }
 
 void ForwardPass::prepare(const core::FramePlan& plan, const MeshCache& meshes,
-                          DrawStream& stream, bool layer_copy) {
+                          DrawStream& stream, StagedCopies copies) {
   // A call for each run of draws that share a texture, in plan order: grouping all of one
   // texture together would let coplanar surfaces of two groups tie otherwise than a call per
   // object does (measured: a few pixels of the textured test scene).
@@ -131,7 +131,7 @@ void ForwardPass::prepare(const core::FramePlan& plan, const MeshCache& meshes,
     ++runs_.back().count;
     slots_.push_back(int(i));
   }
-  stream.stage(plan, meshes, slots_, layer_copy);
+  stream.stage(plan, meshes, slots_, copies);
   prepared_ = true;
 }
 

@@ -32,10 +32,10 @@ class ForwardPass {
   // Per draw, whether the occlusion queries found it visible (null: every main-visible draw).
   void set_visible(const std::vector<uint8_t>* visible) { visible_ = visible; }
   // Multi-draw: stages the main pass's commands into `stream` (DrawStream::stage) ahead of the
-  // pass, for a compute pass to cull; draw() stages them itself when this was not called. With
-  // `layer_copy`, the stream keeps a copy for the depth layers (DrawStream::stage).
+  // pass, for a compute pass to cull; draw() stages them itself when this was not called. The
+  // stream keeps the `copies` of them asked for (DrawStream::stage).
   void prepare(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
-               bool layer_copy = false);
+               StagedCopies copies = {});
   const std::vector<int>& staged_slots() const { return slots_; }  // after prepare()
 
  private:

@@ -19,10 +19,18 @@ enum : GLint {
   kLevels = 3,
   kLevelSize = 4,
   kLevelOffset = 20,
-  kLayerPad = 36
+  kLayerPad = 36,
+  kRest = 37
 };
 // Storage bindings.
-enum : GLuint { kCommands = 0, kBoxes = 1, kCounts = 2, kPyramid = 3, kLayerCommands = 4 };
+enum : GLuint {
+  kCommands = 0,
+  kBoxes = 1,
+  kCounts = 2,
+  kPyramid = 3,
+  kLayerCommands = 4,
+  kRestCommands = 5
+};
 constexpr int kGroup2d = 8, kGroup1d = 64;  // the shaders' local sizes
 
 GLuint groups(int n, int size) { return GLuint((n + size - 1) / size); }
@@ -129,6 +137,10 @@ void HizCulling::cull(const core::FramePlan& plan, GLuint depth, DrawStream& str
   layers_culled_ = layers != 0;
   gl.ProgramUniform1f(cull_, kLayerPad, layers ? plan.ssao.radius : 0.0f);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kLayerCommands, layers);
+  // The pre-pass's draws that are not occluders, when the pyramid holds the occluders alone.
+  const GLuint rest = stream.rest_commands();
+  gl.ProgramUniform1i(cull_, kRest, rest != 0);
+  gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kRestCommands, rest);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCommands, stream.staged_commands());
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kBoxes, boxes_);
   gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kCounts, counts_);
@@ -136,7 +148,7 @@ void HizCulling::cull(const core::FramePlan& plan, GLuint depth, DrawStream& str
   gl.DispatchCompute(groups(int(n), kGroup1d), 1, 1);
   // The main pass's indirect draws read the commands; read_counts() reads the counts.
   gl.MemoryBarrier(GL_COMMAND_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-  for (GLuint b = 0; b < 5; ++b) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
+  for (GLuint b = 0; b <= kRestCommands; ++b) gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
   gl.UseProgram(0);
 }
 

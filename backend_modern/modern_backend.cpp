@@ -1,6 +1,7 @@
-// modern_backend.cpp: core::Backend over GL 4.5 core. One frame: depth pre-pass, Hi-Z culling,
-// back-face layer, occlusion queries, volumes, SSAO, shadow cascades and mask, drop shadow, the
-// bilateral filter, the main pass, readback; each pass lives in its own file.
+// modern_backend.cpp: core::Backend over GL 4.5 core. One frame: depth pre-pass (under Hi-Z its
+// occluders, the pyramid and culling, then the rest of it), vo's depth layers, occlusion
+// queries, volumes, SSAO, shadow cascades and mask, drop shadow, the bilateral filter, the main
+// pass, readback; each pass lives in its own file.
 #include "backend_modern/modern_backend.hpp"
 
 #include <algorithm>
@@ -29,6 +30,16 @@ using core::AovId;
 const core::AovSet kAovs = {AovId::kAmbient, AovId::kDirect, AovId::kNormal,      AovId::kDepth,
                             AovId::kVolume,  AovId::kAoRaw,  AovId::kAo,          AovId::kAoReference,
                             AovId::kShadow,  AovId::kShadowRaw};
+
+// The main view's occluders (DrawItem::occluder) and its other draws: only where it has both
+// does the pre-pass split around the pyramid.
+std::pair<int, int> occluders_and_others(const core::FramePlan& plan) {
+  int occluders = 0, others = 0;
+  for (const core::DrawItem& d : plan.draws) {
+    if (d.main_visible) ++(d.occluder ? occluders : others);
+  }
+  return {occluders, others};
+}
 
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
@@ -111,21 +122,30 @@ class ModernBackend final : public core::Backend {
     const bool shadows = plan.shadows.enabled && !plan.shadows.cascades.empty();
     if (auto e = check_shadow_request(shadows, req); !e) return e.error();
     const bool prepassed = !plan.volumes.empty() || ssao || shadows;
-    if (prepassed) {
-      PassTimer t(d_, &frame, core::Pass::kDepth, req.time_passes);
-      prepass_.draw(plan, meshes_, stream_);
-    }
     // Hi-Z writes the main pass's commands now; the main pass draws them as they are.
     const bool hiz = plan.occlusion == core::Occlusion::kHiZ && prepassed &&
                      plan.submission == core::Submission::kMultiDraw;
+    // Under Hi-Z with occluders and other draws, the pre-pass draws the occluders, the pyramid is
+    // built from their depth, and the rest of the pre-pass draws what it does not hide.
+    const auto [occluders, others] = occluders_and_others(plan);
+    const bool two_phase = hiz && occluders > 0 && others > 0;
+    if (two_phase) frame.counters["prepass_occluders"] = occluders;
     const bool back = ssao && plan.ssao.back_faces;
     const bool second = back && plan.ssao.second_front;
+    if (prepassed) {
+      PassTimer t(d_, &frame, core::Pass::kDepth, req.time_passes);
+      prepass_.draw(plan, meshes_, stream_, two_phase);
+    }
     if (hiz) {
       PassTimer t(d_, &frame, core::Pass::kHiZ, req.time_passes);
       forward_.set_visible(nullptr);  // not a former frame's query results
       // The depth layers draw the main list (every main-visible draw) culled by their own rule.
-      forward_.prepare(plan, meshes_, stream_, back);
+      forward_.prepare(plan, meshes_, stream_, {.layers = back, .prepass_rest = two_phase});
       hiz_.cull(plan, prepass_.depth_texture(), stream_, forward_.staged_slots());
+    }
+    if (two_phase) {
+      PassTimer t(d_, &frame, core::Pass::kDepth, req.time_passes);
+      prepass_.draw_rest(plan, meshes_, stream_);
     }
     if (back) {
       PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);

@@ -7,7 +7,9 @@
 // is drawn untested. With u_layer_pad > 0 the same box, grown by that much in view space, culls a
 // second list (vo's depth layers, SsaoPlan::back_faces): a draw wholly behind the first surface
 // by more than the SSAO radius lies farther than R from every visible point, and no sample's
-// chord reaches it.
+// chord reaches it. A third list, the depth pre-pass's draws that are not occluders
+// (u_rest), is culled by the box as it is: the pyramid is then built from the occluders alone,
+// and what lies behind them cannot change the pre-pass's depth.
 layout(local_size_x = 64) in;
 #ifndef TL_FINER
 #define TL_FINER 2  // levels below the one where the box spans 2x2 texels: it spans 5x5 at most
@@ -26,6 +28,7 @@ struct Box {
 layout(std430, binding = 1) readonly buffer Boxes { Box boxes[]; };
 layout(std430, binding = 2) buffer Counts { uint tested, occluded, layer_occluded; };
 layout(std430, binding = 4) buffer LayerCommands { Command layer_commands[]; };
+layout(std430, binding = 5) buffer RestCommands { Command rest_commands[]; };
 
 // Level l: a texel per 2^(l+1) pixels a side, rows first, from hiz[u_level_offset[l]].
 layout(std430, binding = 3) readonly buffer Pyramid { float hiz[]; };
@@ -36,6 +39,7 @@ layout(location = 3) uniform int u_levels;
 layout(location = 4) uniform ivec2 u_level_size[16];
 layout(location = 20) uniform uint u_level_offset[16];
 layout(location = 36) uniform float u_layer_pad;  // view-space metres; 0: no layer list
+layout(location = 37) uniform bool u_rest;        // whether the rest list is bound
 
 // The farthest first-surface depth over the pixels a box's corners (view space) cover, or -1
 // where a corner lies before the near plane; `nearest` is the box's nearest window depth.
@@ -85,6 +89,7 @@ void main() {
   if (farthest < 0.0 || nearest <= farthest) return;
   commands[j].instance_count = 0u;
   atomicAdd(occluded, 1u);
+  if (u_rest) rest_commands[j].instance_count = 0u;
   if (u_layer_pad <= 0.0) return;
   // The view-space bounds of the box, grown by the pad: they hold every point within the pad of
   // the box, whatever the box's shape in view space.

@@ -30,6 +30,14 @@ struct DrawItem {
   // (not when the camera's near plane could cut the box: then it is taken as visible).
   glm::mat4 query_box_view;
   bool query = false;
+  // A cheap, large surface (few triangles for its world box's area, kOccluderTrianglesPerM2):
+  // under Hi-Z culling the depth pre-pass draws these first, builds the pyramid from them, and
+  // draws the rest only where that pyramid does not hide them.
+  bool occluder = false;
 };
+
+// Triangles a square metre of a draw's world-box surface, at most, for it to be an occluder: a
+// house's box (12 triangles over some 300 m^2) is one; a tree's crown (168 over 47) is not.
+inline constexpr float kOccluderTrianglesPerM2 = 1.0f;
 
 }  // namespace twinlight::core

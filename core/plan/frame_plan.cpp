@@ -52,6 +52,10 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
   // Per mesh, once: whether it has texture coordinates (a few meshes, many objects).
   std::vector<uint8_t> has_uvs(scene.meshes.size());
   for (size_t m = 0; m < scene.meshes.size(); ++m) has_uvs[m] = !scene.meshes[m].uvs.empty();
+  // And the least world-box area (m^2) that makes an object of the mesh an occluder.
+  std::vector<float> occluder_area(scene.meshes.size());
+  for (size_t m = 0; m < scene.meshes.size(); ++m)
+    occluder_area[m] = float(scene.meshes[m].indices.size() / 3) / kOccluderTrianglesPerM2;
   const Lanes v[4] = {lanes(view[0]), lanes(view[1]), lanes(view[2]), lanes(view[3])};
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
@@ -78,6 +82,8 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
     const glm::vec3 lo(b.min_x[i], b.min_y[i], b.min_z[i]), hi(b.max_x[i], b.max_y[i], b.max_z[i]);
     const glm::vec3 half = 0.505f * (hi - lo) + glm::vec3(0.01f);
     const glm::vec3 mid = 0.5f * (lo + hi);
+    const glm::vec3 e = hi - lo;
+    d.occluder = 2.0f * (e.x * e.y + e.y * e.z + e.z * e.x) >= occluder_area[size_t(o.mesh)];
     // Not queried when the camera is within the box grown by `reach`: the near plane could cut
     // the box's front faces away, and such a draw is simply drawn.
     d.query = glm::any(glm::greaterThan(glm::abs(camera.position - mid) - half, glm::vec3(reach)));

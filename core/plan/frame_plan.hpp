@@ -63,7 +63,8 @@ struct PlanSettings {
   // Modern path: after the depth pre-pass, each main draw's box (DrawItem::query_box_view) is
   // tested against its depth, and a draw found behind it is not drawn in the main pass. Hi-Z by
   // measurement (docs/performance.md, "Occlusion culling"); it needs kMultiDraw, and a backend
-  // refuses it with kPerDraw.
+  // refuses it with kPerDraw. Under Hi-Z the pre-pass draws the occluders (DrawItem::occluder)
+  // first, builds the pyramid from them and culls the rest of itself against it too.
   Occlusion occlusion = Occlusion::kHiZ;
   Submission submission = Submission::kMultiDraw;  // modern path
   // Which backend the plan is for: what only the other one reads is not planned (the legacy

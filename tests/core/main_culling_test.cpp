@@ -75,6 +75,26 @@ TEST(MainCulling, query_box_holds_the_object_and_is_skipped_when_the_camera_is_i
   }
 }
 
+TEST(MainCulling, an_occluder_is_a_draw_with_few_triangles_for_its_box_area) {
+  // A unit box has 12 triangles over 6 m^2 (2 a m^2): not an occluder. Scaled 2x, 24 m^2: one.
+  // A sphere of 168 triangles needs 168 m^2 of box: radius 4 (a box of 384 m^2) is one.
+  Scene s = boxes({{{0, 0, -10}, 1.0f}, {{0, 0, -10}, 2.0f}});
+  s.meshes.push_back(make_uv_sphere(1.0f, 12, 8));
+  ASSERT_EQ(s.meshes[1].indices.size() / 3, 168u);
+  auto at = [](float x, float k) {
+    return glm::scale(glm::translate(glm::mat4(1.0f), {x, 0, -30}), glm::vec3(k));
+  };
+  s.objects.push_back({"ball", 1, 0, at(-8.0f, 2.0f)});   // a box of 96 m^2
+  s.objects.push_back({"globe", 1, 0, at(8.0f, 4.0f)});  // 384 m^2
+  ++s.geometry_revision;
+  const FramePlan p = plan_frame(s, s.camera, PlanSettings{});
+  const bool expect[4] = {false, true, false, true};
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(p.draws[i].main_visible) << i;
+    EXPECT_EQ(p.draws[i].occluder, expect[i]) << s.objects[i].name;
+  }
+}
+
 TEST(PlanTarget, a_plan_for_one_backend_leaves_out_what_only_the_other_reads) {
   const Scene s = make_builtin_scene("default").value();
   PlanSettings ps;

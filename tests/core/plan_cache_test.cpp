@@ -53,6 +53,7 @@ void expect_same_draw(const DrawItem& a, const DrawItem& b, size_t d) {
   EXPECT_EQ(a.main_visible, b.main_visible) << d;
   EXPECT_BITS(a.query_box_view, b.query_box_view) << d;
   EXPECT_EQ(a.query, b.query) << d;
+  EXPECT_EQ(a.occluder, b.occluder) << d;
 }
 
 void expect_same_cascade(const ShadowCascadePlan& a, const ShadowCascadePlan& b) {

@@ -107,6 +107,10 @@ TEST(HizCulling, a_box_behind_a_wall_is_not_drawn_and_the_frame_is_unchanged) {
               p.with.counters.at("occluded"));
   EXPECT_EQ(p.with.counters.at("hiz_tested"), 4.0);
   EXPECT_EQ(p.with.counters.at("occluded"), 1.0);  // "hidden", and nothing else
+  // The floor and the wall are the pre-pass's occluders: the pyramid is built from them alone,
+  // and "hidden" is left out of the pre-pass too, whose depth is still the full one.
+  ASSERT_EQ(p.with.counters.count("prepass_occluders"), 1u);
+  EXPECT_EQ(p.with.counters.at("prepass_occluders"), 2.0);
   EXPECT_EQ(p.with.counters.count("occlusion_queries"), 0u);
   EXPECT_EQ(p.without.counters.count("hiz_tested"), 0u);
   expect_same(p);
