@@ -224,6 +224,12 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
   p.draws = plan_draws(scene, bounds, keep, p.view, camera,
                        float(settings.width) / float(settings.height));
   p.occlusion = settings.occlusion;
+  if (p.occlusion == Occlusion::kAuto) {
+    const bool many = p.main_culling.drawn >= kAutoOcclusionDraws;
+    p.occlusion = !many                                          ? Occlusion::kOff
+                  : settings.submission == Submission::kMultiDraw ? Occlusion::kHiZ
+                                                                  : Occlusion::kQueries;
+  }
   p.submission = settings.submission;
   p.target = settings.target;
   const float aspect = float(settings.width) / float(settings.height);

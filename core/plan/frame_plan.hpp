@@ -43,7 +43,12 @@ enum class Submission { kMultiDraw, kPerDraw };
 // pyramid built from the pre-pass and a compute pass testing every box against it, which writes
 // the main pass's indirect commands with nothing read back (multi-draw submission only); kOff,
 // every draw the CPU culling keeps.
-enum class Occlusion { kQueries, kHiZ, kOff };
+// kAuto: Hi-Z where the main view draws at least kAutoOcclusionDraws (the occlusion queries with
+// kPerDraw, which Hi-Z cannot write), none below that. Measured on llvmpipe at 640x480: the
+// pyramid costs 2-3 ms whatever is drawn; on builtin:default (9 draws) it hides nothing, on the
+// 16-block town (465 draws) the frame was the same, on 100 blocks (2,884) 10-14 % faster.
+enum class Occlusion { kAuto, kQueries, kHiZ, kOff };
+inline constexpr int kAutoOcclusionDraws = 1000;
 
 struct PlanSettings {
   int width = 640;
@@ -64,8 +69,9 @@ struct PlanSettings {
   // tested against its depth, and a draw found behind it is not drawn in the main pass. Hi-Z by
   // measurement (docs/performance.md, "Occlusion culling"); it needs kMultiDraw, and a backend
   // refuses it with kPerDraw. Under Hi-Z the pre-pass draws the occluders (DrawItem::occluder)
-  // first, builds the pyramid from them and culls the rest of itself against it too.
-  Occlusion occlusion = Occlusion::kHiZ;
+  // first, builds the pyramid from them and culls the rest of itself against it too. kAuto
+  // chooses by the number of main draws (FramePlan::occlusion holds the choice).
+  Occlusion occlusion = Occlusion::kAuto;
   Submission submission = Submission::kMultiDraw;  // modern path
   // Which backend the plan is for: what only the other one reads is not planned (the legacy
   // lookup tables, vertex blends and sun map; the modern cascades and SSAO). FramePlan::volumes is
@@ -147,7 +153,7 @@ struct FramePlan {
 
   std::vector<DrawItem> draws;
   MainCulling main_culling;
-  Occlusion occlusion = Occlusion::kHiZ;  // PlanSettings::occlusion (modern path)
+  Occlusion occlusion = Occlusion::kHiZ;  // PlanSettings::occlusion, kAuto resolved (modern path)
   Submission submission = Submission::kMultiDraw;  // PlanSettings::submission (modern path)
   PlanTarget target = PlanTarget::kBoth;  // a backend refuses a plan made for the other one
   const std::vector<Mesh>* meshes = nullptr;

@@ -95,6 +95,27 @@ TEST(MainCulling, an_occluder_is_a_draw_with_few_triangles_for_its_box_area) {
   }
 }
 
+TEST(MainCulling, auto_occlusion_culls_only_a_main_view_of_many_draws) {
+  // Under kAutoOcclusionDraws main draws, none (the pyramid's fixed cost buys nothing); at or
+  // over, Hi-Z, or the queries where the plan submits per draw. Asked for, Hi-Z stays.
+  std::vector<std::pair<glm::vec3, float>> many(static_cast<size_t>(kAutoOcclusionDraws));
+  for (size_t i = 0; i < many.size(); ++i)
+    many[i] = {{float(i % 40) - 20.0f, float(i / 40) - 12.0f, -60.0f}, 0.5f};
+  const std::vector<std::pair<glm::vec3, float>> few(many.begin(), many.begin() + 9);
+  const Scene a = boxes(few), b = boxes(many);
+  PlanSettings ps;
+  ASSERT_EQ(ps.occlusion, Occlusion::kAuto);
+  EXPECT_EQ(plan_frame(a, a.camera, ps).occlusion, Occlusion::kOff);
+  const FramePlan p = plan_frame(b, b.camera, ps);
+  ASSERT_EQ(p.main_culling.drawn, kAutoOcclusionDraws);
+  EXPECT_EQ(p.occlusion, Occlusion::kHiZ);
+  ps.submission = Submission::kPerDraw;
+  EXPECT_EQ(plan_frame(b, b.camera, ps).occlusion, Occlusion::kQueries);
+  ps.submission = Submission::kMultiDraw;
+  ps.occlusion = Occlusion::kHiZ;
+  EXPECT_EQ(plan_frame(a, a.camera, ps).occlusion, Occlusion::kHiZ);
+}
+
 TEST(PlanTarget, a_plan_for_one_backend_leaves_out_what_only_the_other_reads) {
   const Scene s = make_builtin_scene("default").value();
   PlanSettings ps;

@@ -150,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"bench --backend modern --size 64x48 --shadow-compare --submission per-draw", 2,
                  "--ssao-compare and --shadow-compare time the default submission"},
         BadInput{"render --backend modern --size 64x48 --occlusion zbuffer", 2,
-                 "--occlusion 'zbuffer': expected queries, hiz or off"},
+                 "--occlusion 'zbuffer': expected auto, queries, hiz or off"},
         BadInput{"render --backend legacy --size 64x48 --occlusion hiz", 2,
                  "--occlusion hiz: the modern backend's"},
         BadInput{"render --backend modern --size 64x48 --occlusion hiz --submission per-draw", 2,
@@ -194,9 +194,17 @@ TEST(Cli, bench_takes_submission_on_modern_and_refuses_it_on_legacy) {
   EXPECT_EQ(run_cli("bench --backend null --size 64x48 --frames 1 --submission per-draw", &out), 0)
       << out;
   EXPECT_NE(out.find("\"submission\": \"per-draw\""), std::string::npos) << out;
-  // Hi-Z writes multi-draw commands: per draw, the default culling is the queries.
+  // The default culling is auto: none for builtin:default's 9 draws; for the 100-block town's
+  // 2,884 Hi-Z, or the queries per draw, as Hi-Z writes multi-draw commands.
+  EXPECT_NE(out.find("\"occlusion\": \"off\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"occlusion_asked\": \"auto\""), std::string::npos) << out;
+  const std::string town = " --scene 'builtin:town?blocks=100&seed=1' --size 640x480";
+  EXPECT_EQ(run_cli("bench --backend null --frames 1 --submission per-draw" + town,
+                    &out),
+            0)
+      << out;
   EXPECT_NE(out.find("\"occlusion\": \"queries\""), std::string::npos) << out;
-  EXPECT_EQ(run_cli("bench --backend null --size 64x48 --frames 1", &out), 0) << out;
+  EXPECT_EQ(run_cli("bench --backend null --frames 1" + town, &out), 0) << out;
   EXPECT_NE(out.find("\"occlusion\": \"hiz\""), std::string::npos) << out;
 }
 

@@ -43,7 +43,7 @@ struct BenchOptions : SessionOptions {
   std::string submission;        // multi-draw|per-draw; empty: core's default
   int shadow_resolution = 0;    // cascade texels a side; 0: the scene's (512 by default)
   bool shadow_compare = false;  // 512 against 2048 cascades (platforms/apps/cli/shadow_compare.hpp)
-  std::string occlusion;  // queries|hiz|off; empty: core's default
+  std::string occlusion;  // auto|queries|hiz|off; empty: auto
   bool path = false;  // timed frame i of n on the scene's camera_path (core/base/camera_path.hpp)
 };
 
@@ -89,6 +89,7 @@ int run_bench(const BenchOptions& o) {
   std::vector<std::map<std::string, std::vector<double>>> cascade_counts;
   core::FrameRequest req;
   req.time_passes = true;
+  core::Occlusion resolved_occlusion = ps.occlusion;  // the timed plans' choice (kAuto resolved)
   std::vector<double> frame_ms, plan_ms;
   std::map<core::Pass, std::vector<double>> pass_ms;
   std::map<std::string, std::vector<double>> counters;
@@ -106,6 +107,7 @@ int run_bench(const BenchOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     const core::FramePlan plan = core::plan_frame(*scene, camera, ps, &plan_cache);
     const double p = ms_since(t0);
+    resolved_occlusion = plan.occlusion;
     if (i >= warmup) {
       counters["main_drawn"].push_back(plan.main_culling.drawn);
       counters["main_removed_frustum"].push_back(plan.main_culling.removed_frustum);
@@ -150,7 +152,8 @@ int run_bench(const BenchOptions& o) {
   j["timing"] = session->backend->timing_method();
   if (session->backend->kind() != core::BackendKind::kLegacy) {
     j["submission"] = ps.submission == core::Submission::kMultiDraw ? "multi-draw" : "per-draw";
-    j["occlusion"] = occlusion_name(ps.occlusion);
+    j["occlusion"] = occlusion_name(resolved_occlusion);
+    j["occlusion_asked"] = occlusion_name(ps.occlusion);
   }
   if (o.path) {
     const core::CameraPath& path = scene->camera_path;

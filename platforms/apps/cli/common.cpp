@@ -138,15 +138,16 @@ core::Result<core::Submission> parse_submission(const std::string& name,
 
 void add_occlusion_option(CLI::App* cmd, std::string& occlusion) {
   cmd->add_option("--occlusion", occlusion,
-                  "queries|hiz|off: the modern backend's occlusion culling of the main view, an "
-                  "occlusion query a draw, a Hi-Z pyramid tested in a compute pass, or none "
-                  "(default " +
-                      std::string(occlusion_name(core::PlanSettings{}.occlusion)) +
-                      "; queries with --submission per-draw)");
+                  "auto|queries|hiz|off: the modern backend's occlusion culling of the main "
+                  "view, an occlusion query a draw, a Hi-Z pyramid tested in a compute pass, or "
+                  "none; auto (the default) takes Hi-Z (queries with --submission per-draw) "
+                  "where the main view draws at least " +
+                      std::to_string(core::kAutoOcclusionDraws) + " objects, none below");
 }
 
 std::string_view occlusion_name(core::Occlusion o) {
   switch (o) {
+    case core::Occlusion::kAuto: return "auto";
     case core::Occlusion::kQueries: return "queries";
     case core::Occlusion::kHiZ: return "hiz";
     case core::Occlusion::kOff: return "off";
@@ -156,13 +157,7 @@ std::string_view occlusion_name(core::Occlusion o) {
 
 core::Result<core::Occlusion> parse_occlusion(const std::string& name, core::BackendKind backend,
                                               core::Submission submission) {
-  const core::Occlusion fallback = core::PlanSettings{}.occlusion;
-  if (name.empty()) {
-    // The default follows the submission: Hi-Z writes multi-draw commands, per-draw has none.
-    if (fallback == core::Occlusion::kHiZ && submission == core::Submission::kPerDraw)
-      return core::Occlusion::kQueries;
-    return fallback;
-  }
+  if (name.empty() || name == "auto") return core::Occlusion::kAuto;  // resolved by plan_frame
   if (backend == core::BackendKind::kLegacy)
     return core::bad_input("--occlusion " + name +
                            ": the modern backend's; legacy culls by the CPU plan alone");
@@ -174,7 +169,7 @@ core::Result<core::Occlusion> parse_occlusion(const std::string& name, core::Bac
   } else if (name == "off") {
     o = core::Occlusion::kOff;
   } else {
-    return core::bad_input("--occlusion '" + name + "': expected queries, hiz or off");
+    return core::bad_input("--occlusion '" + name + "': expected auto, queries, hiz or off");
   }
   if (o == core::Occlusion::kHiZ && submission == core::Submission::kPerDraw)
     return core::bad_input(
