@@ -15,12 +15,12 @@
 namespace twinlight::core {
 
 void BoundsSoA::clear() {
-  for (auto* v : {&cx, &cy, &cz, &radius, &min_x, &min_y, &min_z, &max_x, &max_y, &max_z})
+  for (auto* v : {&cx, &cy, &cz, &radius, &area, &min_x, &min_y, &min_z, &max_x, &max_y, &max_z})
     v->clear();
 }
 
 void BoundsSoA::reserve(size_t n) {
-  for (auto* v : {&cx, &cy, &cz, &radius, &min_x, &min_y, &min_z, &max_x, &max_y, &max_z})
+  for (auto* v : {&cx, &cy, &cz, &radius, &area, &min_x, &min_y, &min_z, &max_x, &max_y, &max_z})
     v->reserve(n);
 }
 
@@ -30,6 +30,8 @@ void BoundsSoA::push(const Bounds& b) {
   cy.push_back(c.y);
   cz.push_back(c.z);
   radius.push_back(0.5f * glm::length(b.max - b.min));
+  const glm::vec3 e = b.max - b.min;
+  area.push_back(2.0f * (e.x * e.y + e.y * e.z + e.z * e.x));
   min_x.push_back(b.min.x);
   min_y.push_back(b.min.y);
   min_z.push_back(b.min.z);
@@ -39,7 +41,7 @@ void BoundsSoA::push(const Bounds& b) {
 }
 
 void BoundsSoA::resize(size_t n) {
-  for (auto* v : {&cx, &cy, &cz, &radius, &min_x, &min_y, &min_z, &max_x, &max_y, &max_z})
+  for (auto* v : {&cx, &cy, &cz, &radius, &area, &min_x, &min_y, &min_z, &max_x, &max_y, &max_z})
     v->resize(n);
 }
 
@@ -49,6 +51,7 @@ void BoundsSoA::set(size_t i, const Bounds& w) {
   cy[i] = c.y;
   cz[i] = c.z;
   radius[i] = 0.5f * std::sqrt(glm::dot(e, e));
+  area[i] = 2.0f * (e.x * e.y + e.y * e.z + e.z * e.x);
   min_x[i] = w.min.x;
   min_y[i] = w.min.y;
   min_z[i] = w.min.z;

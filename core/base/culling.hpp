@@ -18,6 +18,7 @@ namespace twinlight::core {
 
 struct BoundsSoA {
   std::vector<float> cx, cy, cz, radius;                        // bounding spheres
+  std::vector<float> area;  // the boxes' surface areas (DrawItem::occluder)
   std::vector<float> min_x, min_y, min_z, max_x, max_y, max_z;  // axis-aligned boxes
   size_t size() const { return cx.size(); }
   void clear();

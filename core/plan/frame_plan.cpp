@@ -82,8 +82,7 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
     const glm::vec3 lo(b.min_x[i], b.min_y[i], b.min_z[i]), hi(b.max_x[i], b.max_y[i], b.max_z[i]);
     const glm::vec3 half = 0.505f * (hi - lo) + glm::vec3(0.01f);
     const glm::vec3 mid = 0.5f * (lo + hi);
-    const glm::vec3 e = hi - lo;
-    d.occluder = 2.0f * (e.x * e.y + e.y * e.z + e.z * e.x) >= occluder_area[size_t(o.mesh)];
+    d.occluder = b.area[i] >= occluder_area[size_t(o.mesh)];
     // Not queried when the camera is within the box grown by `reach`: the near plane could cut
     // the box's front faces away, and such a draw is simply drawn.
     d.query = glm::any(glm::greaterThan(glm::abs(camera.position - mid) - half, glm::vec3(reach)));
