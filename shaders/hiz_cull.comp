@@ -73,13 +73,10 @@ void main() {
   const uint j = gl_GlobalInvocationID.x;
   if (j >= u_count || boxes[j].flags.x == 0u) return;
   vec3 corners[8];
-  vec3 lo = vec3(1e30), hi = vec3(-1e30);
   for (int c = 0; c < 8; ++c) {
     const vec4 corner = vec4((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
                              (c & 4) != 0 ? 1.0 : -1.0, 1.0);
     corners[c] = (boxes[j].box_view * corner).xyz;
-    lo = min(lo, corners[c]);
-    hi = max(hi, corners[c]);
   }
   atomicAdd(tested, 1u);
   // A corner before the near plane or behind the eye projects to nowhere useful: a large box
@@ -91,13 +88,19 @@ void main() {
   atomicAdd(occluded, 1u);
   if (u_rest) rest_commands[j].instance_count = 0u;
   if (u_layer_pad <= 0.0) return;
-  // The view-space bounds of the box, grown by the pad: they hold every point within the pad of
-  // the box, whatever the box's shape in view space.
-  lo -= u_layer_pad;
-  hi += u_layer_pad;
-  for (int c = 0; c < 8; ++c)
-    corners[c] = vec3((c & 1) != 0 ? hi.x : lo.x, (c & 2) != 0 ? hi.y : lo.y,
-                      (c & 4) != 0 ? hi.z : lo.z);
+  // The box grown by the pad along each of its axes. It is a world box turned into view space
+  // (core's query box), so its axes stay at right angles, and the grown box holds every point
+  // within the pad of it.
+  mat4 grown = boxes[j].box_view;
+  for (int k = 0; k < 3; ++k) {
+    const float extent = length(grown[k].xyz);
+    grown[k] *= (extent + u_layer_pad) / max(extent, 1e-6);
+  }
+  for (int c = 0; c < 8; ++c) {
+    const vec4 corner = vec4((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
+                             (c & 4) != 0 ? 1.0 : -1.0, 1.0);
+    corners[c] = (grown * corner).xyz;
+  }
   const float farthest_grown = farthest_behind(corners, nearest);
   if (farthest_grown < 0.0 || nearest <= farthest_grown) return;
   layer_commands[j].instance_count = 0u;
