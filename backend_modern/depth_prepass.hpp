@@ -1,11 +1,11 @@
 // depth_prepass.hpp: depth-only draws (position-only stream) into a depth texture, from which the
 // volume, SSAO and shadow-mask passes rebuild view-space positions. Runs only when the plan has a
 // pass that needs it. draw_back() fills a second layer with front faces culled: the nearest back
-// face, where a closed object seen in front ends (SsaoPlan::back_faces). Both layers draw every
-// main-visible object in one multi-draw call, or one call each (FramePlan::submission). Under
-// Hi-Z the two layers vo adds draw the stream's layer list instead, culled with boxes grown by the
-// SSAO radius (HizCulling), since a draw farther than R from every visible point reaches no
-// sample.
+// face, where a closed object seen in front ends (SsaoPlan::back_faces). Every layer draws the
+// main-visible objects in one multi-draw call, or one call each (FramePlan::submission). Under
+// Hi-Z the pre-pass draws its occluders first and the rest as HizCulling left it (the depth is
+// the same), and vo's two layers draw their own culled list, whose boxes were grown by the SSAO
+// radius: a draw farther than R from every visible point reaches no sample.
 #pragma once
 
 #include <vector>
