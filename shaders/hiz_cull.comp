@@ -41,6 +41,12 @@ layout(location = 20) uniform uint u_level_offset[16];
 layout(location = 36) uniform float u_layer_pad;  // view-space metres; 0: no layer list
 layout(location = 37) uniform bool u_rest;        // whether the rest list is bound
 
+// Corner c (bits: x, y, z) of the unit cube through `box` (to view space).
+vec3 box_corner(const mat4 box, int c) {
+  return (box * vec4((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
+                     (c & 4) != 0 ? 1.0 : -1.0, 1.0)).xyz;
+}
+
 // The farthest first-surface depth over the pixels a box's corners (view space) cover, or -1
 // where a corner lies before the near plane; `nearest` is the box's nearest window depth.
 float farthest_behind(const vec3 corners[8], out float nearest) {
@@ -73,11 +79,7 @@ void main() {
   const uint j = gl_GlobalInvocationID.x;
   if (j >= u_count || boxes[j].flags.x == 0u) return;
   vec3 corners[8];
-  for (int c = 0; c < 8; ++c) {
-    const vec4 corner = vec4((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
-                             (c & 4) != 0 ? 1.0 : -1.0, 1.0);
-    corners[c] = (boxes[j].box_view * corner).xyz;
-  }
+  for (int c = 0; c < 8; ++c) corners[c] = box_corner(boxes[j].box_view, c);
   atomicAdd(tested, 1u);
   // A corner before the near plane or behind the eye projects to nowhere useful: a large box
   // (a floor under the camera) is drawn without a test.
@@ -96,11 +98,7 @@ void main() {
     const float extent = length(grown[k].xyz);
     grown[k] *= (extent + u_layer_pad) / max(extent, 1e-6);
   }
-  for (int c = 0; c < 8; ++c) {
-    const vec4 corner = vec4((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
-                             (c & 4) != 0 ? 1.0 : -1.0, 1.0);
-    corners[c] = (grown * corner).xyz;
-  }
+  for (int c = 0; c < 8; ++c) corners[c] = box_corner(grown, c);
   const float farthest_grown = farthest_behind(corners, nearest);
   if (farthest_grown < 0.0 || nearest <= farthest_grown) return;
   layer_commands[j].instance_count = 0u;
