@@ -31,16 +31,6 @@ const core::AovSet kAovs = {AovId::kAmbient, AovId::kDirect, AovId::kNormal,    
                             AovId::kVolume,  AovId::kAoRaw,  AovId::kAo,          AovId::kAoReference,
                             AovId::kShadow,  AovId::kShadowRaw};
 
-// The main view's occluders (DrawItem::occluder) and its other draws: only where it has both
-// does the pre-pass split around the pyramid.
-std::pair<int, int> occluders_and_others(const core::FramePlan& plan) {
-  int occluders = 0, others = 0;
-  for (const core::DrawItem& d : plan.draws) {
-    if (d.main_visible) ++(d.occluder ? occluders : others);
-  }
-  return {occluders, others};
-}
-
 GLADapiproc load_proc(void* user, const char* name) {
   return reinterpret_cast<GLADapiproc>((*static_cast<const core::GetProcAddress*>(user))(name));
 }
@@ -127,9 +117,9 @@ class ModernBackend final : public core::Backend {
                      plan.submission == core::Submission::kMultiDraw;
     // Under Hi-Z with occluders and other draws, the pre-pass draws the occluders, the pyramid is
     // built from their depth, and the rest of the pre-pass draws what it does not hide.
-    const auto [occluders, others] = occluders_and_others(plan);
-    const bool two_phase = hiz && occluders > 0 && others > 0;
-    if (two_phase) frame.counters["prepass_occluders"] = occluders;
+    const core::MainCulling& main = plan.main_culling;
+    const bool two_phase = hiz && main.occluders > 0 && main.occluders < main.drawn;
+    if (two_phase) frame.counters["prepass_occluders"] = main.occluders;
     const bool back = ssao && plan.ssao.back_faces;
     const bool second = back && plan.ssao.second_front;
     if (prepassed) {

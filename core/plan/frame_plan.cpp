@@ -41,7 +41,7 @@ MainCulling cull_main(const BoundsSoA& b, const Camera& camera, const glm::mat4&
 // matrices and its occlusion-query box: the main view's passes alone read them.
 std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
                                  const std::vector<uint8_t>& keep, const glm::mat4& view,
-                                 const Camera& camera, float aspect) {
+                                 const Camera& camera, float aspect, int* occluders) {
   std::vector<DrawItem> draws;
   draws.reserve(scene.objects.size());
   // A box farther than this from the camera (on some axis) is entered by every view ray in front
@@ -83,6 +83,7 @@ std::vector<DrawItem> plan_draws(const Scene& scene, const BoundsSoA& b,
     const glm::vec3 half = 0.505f * (hi - lo) + glm::vec3(0.01f);
     const glm::vec3 mid = 0.5f * (lo + hi);
     d.occluder = b.area[i] >= occluder_area[size_t(o.mesh)];
+    *occluders += d.occluder;
     // Not queried when the camera is within the box grown by `reach`: the near plane could cut
     // the box's front faces away, and such a draw is simply drawn.
     d.query = glm::any(glm::greaterThan(glm::abs(camera.position - mid) - half, glm::vec3(reach)));
@@ -221,7 +222,7 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
   p.main_culling = cull_main(bounds, camera, p.view_projection, settings.height,
                              settings.main_contribution_px, keep);
   p.draws = plan_draws(scene, bounds, keep, p.view, camera,
-                       float(settings.width) / float(settings.height));
+                       float(settings.width) / float(settings.height), &p.main_culling.occluders);
   p.occlusion = settings.occlusion;
   if (p.occlusion == Occlusion::kAuto) {
     const bool many = p.main_culling.drawn >= kAutoOcclusionDraws;

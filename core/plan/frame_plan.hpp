@@ -66,8 +66,8 @@ struct PlanSettings {
   // fewer pixels than this, is left out of the main view's passes (it may still cast shadows).
   float main_contribution_px = 1.0f;
   // Modern path: after the depth pre-pass, each main draw's box (DrawItem::query_box_view) is
-  // tested against its depth, and a draw found behind it is not drawn in the main pass. Hi-Z by
-  // measurement (docs/performance.md, "Occlusion culling"); it needs kMultiDraw, and a backend
+  // tested against its depth, and a draw found behind it is not drawn in the main pass. Hi-Z on
+  // a view of many draws, by measurement (docs/performance.md); it needs kMultiDraw, and a backend
   // refuses it with kPerDraw. Under Hi-Z the pre-pass draws the occluders (DrawItem::occluder)
   // first, builds the pyramid from them and culls the rest of itself against it too. kAuto
   // chooses by the number of main draws (FramePlan::occlusion holds the choice).
@@ -94,6 +94,7 @@ struct PlannedVolume {
 // What main-camera culling removed this frame (every object lands in one bucket).
 struct MainCulling {
   int drawn = 0, removed_frustum = 0, removed_contribution = 0;
+  int occluders = 0;  // of the drawn, those that are DrawItem::occluder
 };
 
 struct FramePlan {

@@ -93,6 +93,7 @@ TEST(MainCulling, an_occluder_is_a_draw_with_few_triangles_for_its_box_area) {
     ASSERT_TRUE(p.draws[i].main_visible) << i;
     EXPECT_EQ(p.draws[i].occluder, expect[i]) << s.objects[i].name;
   }
+  EXPECT_EQ(p.main_culling.occluders, 2);
 }
 
 TEST(MainCulling, auto_occlusion_culls_only_a_main_view_of_many_draws) {

@@ -166,6 +166,7 @@ void expect_same_plan(const FramePlan& a, const FramePlan& b) {
   EXPECT_EQ(a.main_culling.drawn, b.main_culling.drawn);
   EXPECT_EQ(a.main_culling.removed_frustum, b.main_culling.removed_frustum);
   EXPECT_EQ(a.main_culling.removed_contribution, b.main_culling.removed_contribution);
+  EXPECT_EQ(a.main_culling.occluders, b.main_culling.occluders);
   EXPECT_EQ(a.occlusion, b.occlusion);
   EXPECT_EQ(a.submission, b.submission);
   EXPECT_EQ(a.target, b.target);
