@@ -18,6 +18,14 @@ void combine(Gl14Device& d, GLenum op, GLenum src0, GLenum src1, float scale) {
   gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_ALPHA);
 }
 
+void pass_previous_rgb(Gl14Device& d) {
+  auto& gl = d.gl;
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_REPLACE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_PREVIOUS);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+}
+
 void bind_unit(Gl14Device& d, int unit, GLuint texture, bool sphere_texgen) {
   d.gl.ActiveTexture(GL_TEXTURE0 + unit);
   d.gl.Enable(GL_TEXTURE_2D);

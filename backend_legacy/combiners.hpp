@@ -12,6 +12,8 @@ namespace twinlight::legacy {
 
 // On the active unit: RGB = op(src0, src1) x scale (1, 2 or 4); alpha = the previous unit's.
 void combine(Gl14Device& d, GLenum op, GLenum src0, GLenum src1, float scale);
+// On the active unit, already in GL_COMBINE: RGB = the previous unit's, unscaled.
+void pass_previous_rgb(Gl14Device& d);
 // Makes `unit` active with `texture` on GL_TEXTURE_2D; sphere-table texgen when asked.
 void bind_unit(Gl14Device& d, int unit, GLuint texture, bool sphere_texgen);
 // Makes `unit` active with the cube map `texture` under GL_NORMAL_MAP texgen (the eye normal).

@@ -9,6 +9,7 @@
 #include "backend_legacy/base_color_textures.hpp"
 #include "backend_legacy/color_pass.hpp"
 #include "backend_legacy/display_lists.hpp"
+#include "backend_legacy/lit_pass.hpp"
 #include "backend_legacy/gl14_device.hpp"
 #include "backend_legacy/lookup_textures.hpp"
 #include "backend_legacy/shadow_map_pass.hpp"
@@ -47,14 +48,15 @@ class LegacyBackend final : public core::Backend {
                              ") has no fixed-function pipeline; it needs a compatibility context",
                          core::ErrorKind::kNoGl};
     }
-    // The sun pass's four PCF taps and its sun unit, then the base-colour unit: within the Wii's
-    // eight texture coordinates.
+    // The sun pass's four PCF taps and its sun unit, then the base-colour unit; the one-pass
+    // chain's ambient, four taps, lit cube and albedo unit: within the Wii's eight texture
+    // coordinates.
     GLint units = 0;
     d_.gl.GetIntegerv(GL_MAX_TEXTURE_UNITS, &units);
-    if (units < kBaseColorUnit + 1) {
+    const int needed = std::max(kBaseColorUnit + 1, lit_pass_units(4));
+    if (units < needed) {
       return core::Error{"legacy backend: the context has " + std::to_string(units) +
-                             " texture units; the sun pass needs " +
-                             std::to_string(kBaseColorUnit + 1),
+                             " texture units; the lighting passes need " + std::to_string(needed),
                          core::ErrorKind::kNoGl};
     }
     GLint viewport[4] = {};
@@ -95,10 +97,15 @@ class LegacyBackend final : public core::Backend {
     {
       PassTimer t(d_, &frame, core::Pass::kMain, req.time_passes);
       textures_.upload(Table::kLightColor, plan.ambient_lut_color);
-      if (!plan.volumes.empty()) textures_.upload(Table::kDarkColor, plan.dark_lut_color);
-      textures_.upload(SunTable::kColor, plan.sun_cube_color);
-      color_pass(d_, plan, lists_, textures_);
-      sun_pass(d_, plan, lists_, textures_, shadows_);
+      if (plan.legacy_one_pass()) {
+        textures_.upload(SunTable::kLit, plan.lit_cube.table);
+        lit_pass(d_, plan, lists_, textures_, shadows_);
+      } else {
+        if (!plan.volumes.empty()) textures_.upload(Table::kDarkColor, plan.dark_lut_color);
+        textures_.upload(SunTable::kColor, plan.sun_cube_color);
+        color_pass(d_, plan, lists_, textures_);
+        sun_pass(d_, plan, lists_, textures_, shadows_);
+      }
       base_color_pass(d_, plan, lists_, base_colors_);
     }
     if (plan.drop_shadow.enabled) {

@@ -1,6 +1,6 @@
 // lookup_textures.hpp: the textures of the fixed-function path: the per-frame SH sphere tables
 // (light and dark rig, colour and AOV encodings, core/sh/sphere_lut.hpp), the per-pixel sun's cube
-// maps (core/sh/sun_cube.hpp), the normal cube, and a 1x1
+// maps and the lit cube (core/sh/sun_cube.hpp), the normal cube, and a 1x1
 // white texture that keeps a combiner unit enabled. Also the texgen that indexes a sphere table by
 // the eye normal.
 #pragma once
@@ -12,7 +12,8 @@
 namespace twinlight::legacy {
 
 enum class Table { kLightColor, kDarkColor, kLightAov, kDarkAov, kCount };
-enum class SunTable { kColor, kAov, kCount };  // core::FramePlan::sun_cube_color, sun_cube_aov
+// core::FramePlan::sun_cube_color, sun_cube_aov and lit_cube.
+enum class SunTable { kColor, kAov, kLit, kCount };
 
 class LookupTextures {
  public:

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "backend_legacy/combiners.hpp"
+
 namespace twinlight::legacy {
 namespace {
 
@@ -13,8 +15,9 @@ float sun_r_bias(const core::LegacyShadowPlan& s) {
   return kSunBiasTexels * s.texel_world / std::max(s.depth_range, 1e-6f);
 }
 
-// RGB and alpha alike: INTERPOLATE(texture, previous, constant alpha = weight).
-void running_mean(Gl14Device& d, float weight) {
+// RGB and alpha alike: INTERPOLATE(texture, previous, constant alpha = weight); with
+// Into::kAlpha, RGB passes the previous unit's through.
+void running_mean(Gl14Device& d, float weight, PcfInto into) {
   auto& gl = d.gl;
   const float c[4] = {0.0f, 0.0f, 0.0f, weight};
   gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, c);
@@ -33,32 +36,51 @@ void running_mean(Gl14Device& d, float weight) {
     gl.TexEnvi(GL_TEXTURE_ENV, rgb_op[i], i == 2 ? GL_SRC_ALPHA : GL_SRC_COLOR);
     gl.TexEnvi(GL_TEXTURE_ENV, alpha_op[i], GL_SRC_ALPHA);
   }
+  if (into == PcfInto::kAlpha) pass_previous_rgb(d);
+}
+
+// The first tap: its compare in alpha (and in RGB unless Into::kAlpha).
+void first_tap(Gl14Device& d, PcfInto into) {
+  auto& gl = d.gl;
+  if (into == PcfInto::kRgbAndAlpha) {
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    return;
+  }
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_TEXTURE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_ALPHA);
+  pass_previous_rgb(d);
 }
 
 }  // namespace
 
-int bind_pcf_taps(Gl14Device& d, const core::FramePlan& plan, const ShadowMaps& maps) {
+int bind_pcf_taps(Gl14Device& d, const core::FramePlan& plan, const ShadowMaps& maps,
+                  int first_unit, PcfInto into) {
   const core::LegacyShadowPlan& s = plan.legacy_shadow;
   if (!s.enabled) return 0;
   const int taps = int(s.tap_planes.size());
   for (int k = 0; k < taps; ++k) {
-    bind_shadow_lookup(d, k, maps.sun(), s.tap_planes[k], sun_r_bias(s));
+    bind_shadow_lookup(d, first_unit + k, maps.sun(), s.tap_planes[k], sun_r_bias(s));
+    d.gl.ActiveTexture(GL_TEXTURE0 + first_unit + k);
     if (k == 0) {
-      d.gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+      first_tap(d, into);
     } else {
-      running_mean(d, 1.0f / float(k + 1));
+      running_mean(d, 1.0f / float(k + 1), into);
     }
   }
   d.gl.ActiveTexture(GL_TEXTURE0);
   return taps;
 }
 
-void unbind_pcf_taps(Gl14Device& d, int taps) {
-  for (int k = taps - 1; k >= 0; --k) {
+void unbind_pcf_taps(Gl14Device& d, int taps, int first_unit) {
+  for (int k = first_unit + taps - 1; k >= first_unit; --k) {
     unbind_shadow_lookup(d, k);
     d.gl.ActiveTexture(GL_TEXTURE0 + k);
     d.gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_MODULATE);
     d.gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_MODULATE);
+    d.gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);  // PcfInto::kAlpha moved it
   }
   d.gl.ActiveTexture(GL_TEXTURE0);
 }

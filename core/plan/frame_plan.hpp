@@ -81,6 +81,9 @@ struct PlanSettings {
   // Legacy path: static objects merged per cell and material into one display list each
   // (core/plan/static_batches.hpp); enabled = false draws every object by its own list.
   StaticBatchSettings legacy_batches;
+  // Legacy path: light the main pass in one pass where it can (FramePlan::lit_cube); false keeps
+  // the colour pass and the sun's additive pass apart everywhere.
+  bool legacy_one_pass = true;
 };
 
 // One ambient volume, ready for the modern volume pass.
@@ -151,6 +154,13 @@ struct FramePlan {
   SunCube sun_cube_color;
   SunCube sun_cube_aov;
   int sun_combiner_scale = 1;
+  // The legacy main pass lights in one pass where this cube has a size (bake_lit_cube): the
+  // ambient and the shadowed sun through one combiner chain, one pass over the geometry where the
+  // colour pass and the sun's additive pass took two. Planned without an ambient volume (its
+  // per-vertex blend of two tables leaves no unit for the lit cube's ambient) and with
+  // sun_combiner_scale <= 2 (a brighter sun could clip the cube); otherwise size 0 and two passes.
+  LitCube lit_cube;
+  bool legacy_one_pass() const { return lit_cube.table.size > 0; }
 
   std::vector<DrawItem> draws;
   MainCulling main_culling;

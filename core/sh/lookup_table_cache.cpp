@@ -35,12 +35,31 @@ const std::array<SunCube, 2>& LookupTableCache::sun_cubes(const glm::vec3& dir,
   static_assert(sizeof(CubeKey) == 2 * sizeof(glm::vec3) + 2 * sizeof(float) + sizeof(int));
   const CubeKey key{dir, radiance, color_gain, aov_gain, size};
   if (!same_bits(cube_key_, key)) {
-    if (!cube_key_ || cube_key_->size != size) cube_directions_ = sun_cube_directions(size);
-    cubes_ = bake_sun_cube_pair(dir, radiance, color_gain, aov_gain, size, cube_directions_);
+    cubes_ = bake_sun_cube_pair(dir, radiance, color_gain, aov_gain, size, cube_directions(size));
     cube_key_ = key;
     ++bakes_;
   }
   return cubes_;
+}
+
+const LitCube& LookupTableCache::lit_cube(const Sh9& view_sh, const glm::vec3& dir,
+                                          const glm::vec3& radiance, float exposure, int size) {
+  static_assert(sizeof(LitKey) == sizeof(Sh9) + 2 * sizeof(glm::vec3) + sizeof(float) + sizeof(int));
+  const LitKey key{view_sh, dir, radiance, exposure, size};
+  if (!same_bits(lit_key_, key)) {
+    lit_ = bake_lit_cube(view_sh, dir, radiance, exposure, size, cube_directions(size));
+    lit_key_ = key;
+    ++bakes_;
+  }
+  return lit_;
+}
+
+const std::vector<glm::vec3>& LookupTableCache::cube_directions(int size) {
+  if (cube_directions_size_ != size) {
+    cube_directions_ = sun_cube_directions(size);
+    cube_directions_size_ = size;
+  }
+  return cube_directions_;
 }
 
 }  // namespace twinlight::core

@@ -1,5 +1,5 @@
-// lookup_table_cache.hpp: the legacy frame's lookup tables (the four sphere tables and the two sun
-// cubes), kept from one frame to the next while their inputs stay the same: a camera that does not
+// lookup_table_cache.hpp: the legacy frame's lookup tables (the four sphere tables, the two sun
+// cubes and the lit cube), kept from one frame to the next while their inputs stay the same: a camera that does not
 // turn under a rig and sun that do not change bakes them once. Inputs are compared bit for bit,
 // never by a hash, so a table is reused only where baking it again would give the same bytes.
 #pragma once
@@ -24,7 +24,11 @@ class LookupTableCache {
   // an input differs.
   const std::array<SunCube, 2>& sun_cubes(const glm::vec3& dir, const glm::vec3& radiance,
                                           float color_gain, float aov_gain, int size);
-  int bakes() const { return bakes_; }  // bakes so far (the sphere set counts one, the cubes one)
+  // bake_lit_cube(view_sh, dir, radiance, exposure, size), baked again only when an input differs.
+  const LitCube& lit_cube(const Sh9& view_sh, const glm::vec3& dir, const glm::vec3& radiance,
+                          float exposure, int size);
+  // Bakes so far (the sphere set counts one, the sun cubes one, the lit cube one).
+  int bakes() const { return bakes_; }
 
  private:
   struct SphereKey {
@@ -40,9 +44,20 @@ class LookupTableCache {
   std::optional<SphereKey> sphere_key_;
   SphereLutSet spheres_;
   SphereLutBasis sphere_basis_;  // of sphere_key_->size, made once a size
+  struct LitKey {
+    Sh9 light;
+    glm::vec3 dir, radiance;
+    float exposure;
+    int size;
+  };
+  // Every texel's direction of a cube of `size` (sun_cube_directions), made once a size.
+  const std::vector<glm::vec3>& cube_directions(int size);
   std::optional<CubeKey> cube_key_;
   std::array<SunCube, 2> cubes_;
-  std::vector<glm::vec3> cube_directions_;  // of cube_key_->size, made once a size
+  std::optional<LitKey> lit_key_;
+  LitCube lit_;
+  std::vector<glm::vec3> cube_directions_;
+  int cube_directions_size_ = 0;
   int bakes_ = 0;
 };
 

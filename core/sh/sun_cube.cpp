@@ -77,6 +77,38 @@ std::array<SunCube, 2> bake_sun_cube_pair(const glm::vec3& sun_dir_view, const g
   return cubes;
 }
 
+LitCube bake_lit_cube(const Sh9& view_sh, const glm::vec3& sun_dir_view, const glm::vec3& radiance,
+                      float exposure, int size, const std::vector<glm::vec3>& directions) {
+  const glm::vec3 l = glm::normalize(sun_dir_view);
+  const size_t texels = static_cast<size_t>(6) * size * size;
+  std::vector<glm::vec3> lit(texels);
+  float peak = 0.0f;
+  for (size_t t = 0; t < texels; ++t) {
+    const glm::vec3& n = directions[t];
+    const glm::vec3 ambient = glm::clamp(exposure * sh_eval(view_sh, n), 0.0f, 2.0f);
+    lit[t] = ambient + exposure * radiance * std::max(0.0f, glm::dot(n, l));
+    peak = std::max({peak, lit[t].r, lit[t].g, lit[t].b});
+  }
+  LitCube out;
+  out.scale = peak <= 1.0f ? 1 : peak <= 2.0f ? 2 : 4;
+  SunCube& cube = out.table;
+  cube.size = size;
+  cube.gain = exposure / float(out.scale);
+  const float to_unit = 1.0f / float(out.scale);
+  const size_t face_texels = texels / 6;
+  for (int f = 0; f < 6; ++f) {
+    cube.rgba[f].resize(face_texels * 4);
+    for (size_t t = 0; t < face_texels; ++t) {
+      const glm::vec3& v = lit[f * face_texels + t];
+      uint8_t* texel = &cube.rgba[f][4 * t];
+      for (int ch = 0; ch < 3; ++ch)
+        texel[ch] = round_half_up(std::clamp(v[ch] * to_unit, 0.0f, 1.0f) * 255.0f);
+      texel[3] = 255;
+    }
+  }
+  return out;
+}
+
 int sun_combiner_scale(const glm::vec3& radiance, float exposure) {
   const float peak = exposure * std::max({radiance.r, radiance.g, radiance.b});
   for (int scale : {1, 2}) {

@@ -19,6 +19,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/sh/sh.hpp"
+
 namespace twinlight::core {
 
 struct SunCube {
@@ -37,6 +39,21 @@ std::vector<glm::vec3> sun_cube_directions(int size);
 std::array<SunCube, 2> bake_sun_cube_pair(const glm::vec3& sun_dir_view, const glm::vec3& radiance,
                                           float gain_a, float gain_b, int size,
                                           const std::vector<glm::vec3>& directions);
+
+// The lit cube: the ambient and the sun together, for a legacy main pass that lights in one pass
+// (FramePlan::lit_cube). Texel = clamp(min(exposure A, 2) + exposure I c max(0, n.l)) / scale,
+// A = sh_eval(view_sh, n), scale the smallest of GL_RGB_SCALE's 1, 2, 4 that holds the largest
+// texel (table.gain = exposure / scale). The ambient is clamped where the colour sphere table clamps
+// it (exposure A / 2 <= 1), so with a sun of exposure x peak <= 2 no texel clips at scale 4. The
+// pass blends from the sphere table in the cube's encoding, A_t x 2 / scale, to this texel by the
+// sun's visibility v and multiplies by scale x albedo: v = 0 gives 2 a A_t, the two-pass ambient;
+// v = 1 gives a exposure (A + I c max(0, n.l)), the ambient plus the unshadowed sun.
+struct LitCube {
+  SunCube table;
+  int scale = 4;
+};
+LitCube bake_lit_cube(const Sh9& view_sh, const glm::vec3& sun_dir_view, const glm::vec3& radiance,
+                      float exposure, int size, const std::vector<glm::vec3>& directions);
 
 // The smallest of GL_RGB_SCALE's 1, 2, 4 that holds exposure * (the sun's largest channel), so
 // the 8-bit table keeps as many of its steps as the sun needs; 4 when nothing does (clipped).

@@ -144,6 +144,8 @@ void expect_same_plan(const FramePlan& a, const FramePlan& b) {
   expect_same_cube(a.sun_cube_color, b.sun_cube_color, "sun_cube_color");
   expect_same_cube(a.sun_cube_aov, b.sun_cube_aov, "sun_cube_aov");
   EXPECT_EQ(a.sun_combiner_scale, b.sun_combiner_scale);
+  expect_same_cube(a.lit_cube.table, b.lit_cube.table, "lit_cube");
+  EXPECT_EQ(a.lit_cube.scale, b.lit_cube.scale);
 
   const LegacyBatchPlan &ba = a.legacy_batches, &bb = b.legacy_batches;
   ASSERT_EQ(ba.batches == nullptr, bb.batches == nullptr);
@@ -326,6 +328,15 @@ TEST(LookupTableCache, bakes_again_only_when_an_input_changes) {
   const SphereLutSet plain = bake_sphere_lut_set(p.light_sh_view, dark, 64, 0.5f);
   EXPECT_EQ(big.light_range.rgba, plain.light_range.rgba);
   EXPECT_EQ(big.dark_gain.rgba, plain.dark_gain.rgba);
+  // The lit cube: once for the same inputs, again for a new exposure, at the plain bake's bytes.
+  cache.lit_cube(p.light_sh_view, p.sun_dir_view, p.sun_radiance, 1.0f, 16);
+  cache.lit_cube(p.light_sh_view, p.sun_dir_view, p.sun_radiance, 1.0f, 16);
+  EXPECT_EQ(cache.bakes(), 6);
+  const LitCube& lit = cache.lit_cube(p.light_sh_view, p.sun_dir_view, p.sun_radiance, 0.8f, 16);
+  EXPECT_EQ(cache.bakes(), 7);
+  EXPECT_EQ(lit.table.rgba, bake_lit_cube(p.light_sh_view, p.sun_dir_view, p.sun_radiance, 0.8f,
+                                          16, sun_cube_directions(16))
+                                .table.rgba);
 }
 
 }  // namespace

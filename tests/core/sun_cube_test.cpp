@@ -1,5 +1,6 @@
 // The legacy path's per-pixel sun table (core/sh/sun_cube.hpp) against I c max(0, n.l) at every
-// texel centre, its combiner scale, and the frame plan's two encodings.
+// texel centre, its combiner scale, and the frame plan's two encodings; the lit cube (ambient plus
+// sun) and when the plan bakes it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -84,6 +85,83 @@ TEST(SunCube, the_plan_bakes_both_encodings_for_legacy_only) {
   EXPECT_FLOAT_EQ(p.sun_cube_aov.gain, p.direct_aov_gain);
   ps.target = PlanTarget::kModern;
   EXPECT_EQ(plan_frame(scene, scene.camera, ps).sun_cube_color.size, 0);
+}
+
+TEST(LitCube, every_texel_holds_the_ambient_plus_the_lobe) {
+  const glm::vec3 l = glm::normalize(glm::vec3(0.3f, 0.8f, 0.5f));
+  const glm::vec3 radiance(1.2f, 1.0f, 0.6f);
+  const float exposure = 1.3f;
+  // An ambient that rises toward +Y and reaches past the colour table's clamp (exposure A <= 2).
+  Sh9 sh{};
+  sh[0] = glm::vec3(6.0f, 4.0f, 1.0f);
+  sh[1] = glm::vec3(3.0f, 1.0f, 0.5f);
+  const LitCube lit = bake_lit_cube(sh, l, radiance, exposure, 16, sun_cube_directions(16));
+  const SunCube& cube = lit.table;
+  ASSERT_EQ(cube.size, 16);
+  EXPECT_EQ(lit.scale, 4);  // 2 of ambient and 1.56 of sun
+  EXPECT_FLOAT_EQ(cube.gain, exposure / 4.0f);
+  double worst = 0.0;
+  int ambient_clamped = 0;
+  for (int f = 0; f < 6; ++f) {
+    for (int j = 0; j < 16; ++j) {
+      for (int i = 0; i < 16; ++i) {
+        const glm::vec3 n = cube_face_direction(f, (i + 0.5f) / 16, (j + 0.5f) / 16);
+        const glm::vec3 a = sh_eval(sh, n);
+        const glm::vec3 want =
+            glm::clamp(a, 0.0f, 2.0f / exposure) + radiance * std::max(0.0f, glm::dot(n, l));
+        const glm::vec3 got = cube.decode(&cube.rgba[f][4 * (j * 16 + i)]);
+        for (int c = 0; c < 3; ++c) {
+          worst = std::max(worst, double(std::abs(got[c] - want[c])));
+          ambient_clamped += exposure * a[c] > 2.0f;
+        }
+      }
+    }
+  }
+  EXPECT_LE(worst, 0.5 / (255.0 * cube.gain) + 1e-5);  // half an 8-bit step of the encoding
+  EXPECT_GT(ambient_clamped, 0);
+}
+
+TEST(LitCube, the_scale_is_the_smallest_that_holds_the_brightest_texel) {
+  const glm::vec3 up(0, 1, 0);
+  Sh9 sh{};
+  const auto scale_for = [&](float sun, float exposure) {
+    return bake_lit_cube(sh, up, glm::vec3(sun), exposure, 8, sun_cube_directions(8)).scale;
+  };
+  EXPECT_EQ(scale_for(0.9f, 1.0f), 1);  // no ambient: the sun's peak alone (a texel near +Y)
+  EXPECT_EQ(scale_for(1.5f, 1.0f), 2);
+  EXPECT_EQ(scale_for(1.5f, 2.0f), 4);
+  sh[0] = glm::vec3(2.0f);              // 0.56 of ambient everywhere
+  EXPECT_EQ(scale_for(0.9f, 1.0f), 2);
+  const LitCube c = bake_lit_cube(sh, up, glm::vec3(0.9f), 1.0f, 8, sun_cube_directions(8));
+  EXPECT_FLOAT_EQ(c.table.gain, 0.5f);
+}
+
+TEST(LitCube, the_plan_lights_in_one_pass_without_a_volume_and_with_a_sun_within_twice_the_exposure) {
+  const Scene scene = make_builtin_scene("default").value();
+  ASSERT_FALSE(scene.volumes.empty());
+  PlanSettings ps;
+  ps.target = PlanTarget::kLegacy;
+  EXPECT_FALSE(plan_frame(scene, scene.camera, ps).legacy_one_pass());  // its volume
+  ps.volumes = false;
+  const FramePlan p = plan_frame(scene, scene.camera, ps);
+  ASSERT_TRUE(p.legacy_one_pass());
+  EXPECT_LE(p.sun_combiner_scale, 2);
+  EXPECT_EQ(p.lit_cube.table.size, ps.sun_cube_size);
+  const LitCube fresh = bake_lit_cube(p.light_sh_view, p.sun_dir_view, p.sun_radiance, p.exposure,
+                                      ps.sun_cube_size, sun_cube_directions(ps.sun_cube_size));
+  EXPECT_EQ(p.lit_cube.table.rgba, fresh.table.rgba);
+  EXPECT_EQ(p.lit_cube.scale, fresh.scale);
+  ps.legacy_one_pass = false;
+  EXPECT_FALSE(plan_frame(scene, scene.camera, ps).legacy_one_pass());
+  ps.legacy_one_pass = true;
+  ps.target = PlanTarget::kModern;
+  EXPECT_FALSE(plan_frame(scene, scene.camera, ps).legacy_one_pass());
+  ps.target = PlanTarget::kLegacy;
+  Scene bright = scene;
+  bright.sun.intensity *= 8.0f;  // the cube would clip the sun: two passes
+  const FramePlan b = plan_frame(bright, bright.camera, ps);
+  EXPECT_EQ(b.sun_combiner_scale, 4);
+  EXPECT_FALSE(b.legacy_one_pass());
 }
 
 TEST(LegacyShadowTaps, taps_move_the_lookup_a_texel_each_way_symmetrically) {

@@ -22,11 +22,18 @@ void add_session_options(CLI::App* cmd, SessionOptions& o) {
                   "(legacy backend)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  cmd->add_option("--legacy-one-pass", o.legacy_one_pass,
+                  "on|off: light the main pass in one pass over the geometry where the scene "
+                  "allows it (no ambient volume), else the colour pass and the sun's pass "
+                  "(legacy backend)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   add_allow_outside_files(cmd, o.allow_outside_files);
 }
 
 void apply_session_plan_options(const SessionOptions& o, core::PlanSettings& ps) {
   ps.legacy_batches.enabled = o.legacy_batching == "on";
+  ps.legacy_one_pass = o.legacy_one_pass == "on";
 }
 
 void add_allow_outside_files(CLI::App* cmd, bool& allow) {

@@ -27,9 +27,11 @@ struct SessionOptions {
   bool allow_outside_files = false;  // a glTF's URIs may leave its folder (core::LoadOptions)
   // on|off: core::PlanSettings::legacy_batches.enabled (the legacy path's merged static draws).
   std::string legacy_batching = "on";
+  // on|off: core::PlanSettings::legacy_one_pass (the legacy main pass lit in one pass).
+  std::string legacy_one_pass = "on";
 };
 void add_session_options(CLI::App* cmd, SessionOptions& o);
-// The plan settings the session flags set (--legacy-batching).
+// The plan settings the session flags set (--legacy-batching, --legacy-one-pass).
 void apply_session_plan_options(const SessionOptions& o, core::PlanSettings& ps);
 // --allow-outside-files, shared by every command that loads a scene.
 void add_allow_outside_files(CLI::App* cmd, bool& allow);
