@@ -158,6 +158,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"bench --backend modern --size 64x48 --ssao-compare --occlusion off", 2,
                  "--ssao-compare and --shadow-compare time the default culling"},
         BadInput{"demo --headless --legacy-batching off", 2, "the demo always batches"},
+        BadInput{"demo --headless --legacy-one-pass off", 2, "the demo lights in one pass"},
+        BadInput{"render --legacy-one-pass sometimes", 2, "--legacy-one-pass"},
         BadInput{"render --size 4294967297x1", 2, "each side must be 1..16384"},
         BadInput{"render --size 320x-4294967056", 2, "expected WIDTHxHEIGHT"},
         BadInput{"render --size 4294967616x240", 2, "each side must be 1..16384"},
@@ -206,6 +208,19 @@ TEST(Cli, bench_takes_submission_on_modern_and_refuses_it_on_legacy) {
   EXPECT_NE(out.find("\"occlusion\": \"queries\""), std::string::npos) << out;
   EXPECT_EQ(run_cli("bench --backend null --frames 1" + town, &out), 0) << out;
   EXPECT_NE(out.find("\"occlusion\": \"hiz\""), std::string::npos) << out;
+}
+
+// The legacy main in one pass: chosen on a scene without a volume, refused by the flag, and never
+// on builtin:default, whose indoor volume needs the two passes.
+TEST(Cli, bench_says_whether_the_legacy_main_was_lit_in_one_pass) {
+  std::string out;
+  const std::string town = " --scene 'builtin:town?blocks=4&seed=1' --size 64x48 --frames 1";
+  EXPECT_EQ(run_cli("bench --backend legacy" + town, &out), 0) << out;
+  EXPECT_NE(out.find("\"legacy_one_pass\": true"), std::string::npos) << out;
+  EXPECT_EQ(run_cli("bench --backend legacy --legacy-one-pass off" + town, &out), 0) << out;
+  EXPECT_NE(out.find("\"legacy_one_pass\": false"), std::string::npos) << out;
+  EXPECT_EQ(run_cli("bench --backend legacy --size 64x48 --frames 1", &out), 0) << out;
+  EXPECT_NE(out.find("\"legacy_one_pass\": false"), std::string::npos) << out;
 }
 
 TEST(Cli, scene_file_renders_on_both_backends) {

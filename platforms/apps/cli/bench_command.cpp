@@ -90,6 +90,7 @@ int run_bench(const BenchOptions& o) {
   core::FrameRequest req;
   req.time_passes = true;
   core::Occlusion resolved_occlusion = ps.occlusion;  // the timed plans' choice (kAuto resolved)
+  bool one_pass = false;  // the timed plans' FramePlan::legacy_one_pass()
   std::vector<double> frame_ms, plan_ms;
   std::map<core::Pass, std::vector<double>> pass_ms;
   std::map<std::string, std::vector<double>> counters;
@@ -108,6 +109,7 @@ int run_bench(const BenchOptions& o) {
     const core::FramePlan plan = core::plan_frame(*scene, camera, ps, &plan_cache);
     const double p = ms_since(t0);
     resolved_occlusion = plan.occlusion;
+    one_pass = plan.legacy_one_pass();
     if (i >= warmup) {
       counters["main_drawn"].push_back(plan.main_culling.drawn);
       counters["main_removed_frustum"].push_back(plan.main_culling.removed_frustum);
@@ -150,6 +152,9 @@ int run_bench(const BenchOptions& o) {
   j["fps_median"] = fs.median > 0 ? 1000.0 / fs.median : 0.0;
   j["plan_ms"] = stats_of(plan_ms).median;
   j["timing"] = session->backend->timing_method();
+  if (session->backend->kind() != core::BackendKind::kModern) {
+    j["legacy_one_pass"] = one_pass;  // what the plan chose; --legacy-one-pass is what was asked
+  }
   if (session->backend->kind() != core::BackendKind::kLegacy) {
     j["submission"] = ps.submission == core::Submission::kMultiDraw ? "multi-draw" : "per-draw";
     j["occlusion"] = occlusion_name(resolved_occlusion);

@@ -33,6 +33,11 @@ int run_demo(const DemoOptions& o) {
     return report(core::bad_input(
         "--legacy-batching " + o.legacy_batching +
         ": the demo always batches; compare with render or bench --legacy-batching off"));
+  if (o.legacy_one_pass != "on")
+    return report(core::bad_input(
+        "--legacy-one-pass " + o.legacy_one_pass +
+        ": the demo lights in one pass where it can; compare with render or bench "
+        "--legacy-one-pass off"));
   if (o.headless) {
     demo::HeadlessDesc d;
     d.scene = o.scene;
