@@ -9,7 +9,7 @@ namespace twinlight::legacy {
 
 void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                   const VertexColor& color,
-                  const std::function<void(const core::DrawItem&)>& per_draw) {
+                  const std::function<void(const core::DrawItem&)>& per_draw, DrawSet set) {
   auto& gl = d.gl;
   std::vector<glm::vec4> colors;
   gl.MatrixMode(GL_MODELVIEW);
@@ -54,7 +54,7 @@ void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists
     gl.Color4fv(glm::value_ptr(color(b, 0.0f)));
     lists.call_batch(b.mesh);
   };
-  for_each_main_draw(plan, object, batch);
+  for_each_main_draw(plan, object, batch, set);
   gl.LoadIdentity();
 }
 

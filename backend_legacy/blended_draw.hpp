@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "backend_legacy/display_lists.hpp"
+#include "backend_legacy/scene_draw.hpp"
 #include "core/plan/frame_plan.hpp"
 
 namespace twinlight::legacy {
@@ -20,6 +21,7 @@ using VertexColor = std::function<glm::vec4(const core::DrawItem&, float blend)>
 
 void draw_blended(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
                   const VertexColor& color,
-                  const std::function<void(const core::DrawItem&)>& per_draw);
+                  const std::function<void(const core::DrawItem&)>& per_draw,
+                  DrawSet set = DrawSet::kAll);
 
 }  // namespace twinlight::legacy

@@ -9,18 +9,18 @@ namespace {
 
 // No volume: one unit, geometry from display lists.
 void color_pass_plain(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-                      const LookupTextures& tex) {
+                      const LookupTextures& tex, DrawSet set) {
   bind_unit(d, 0, tex.get(Table::kLightColor), true);
   combine(d, GL_MODULATE, GL_TEXTURE, GL_CONSTANT, 2.0f);
-  draw_all(d, plan, lists, [&](const core::DrawItem& item) {
-    set_albedo_constant(d, 0, item.albedo);
-  });
+  draw_all(
+      d, plan, lists, [&](const core::DrawItem& item) { set_albedo_constant(d, 0, item.albedo); },
+      set);
   reset_units(d, 1);
 }
 
 // Volumes: three units; the per-vertex colour's alpha is the volume blend.
 void color_pass_volumes(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-                        const LookupTextures& tex) {
+                        const LookupTextures& tex, DrawSet set) {
   bind_unit(d, 0, tex.get(Table::kLightColor), true);
   d.gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   unit_mix_toward_texture_by_primary_alpha(d, 1, tex.get(Table::kDarkColor));
@@ -28,9 +28,7 @@ void color_pass_volumes(Gl14Device& d, const core::FramePlan& plan, const Displa
   combine(d, GL_MODULATE, GL_PREVIOUS, GL_CONSTANT, 2.0f);
   draw_blended(
       d, plan, lists, [](const core::DrawItem& item, float b) { return glm::vec4(item.albedo, b); },
-      [&](const core::DrawItem& item) {
-        set_albedo_constant(d, 2, item.albedo);
-      });
+      [&](const core::DrawItem& item) { set_albedo_constant(d, 2, item.albedo); }, set);
   reset_units(d, 3);
 }
 
@@ -44,14 +42,14 @@ void unit_mix_toward_texture_by_primary_alpha(Gl14Device& d, int unit, GLuint te
 }
 
 void color_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-                const LookupTextures& tex) {
-  begin_pass(d, plan);
+                const LookupTextures& tex, DrawSet set) {
+  begin_pass(d, plan, set != DrawSet::kBlended);
   disable_lighting(d);  // the sun is its own pass (sun_pass.hpp)
   d.gl.Color4f(1, 1, 1, 1);
   if (plan.volumes.empty()) {
-    color_pass_plain(d, plan, lists, tex);
+    color_pass_plain(d, plan, lists, tex, set);
   } else {
-    color_pass_volumes(d, plan, lists, tex);
+    color_pass_volumes(d, plan, lists, tex, set);
   }
 }
 

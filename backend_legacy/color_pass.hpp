@@ -10,12 +10,15 @@
 
 #include "backend_legacy/display_lists.hpp"
 #include "backend_legacy/lookup_textures.hpp"
+#include "backend_legacy/scene_draw.hpp"
 #include "core/plan/frame_plan.hpp"
 
 namespace twinlight::legacy {
 
+// DrawSet::kAll clears the frame; kBlended draws the draws a volume reaches over the frame the
+// one-pass lit chain drew for the others (lit_pass.hpp).
 void color_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-                const LookupTextures& tex);
+                const LookupTextures& tex, DrawSet set = DrawSet::kAll);
 
 // On unit `unit`: INTERPOLATE(this unit's texture, previous, primary alpha), the volume mix.
 void unit_mix_toward_texture_by_primary_alpha(Gl14Device& d, int unit, GLuint texture);

@@ -97,14 +97,19 @@ class LegacyBackend final : public core::Backend {
     {
       PassTimer t(d_, &frame, core::Pass::kMain, req.time_passes);
       textures_.upload(Table::kLightColor, plan.ambient_lut_color);
-      if (plan.legacy_one_pass()) {
+      // One pass for the draws no volume reaches where the plan baked the lit cube; the colour
+      // and sun passes for the rest (every draw without the cube).
+      const bool one_pass = plan.legacy_one_pass();
+      const DrawSet rest = one_pass ? DrawSet::kBlended : DrawSet::kAll;
+      if (one_pass) {
         textures_.upload(SunTable::kLit, plan.lit_cube.table);
         lit_pass(d_, plan, lists_, textures_, shadows_);
-      } else {
+      }
+      if (!one_pass || plan.vertex_blend.filled() > 0) {
         if (!plan.volumes.empty()) textures_.upload(Table::kDarkColor, plan.dark_lut_color);
         textures_.upload(SunTable::kColor, plan.sun_cube_color);
-        color_pass(d_, plan, lists_, textures_);
-        sun_pass(d_, plan, lists_, textures_, shadows_);
+        color_pass(d_, plan, lists_, textures_, rest);
+        sun_pass(d_, plan, lists_, textures_, shadows_, rest);
       }
       base_color_pass(d_, plan, lists_, base_colors_);
     }

@@ -51,8 +51,10 @@ void lit_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& li
   blend_to_texture_by_previous_alpha(d);
   bind_unit(d, albedo_unit, tex.white(), false);
   combine(d, GL_MODULATE, GL_PREVIOUS, GL_CONSTANT, float(scale));
-  draw_all(d, plan, lists,
-           [&](const core::DrawItem& item) { set_albedo_constant(d, albedo_unit, item.albedo); });
+  draw_all(
+      d, plan, lists,
+      [&](const core::DrawItem& item) { set_albedo_constant(d, albedo_unit, item.albedo); },
+      DrawSet::kUnblended);
   reset_unit(d, albedo_unit);
   d.gl.ActiveTexture(GL_TEXTURE0 + lit_unit);
   restore_interpolate_defaults(d);

@@ -10,7 +10,9 @@
 //   unit n + 2:      a white texture: x the albedo (texture-env colour), RGB_SCALE scale.
 // So the pixel is 2 a A (1 - v) + a exposure (ambient + I c max(0, n.l)) v, clamped to 1: the
 // colour pass's 2 a A plus the sun pass's shadowed sun, as the two passes add them where the
-// plan could bake C (no ambient volume, a sun within twice the exposure).
+// plan could bake C (a sun within twice the exposure). The chain takes the draws no volume
+// reaches (DrawSet::kUnblended); the colour and sun passes draw the others after it, since their
+// blend of two tables by the vertex alpha leaves the chain no register for C.
 #pragma once
 
 #include "backend_legacy/display_lists.hpp"
@@ -22,7 +24,8 @@ namespace twinlight::legacy {
 
 // The units the chain takes with `taps` PCF taps.
 constexpr int lit_pass_units(int taps) { return taps + 3; }
-// Clears the framebuffer and draws the main view once (begin_pass's state, depth writes on).
+// Clears the framebuffer and draws the main view's unblended draws once (begin_pass's state,
+// depth writes on).
 void lit_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
               const LookupTextures& tex, const ShadowMaps& maps);
 

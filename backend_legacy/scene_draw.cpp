@@ -4,11 +4,11 @@
 
 namespace twinlight::legacy {
 
-void begin_pass(Gl14Device& d, const core::FramePlan& plan) {
+void begin_pass(Gl14Device& d, const core::FramePlan& plan, bool clear) {
   auto& gl = d.gl;
   gl.Viewport(0, 0, plan.width, plan.height);
   gl.ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (clear) gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.Enable(GL_CULL_FACE);
@@ -47,17 +47,23 @@ void disable_lighting(Gl14Device& d) {
   d.gl.Disable(GL_LIGHT0);
 }
 
+bool in_set(const core::FramePlan& plan, size_t draw, DrawSet set) {
+  if (set == DrawSet::kAll) return true;
+  return plan.vertex_blend[draw].empty() == (set == DrawSet::kUnblended);
+}
+
 void for_each_main_draw(const core::FramePlan& plan,
                         const std::function<void(const core::DrawItem&, size_t)>& object,
-                        const std::function<void(const core::DrawItem&)>& batch) {
+                        const std::function<void(const core::DrawItem&)>& batch, DrawSet set) {
   const core::LegacyBatchPlan& lb = plan.legacy_batches;
+  const bool batches = set != DrawSet::kBlended;  // no volume reaches a batch's members
   // lb.main is in batch order, and batches are in the order of their first members.
   size_t next = 0;
   auto batches_before = [&](size_t index) {
     for (; next < lb.main.size(); ++next) {
       const core::DrawItem& b = lb.main[next];
       if (size_t(lb.batches->batches[size_t(b.mesh)].objects.front()) > index) break;
-      batch(b);
+      if (batches) batch(b);
     }
   };
   for (size_t i = 0; i < plan.draws.size(); ++i) {
@@ -65,13 +71,13 @@ void for_each_main_draw(const core::FramePlan& plan,
     if (!item.main_visible) continue;  // main-camera culling (core)
     if (!lb.own_list(item.object)) continue;
     batches_before(i);
-    object(item, i);
+    if (in_set(plan, i, set)) object(item, i);
   }
   batches_before(plan.draws.size());
 }
 
 void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-              const std::function<void(const core::DrawItem&)>& per_draw) {
+              const std::function<void(const core::DrawItem&)>& per_draw, DrawSet set) {
   auto& gl = d.gl;
   gl.MatrixMode(GL_MODELVIEW);
   for_each_main_draw(
@@ -85,7 +91,8 @@ void draw_all(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& li
         per_draw(batch);
         gl.LoadMatrixf(glm::value_ptr(batch.model_view));
         lists.call_batch(batch.mesh);
-      });
+      },
+      set);
   gl.LoadIdentity();
 }
 

@@ -11,12 +11,14 @@
 
 #include "backend_legacy/display_lists.hpp"
 #include "backend_legacy/lookup_textures.hpp"
+#include "backend_legacy/scene_draw.hpp"
 #include "backend_legacy/shadow_map_pass.hpp"
 #include "core/plan/frame_plan.hpp"
 
 namespace twinlight::legacy {
 
+// Over `set`'s draws: all of them, or those a volume reaches after the one-pass chain drew the rest.
 void sun_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayLists& lists,
-              const LookupTextures& tex, const ShadowMaps& maps);
+              const LookupTextures& tex, const ShadowMaps& maps, DrawSet set = DrawSet::kAll);
 
 }  // namespace twinlight::legacy

@@ -261,7 +261,7 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
         drop_shadow_screen_rect(p.drop_shadow, p.projection, settings.width, settings.height);
   }
   if (settings.volumes) p.volumes = plan_volumes(scene, p.view);
-  if (legacy && settings.legacy_one_pass && p.volumes.empty() && p.sun_combiner_scale <= 2) {
+  if (legacy && settings.legacy_one_pass && p.sun_combiner_scale <= 2) {
     const int size = settings.sun_cube_size;
     p.lit_cube = cache ? cache->tables.lit_cube(p.light_sh_view, p.sun_dir_view, p.sun_radiance,
                                                 p.exposure, size)

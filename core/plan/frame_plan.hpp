@@ -156,9 +156,10 @@ struct FramePlan {
   int sun_combiner_scale = 1;
   // The legacy main pass lights in one pass where this cube has a size (bake_lit_cube): the
   // ambient and the shadowed sun through one combiner chain, one pass over the geometry where the
-  // colour pass and the sun's additive pass took two. Planned without an ambient volume (its
-  // per-vertex blend of two tables leaves no unit for the lit cube's ambient) and with
-  // sun_combiner_scale <= 2 (a brighter sun could clip the cube); otherwise size 0 and two passes.
+  // colour pass and the sun's additive pass took two. It takes the draws no volume reaches
+  // (vertex_blend empty); a volume's per-vertex blend of two tables leaves the chain no register
+  // for the cube, so those keep the two passes. Planned with sun_combiner_scale <= 2 (a brighter
+  // sun could clip the cube); otherwise size 0 and two passes for every draw.
   LitCube lit_cube;
   bool legacy_one_pass() const { return lit_cube.table.size > 0; }
 

@@ -136,15 +136,14 @@ TEST(LitCube, the_scale_is_the_smallest_that_holds_the_brightest_texel) {
   EXPECT_FLOAT_EQ(c.table.gain, 0.5f);
 }
 
-TEST(LitCube, the_plan_lights_in_one_pass_without_a_volume_and_with_a_sun_within_twice_the_exposure) {
+TEST(LitCube, the_plan_bakes_it_for_legacy_with_a_sun_within_twice_the_exposure) {
   const Scene scene = make_builtin_scene("default").value();
-  ASSERT_FALSE(scene.volumes.empty());
+  ASSERT_FALSE(scene.volumes.empty());  // its volume's draws keep two passes; the cube is baked
   PlanSettings ps;
   ps.target = PlanTarget::kLegacy;
-  EXPECT_FALSE(plan_frame(scene, scene.camera, ps).legacy_one_pass());  // its volume
-  ps.volumes = false;
   const FramePlan p = plan_frame(scene, scene.camera, ps);
   ASSERT_TRUE(p.legacy_one_pass());
+  EXPECT_GT(p.vertex_blend.filled(), 0u);
   EXPECT_LE(p.sun_combiner_scale, 2);
   EXPECT_EQ(p.lit_cube.table.size, ps.sun_cube_size);
   const LitCube fresh = bake_lit_cube(p.light_sh_view, p.sun_dir_view, p.sun_radiance, p.exposure,
@@ -158,7 +157,7 @@ TEST(LitCube, the_plan_lights_in_one_pass_without_a_volume_and_with_a_sun_within
   EXPECT_FALSE(plan_frame(scene, scene.camera, ps).legacy_one_pass());
   ps.target = PlanTarget::kLegacy;
   Scene bright = scene;
-  bright.sun.intensity *= 8.0f;  // the cube would clip the sun: two passes
+  bright.sun.intensity *= 8.0f;  // the cube could clip the sun: two passes
   const FramePlan b = plan_frame(bright, bright.camera, ps);
   EXPECT_EQ(b.sun_combiner_scale, 4);
   EXPECT_FALSE(b.legacy_one_pass());

@@ -6,7 +6,7 @@
 // the sun from the sun cube, and the one pass applies the shadow in the combiner rather than the
 // blender. Measured (sRGB levels of the colour image, the largest channel): town 16 mean 0.144,
 // 0.026 % of the pixels beyond 2 levels, 1 pixel beyond 8 (a coplanar edge); default without its
-// volume mean 0.258, 0.029 % beyond 2, none beyond 8. The bounds hold them with room, and a wrong
+// volume mean 0.258, 0.029 % beyond 2, none beyond 8; default with it mean 0.212, the same shares. The bounds hold them with room, and a wrong
 // term (the sun without its shadow, the ambient doubled) is off by tens of levels over whole
 // surfaces.
 #include <algorithm>
@@ -59,6 +59,7 @@ void expect_one_pass_equals_two(const core::Scene& scene, bool volumes, const ch
   platform::Session s = open_or_fail("legacy", "osmesa", kW, kH);
   const core::FramePlan one = plan(scene, true, volumes), two = plan(scene, false, volumes);
   ASSERT_TRUE(one.legacy_one_pass()) << name;
+  EXPECT_EQ(one.vertex_blend.filled() > 0, volumes && !scene.volumes.empty()) << name;
   ASSERT_FALSE(two.legacy_one_pass()) << name;
   ASSERT_TRUE(one.legacy_shadow.enabled) << name << ": no sun map to blend by";
   const core::Frame a = render_or_fail(s, one, {}), b = render_or_fail(s, two, {});
@@ -78,6 +79,10 @@ TEST(LegacyOnePass, town_frame_equals_the_two_pass_frame) {
 
 TEST(LegacyOnePass, default_scene_without_its_volume_equals_the_two_pass_frame) {
   expect_one_pass_equals_two(default_scene(), false, "default, no volume");
+}
+
+TEST(LegacyOnePass, default_scene_with_its_volume_equals_the_two_pass_frame) {
+  expect_one_pass_equals_two(default_scene(), true, "default");
 }
 
 }  // namespace

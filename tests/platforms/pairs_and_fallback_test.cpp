@@ -210,8 +210,8 @@ TEST(Cli, bench_takes_submission_on_modern_and_refuses_it_on_legacy) {
   EXPECT_NE(out.find("\"occlusion\": \"hiz\""), std::string::npos) << out;
 }
 
-// The legacy main in one pass: chosen on a scene without a volume, refused by the flag, and never
-// on builtin:default, whose indoor volume needs the two passes.
+// The legacy main in one pass: the plan's choice on a town and on builtin:default (whose volume's
+// draws keep the two passes after it), and none with the flag off.
 TEST(Cli, bench_says_whether_the_legacy_main_was_lit_in_one_pass) {
   std::string out;
   const std::string town = " --scene 'builtin:town?blocks=4&seed=1' --size 64x48 --frames 1";
@@ -220,7 +220,7 @@ TEST(Cli, bench_says_whether_the_legacy_main_was_lit_in_one_pass) {
   EXPECT_EQ(run_cli("bench --backend legacy --legacy-one-pass off" + town, &out), 0) << out;
   EXPECT_NE(out.find("\"legacy_one_pass\": false"), std::string::npos) << out;
   EXPECT_EQ(run_cli("bench --backend legacy --size 64x48 --frames 1", &out), 0) << out;
-  EXPECT_NE(out.find("\"legacy_one_pass\": false"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"legacy_one_pass\": true"), std::string::npos) << out;
 }
 
 TEST(Cli, scene_file_renders_on_both_backends) {

@@ -23,9 +23,9 @@ void add_session_options(CLI::App* cmd, SessionOptions& o) {
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd->add_option("--legacy-one-pass", o.legacy_one_pass,
-                  "on|off: light the main pass in one pass over the geometry where the scene "
-                  "allows it (no ambient volume), else the colour pass and the sun's pass "
-                  "(legacy backend)")
+                  "on|off: light the main pass in one pass over the geometry (the draws no "
+                  "ambient volume reaches), else the colour pass and the sun's pass (legacy "
+                  "backend)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   add_allow_outside_files(cmd, o.allow_outside_files);
