@@ -5,17 +5,21 @@
 namespace twinlight::legacy {
 namespace {
 
-// Lists base + i for meshes[i], with the vertex and normal arrays enabled around them.
+enum class Attributes { kAll, kPositions };
+
+// Lists base + i for meshes[i], with the vertex and normal arrays enabled around them (the vertex
+// array alone for kPositions).
 template <class MeshAt>
-void compile(Gl14Device& d, GLuint base, size_t count, const MeshAt& mesh_at) {
+void compile(Gl14Device& d, GLuint base, size_t count, const MeshAt& mesh_at, Attributes attributes) {
   auto& gl = d.gl;
+  const bool all = attributes == Attributes::kAll;
   gl.EnableClientState(GL_VERTEX_ARRAY);
-  gl.EnableClientState(GL_NORMAL_ARRAY);
+  if (all) gl.EnableClientState(GL_NORMAL_ARRAY);
   for (size_t i = 0; i < count; ++i) {
     const core::Mesh& m = mesh_at(i);
     gl.VertexPointer(3, GL_FLOAT, 0, m.positions.data());
-    gl.NormalPointer(GL_FLOAT, 0, m.normals.data());
-    const bool uv = m.uvs.size() == m.positions.size();
+    if (all) gl.NormalPointer(GL_FLOAT, 0, m.normals.data());
+    const bool uv = all && m.uvs.size() == m.positions.size();
     gl.ClientActiveTexture(GL_TEXTURE0 + kBaseColorUnit);
     if (uv) {
       gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
@@ -35,33 +39,41 @@ void compile(Gl14Device& d, GLuint base, size_t count, const MeshAt& mesh_at) {
   gl.ClientActiveTexture(GL_TEXTURE0);
 }
 
+// Both kinds of list for each of `count` meshes: the full ones at base + i, the positions at
+// base + count + i.
+template <class MeshAt>
+void compile_both(Gl14Device& d, GLuint base, size_t count, const MeshAt& mesh_at) {
+  compile(d, base, count, mesh_at, Attributes::kAll);
+  compile(d, base + GLuint(count), count, mesh_at, Attributes::kPositions);
+}
+
 }  // namespace
 
 DisplayLists::~DisplayLists() {
-  if (count_) d_.gl.DeleteLists(base_, count_);
-  if (batch_count_) d_.gl.DeleteLists(batch_base_, batch_count_);
+  if (count_) d_.gl.DeleteLists(base_, 2 * count_);
+  if (batch_count_) d_.gl.DeleteLists(batch_base_, 2 * batch_count_);
 }
 
 void DisplayLists::sync(const std::vector<core::Mesh>& meshes, uint64_t revision) {
   if (revision == revision_ && GLsizei(meshes.size()) == count_) return;
   auto& gl = d_.gl;
-  if (count_) gl.DeleteLists(base_, count_);
+  if (count_) gl.DeleteLists(base_, 2 * count_);
   count_ = GLsizei(meshes.size());
-  base_ = count_ ? gl.GenLists(count_) : 0;
-  compile(d_, base_, meshes.size(), [&](size_t i) -> const core::Mesh& { return meshes[i]; });
+  base_ = count_ ? gl.GenLists(2 * count_) : 0;
+  compile_both(d_, base_, meshes.size(), [&](size_t i) -> const core::Mesh& { return meshes[i]; });
   revision_ = revision;
 }
 
 void DisplayLists::sync_batches(const std::shared_ptr<const core::StaticBatches>& batches) {
   if (batches == batches_) return;
   auto& gl = d_.gl;
-  if (batch_count_) gl.DeleteLists(batch_base_, batch_count_);
+  if (batch_count_) gl.DeleteLists(batch_base_, 2 * batch_count_);
   batches_ = batches;
   batch_count_ = batches ? GLsizei(batches->batches.size()) : 0;
-  batch_base_ = batch_count_ ? gl.GenLists(batch_count_) : 0;
+  batch_base_ = batch_count_ ? gl.GenLists(2 * batch_count_) : 0;
   if (batch_count_) {
-    compile(d_, batch_base_, batches->batches.size(),
-            [&](size_t i) -> const core::Mesh& { return batches->batches[i].geometry; });
+    compile_both(d_, batch_base_, batches->batches.size(),
+                 [&](size_t i) -> const core::Mesh& { return batches->batches[i].geometry; });
   }
 }
 

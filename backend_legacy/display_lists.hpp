@@ -2,6 +2,9 @@
 // client arrays, dereferenced at compile time), as the Wii's GX draws from display lists; and
 // each legacy batch's merged world-space mesh (core/plan/static_batches.hpp) the same way.
 // TEXCOORD_0 goes to texture unit kBaseColorUnit (base_color_textures.hpp), where a mesh has it.
+// Each also has a list of its positions alone, for the depth-only shadow maps: on llvmpipe the
+// sun map of the 400-block town took 3-6 ms less without the normals and texture coordinates
+// (docs/performance.md, "The legacy main in one pass").
 #pragma once
 
 #include <memory>
@@ -25,6 +28,10 @@ class DisplayLists {
   void sync_batches(const std::shared_ptr<const core::StaticBatches>& batches);
   GLuint mesh_list(int mesh) const { return base_ + GLuint(mesh); }
   GLuint batch_list(int batch) const { return batch_base_ + GLuint(batch); }
+  GLuint mesh_depth_list(int mesh) const { return base_ + GLuint(count_) + GLuint(mesh); }
+  GLuint batch_depth_list(int batch) const {
+    return batch_base_ + GLuint(batch_count_) + GLuint(batch);
+  }
   void call(int mesh) const { d_.gl.CallList(mesh_list(mesh)); }
   void call_batch(int batch) const { d_.gl.CallList(batch_list(batch)); }
 

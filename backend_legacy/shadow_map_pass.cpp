@@ -105,14 +105,14 @@ void ShadowMaps::render_sun(const core::FramePlan& plan, const DisplayLists& lis
           // The shadow cookie: the object's depth baked to the map's near plane (GL 1.0's
           // glDepthRange; the modern path does it in depth.vert).
           if (item.shadow_cookie) d_.gl.DepthRange(0.0, 0.0);
-          draw(lists.mesh_list(item.mesh), item.model);
+          draw(lists.mesh_depth_list(item.mesh), item.model);
           if (item.shadow_cookie) d_.gl.DepthRange(0.0, 1.0);
         }
         if (!plan.legacy_batches.batches) return;
         // A tile draws the batches that reach it (core culls; the tiling is this backend's).
         for (int b : core::batches_in_clip(*plan.legacy_batches.batches, plan.legacy_batches.sun_map,
                                            tile_clip_from_world))
-          draw(lists.batch_list(b), glm::mat4(1.0f));
+          draw(lists.batch_depth_list(b), glm::mat4(1.0f));
       },
       fb_w, fb_h, GL_FRONT, s.polygon_offset_factor, s.polygon_offset_units);
 }
@@ -125,7 +125,7 @@ void ShadowMaps::render_drop(const core::FramePlan& plan, const DisplayLists& li
   render(
       p.box.world_to_box, p.resolution,
       [&](const Draw& draw, const glm::mat4&) {
-        draw(lists.mesh_list(p.caster_mesh), p.caster_model);
+        draw(lists.mesh_depth_list(p.caster_mesh), p.caster_model);
       },
       fb_w, fb_h, GL_BACK, 0.0f, 0.0f);
 }
