@@ -37,10 +37,10 @@ core::Status DepthPrepass::init() {
   auto m = build_program(d_, "depth.vert", "depth.frag", "#define TL_MULTI_DRAW 1\n");
   if (!m) return m.error();
   multi_ = *m;
-  auto a = build_program(d_, "depth.vert", "depth_second_front.frag", "");
+  auto a = build_program(d_, "depth.vert", "depth_back_and_second_front.frag", "");
   if (!a) return a.error();
   second_ = *a;
-  auto am = build_program(d_, "depth.vert", "depth_second_front.frag",
+  auto am = build_program(d_, "depth.vert", "depth_back_and_second_front.frag",
                           "#define TL_MULTI_DRAW 1\n");
   if (!am) return am.error();
   second_multi_ = *am;
@@ -61,7 +61,7 @@ void DepthPrepass::ensure(int width, int height) {
   gl.DeleteFramebuffers(1, &second_fbo_);
   gl.DeleteTextures(1, &second_tex_);
   // Tested against the pre-pass's depth, which it does not write.
-  second_tex_ = d_.create_texture({.format = GL_R32F, .width = width, .height = height});
+  second_tex_ = d_.create_texture({.format = GL_RG32F, .width = width, .height = height});
   second_fbo_ = d_.create_framebuffer(second_tex_, false);
   gl.NamedFramebufferTexture(second_fbo_, GL_DEPTH_ATTACHMENT, depth_, 0);
   width_ = width;
@@ -89,12 +89,14 @@ void DepthPrepass::draw_back(const core::FramePlan& plan, const MeshCache& meshe
              culled ? Source::kLayerList : Source::kMainVisible);
 }
 
-void DepthPrepass::draw_second_front(const core::FramePlan& plan, const MeshCache& meshes,
-                                     DrawStream& stream, bool culled) {
+void DepthPrepass::draw_back_and_second_front(const core::FramePlan& plan,
+                                              const MeshCache& meshes, DrawStream& stream,
+                                              bool culled) {
   ensure(plan.width, plan.height);
   auto& gl = d_.gl;
-  const float none = 1.0f;
-  gl.ClearNamedFramebufferfv(second_fbo_, GL_COLOR, 0, &none);
+  const float none[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  gl.ClearNamedFramebufferfv(second_fbo_, GL_COLOR, 0, none);
+  // Both faces, each into its channel (shaders/depth_back_and_second_front.frag).
   draw_layer(plan, meshes, stream,
              {.framebuffer = second_fbo_,
               .width = plan.width,
@@ -102,7 +104,7 @@ void DepthPrepass::draw_second_front(const core::FramePlan& plan, const MeshCach
               .depth_test = true,
               .depth_func = GL_GREATER,
               .depth_write = false,
-              .cull = GL_BACK,
+              .cull = GL_NONE,
               .blend = true,
               .blend_equation = GL_MIN},
              second_, second_multi_, culled ? Source::kLayerList : Source::kMainVisible);

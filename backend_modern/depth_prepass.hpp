@@ -1,7 +1,8 @@
 // depth_prepass.hpp: depth-only draws (position-only stream) into a depth texture, from which the
 // volume, SSAO and shadow-mask passes rebuild view-space positions. Runs only when the plan has a
 // pass that needs it. draw_back() fills a second layer with front faces culled: the nearest back
-// face, where a closed object seen in front ends (SsaoPlan::back_faces). Every layer draws the
+// face, where a closed object seen in front ends (SsaoPlan::back_faces); with vo's third layer
+// both come from one pass over both faces (draw_back_and_second_front). Every layer draws the
 // main-visible objects in one multi-draw call, or one call each (FramePlan::submission). Under
 // Hi-Z the pre-pass draws its occluders first and the rest as HizCulling left it (the depth is
 // the same), and vo's two layers draw their own culled list, whose boxes were grown by the SSAO
@@ -34,11 +35,13 @@ class DepthPrepass {
                  bool culled);
   GLuint depth_texture() const { return depth_; }
   GLuint back_texture() const { return back_; }
-  // After draw: the nearest front face behind the first surface seen (SsaoPlan::second_front,
-  // shaders/depth_second_front.frag), an R32F window depth a pixel (1: none).
-  void draw_second_front(const core::FramePlan& plan, const MeshCache& meshes, DrawStream& stream,
-                         bool culled);
-  GLuint second_front_texture() const { return second_tex_; }
+  // After draw, in place of draw_back when vo asks for the second front layer: one pass over both
+  // faces (shaders/depth_back_and_second_front.frag) into an RG32F texel of window depths (1:
+  // none), r the nearest back face behind the first surface seen, g the nearest front face behind
+  // it (SsaoPlan::second_front).
+  void draw_back_and_second_front(const core::FramePlan& plan, const MeshCache& meshes,
+                                  DrawStream& stream, bool culled);
+  GLuint back_and_second_front_texture() const { return second_tex_; }
   GLuint fbo() const { return fbo_; }
 
  private:

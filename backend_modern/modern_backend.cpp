@@ -139,11 +139,17 @@ class ModernBackend final : public core::Backend {
     }
     if (back) {
       PassTimer t(d_, &frame, core::Pass::kDepthBack, req.time_passes);
-      prepass_.draw_back(plan, meshes_, stream_, hiz);
-      if (second) prepass_.draw_second_front(plan, meshes_, stream_, hiz);
+      if (second) {
+        prepass_.draw_back_and_second_front(plan, meshes_, stream_, hiz);
+      } else {
+        prepass_.draw_back(plan, meshes_, stream_, hiz);
+      }
     }
-    ssao_.set_back_depth(back ? prepass_.back_texture() : 0);
-    ssao_.set_second_front(second ? prepass_.second_front_texture() : 0);
+    // With the second front layer, one texture holds both layers (r back, g second front).
+    const GLuint back_layers = second ? prepass_.back_and_second_front_texture()
+                                      : prepass_.back_texture();
+    ssao_.set_back_depth(back ? back_layers : 0);
+    ssao_.set_second_front(second ? back_layers : 0);
     // Issued now, read just before the main pass: the SSAO and shadow passes hide the wait.
     const bool query = plan.occlusion == core::Occlusion::kQueries && prepassed;
     if (query) {

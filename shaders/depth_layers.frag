@@ -4,7 +4,8 @@
 // second front layer (1e30: none, or not asked for). Read once a sample by shaders/ssao.frag,
 // where the depth textures took a fetch and a conversion each a sample.
 // TL_SECOND_FRONT 1 (core::SsaoPlan::second_front): b is the nearest front face behind the first
-// surface (shaders/depth_second_front.frag).
+// surface, and both layers come from one RG32F texture (shaders/depth_back_and_second_front.frag):
+// u_back.r the back face, u_second.g the second front face.
 #ifndef TL_SECOND_FRONT
 #define TL_SECOND_FRONT 0
 #endif
@@ -29,7 +30,7 @@ void main() {
   zb = zb > zs && zb < 1e29 ? zb : 1e30;
   float zf = 1e30;
 #if TL_SECOND_FRONT
-  zf = linear_depth(texelFetch(u_second, p, 0).r);
+  zf = linear_depth(texelFetch(u_second, p, 0).g);
 #endif
   o_layers = vec4(zs, zb, zf, 0.0);
 }

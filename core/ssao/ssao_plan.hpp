@@ -61,7 +61,8 @@ struct SsaoPlan {
   // floating occluder leaves no halo. Where no back face lies behind the front one (open meshes,
   // the background) the interval is open as before.
   bool back_faces = false;
-  // With back_faces: a third layer, the nearest front face behind the first surface seen. Every
+  // With back_faces: a third layer, the nearest front face behind the first surface seen (drawn in
+  // one pass with the back faces, which then give the nearest back face behind it). Every
   // line on screen is then measured, occupied over [front, back] and from the second front face
   // on (its own back face taken to lie behind the sphere); only a line off the screen is left to
   // the pair rule. Under an eave the eave's underside is no end of matter, for the wall behind it
