@@ -59,8 +59,23 @@ LegacyBatchPlan plan_legacy_batches(const Scene& scene, std::shared_ptr<const St
   if (sun.enabled) {
     keep.assign(n, 1);
     cull_boxes(s.bounds, frustum_from_matrix(sun.world_to_light), keep.data());
-    for (size_t b = 0; b < n; ++b)
-      if (keep[b]) p.sun_map.push_back(int(b));
+    // The talk's contribution rule, as the cascades apply it: a batch whose largest member, at the
+    // batch box's nearest point, would span fewer main-view pixels than sun_min_px casts nothing
+    // the map's texels would keep.
+    for (size_t b = 0; b < n; ++b) {
+      if (!keep[b]) continue;
+      if (view.sun_min_px > 0.0f) {
+        const Bounds& box = s.batches[b].geometry.bounds;
+        const glm::vec3 near_point = glm::clamp(eye, box.min, box.max);
+        const float d2 = glm::dot(near_point - eye, near_point - eye);
+        const float r = s.batches[b].member_radius, k = 2.0f * ppu * r;
+        if (!(k * k >= view.sun_min_px * view.sun_min_px * d2 || d2 <= r * r)) {
+          ++p.sun_map_removed_contribution;
+          continue;
+        }
+      }
+      p.sun_map.push_back(int(b));
+    }
   }
   return p;
 }

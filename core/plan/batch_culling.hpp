@@ -23,6 +23,7 @@ struct LegacyBatchPlan {
   std::vector<DrawItem> main;
   std::vector<int> sun_map;  // the batches the sun map draws (under the identity model)
   int main_removed_frustum = 0, main_removed_contribution = 0;
+  int sun_map_removed_contribution = 0;  // in the map's box, but below BatchView::sun_min_px
   // Whether object i is drawn by its own list (FramePlan::draws) rather than by a batch.
   bool own_list(int object) const { return !batches || !batches->batched(object); }
 };
@@ -33,6 +34,9 @@ struct BatchView {
   glm::mat4 view_projection{1.0f};
   int height = 480;
   float min_px = 1.0f;  // PlanSettings::main_contribution_px
+  // The sun map's contribution threshold, in pixels of this frame (0: none): the talk's first
+  // cascade threshold (LegacyShadowSettings::contribution_px, kContributionLines-high pixels).
+  float sun_min_px = 0.0f;
 };
 
 // The batches of `list` whose box meets the clip volume of `clip_from_world` (one tile of a

@@ -248,8 +248,10 @@ FramePlan plan(const Scene& scene, const Camera& camera, const PlanSettings& set
       p.legacy_shadow = fit_legacy_shadow(scene, camera, aspect, p.view, settings.legacy_shadow);
     }
     if (settings.legacy_batches.enabled) {
+      const float sun_min_px = settings.legacy_shadow.contribution_px * float(settings.height) /
+                               kContributionLines;
       const BatchView bv{&camera, p.view, p.view_projection, settings.height,
-                         settings.main_contribution_px};
+                         settings.main_contribution_px, sun_min_px};
       auto batches = cache ? cache->batches.get(scene, settings.legacy_batches, cache->bounds.version())
                            : cached_static_batches(scene, settings.legacy_batches);
       p.legacy_batches = plan_legacy_batches(scene, std::move(batches), bv, p.legacy_shadow);

@@ -34,6 +34,11 @@ struct LegacyShadowSettings {
   // of pixels off by more than 5/255, 2 taps 1.78 % for +0.5 ms, 4 taps 1.62 % for +5.9 ms.
   int pcf_taps = 2;
   float pcf_offset_texels = 1.0f;
+  // The talk's contribution culling on the map, with its first cascade's threshold
+  // (ShadowSettings::contribution_px[0], in kContributionLines-high pixels): a merged batch whose
+  // largest member would span fewer pixels of the main view is not drawn into it. 0: off. Objects
+  // with their own lists (the hero, moving objects, cookies) are always drawn.
+  float contribution_px = 5.0f;
 };
 
 struct LegacyShadowPlan {

@@ -162,6 +162,7 @@ void expect_same_plan(const FramePlan& a, const FramePlan& b) {
   ASSERT_EQ(ba.main.size(), bb.main.size());
   for (size_t d = 0; d < ba.main.size(); ++d) expect_same_draw(ba.main[d], bb.main[d], d);
   EXPECT_EQ(ba.sun_map, bb.sun_map);
+  EXPECT_EQ(ba.sun_map_removed_contribution, bb.sun_map_removed_contribution);
 
   ASSERT_EQ(a.draws.size(), b.draws.size());
   for (size_t d = 0; d < a.draws.size(); ++d) expect_same_draw(a.draws[d], b.draws[d], d);

@@ -3,6 +3,9 @@
 // per-revision cache, and culling whole batches (core/plan/batch_culling.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/plan/batch_eligibility.hpp"
 #include "core/plan/frame_plan.hpp"
 #include "core/plan/static_batch_cache.hpp"
@@ -129,6 +132,42 @@ TEST(StaticBatches, frames_cull_whole_batches_and_can_turn_batching_off) {
   EXPECT_FALSE(off.legacy_batches.batches);
   EXPECT_TRUE(off.legacy_batches.main.empty());
   EXPECT_TRUE(off.legacy_batches.own_list(0));
+}
+
+// The talk's contribution rule on the sun map: a batch is dropped exactly when its largest member,
+// at the batch box's nearest point to the camera, spans fewer main-view pixels than the first
+// cascade's threshold (5 px of a 720-line frame), and never with the threshold at 0.
+TEST(StaticBatches, the_sun_map_leaves_out_batches_whose_largest_member_spans_too_few_pixels) {
+  const core::Scene town = core::make_town_scene(400).value();
+  core::PlanSettings ps;
+  ps.target = core::PlanTarget::kLegacy;
+  const core::FramePlan on = core::plan_frame(town, town.camera, ps);
+  ps.legacy_shadow.contribution_px = 0.0f;
+  const core::FramePlan off = core::plan_frame(town, town.camera, ps);
+  const core::LegacyBatchPlan &a = on.legacy_batches, &b = off.legacy_batches;
+  EXPECT_EQ(b.sun_map_removed_contribution, 0);
+  ASSERT_GT(a.sun_map_removed_contribution, 0);
+  ASSERT_EQ(a.sun_map.size() + size_t(a.sun_map_removed_contribution), b.sun_map.size());
+  const glm::vec3 eye = town.camera.position;
+  const float ppu = float(ps.height) / (2.0f * std::tan(glm::radians(town.camera.fov_y_deg) * 0.5f));
+  const float min_px = 5.0f * float(ps.height) / core::kContributionLines;
+  size_t kept = 0;
+  for (int k : b.sun_map) {
+    const core::StaticBatch& batch = b.batches->batches[size_t(k)];
+    const glm::vec3 p = glm::clamp(eye, batch.geometry.bounds.min, batch.geometry.bounds.max);
+    const float px = 2.0f * ppu * batch.member_radius / glm::length(p - eye);
+    const bool in = std::find(a.sun_map.begin(), a.sun_map.end(), k) != a.sun_map.end();
+    kept += in;
+    // Away from the threshold's rounding, the rule decides.
+    if (px > 1.01f * min_px) {
+      EXPECT_TRUE(in) << k << " spans " << px << " px";
+    } else if (px < 0.99f * min_px) {
+      EXPECT_FALSE(in) << k << " spans " << px << " px";
+    }
+  }
+  EXPECT_EQ(kept, a.sun_map.size());
+  // The main view is not affected.
+  EXPECT_EQ(a.main.size(), b.main.size());
 }
 
 }  // namespace

@@ -121,6 +121,8 @@ int run_bench(const BenchOptions& o) {
         counters["legacy_batched_objects"].push_back(double(members));
         counters["legacy_batches_main"].push_back(double(lb.main.size()));
         counters["legacy_batches_sun_map"].push_back(double(lb.sun_map.size()));
+        counters["legacy_sun_map_removed_contribution"].push_back(
+            double(lb.sun_map_removed_contribution));
       }
       cascade_counts.resize(plan.shadows.cascades.size());
       for (size_t c = 0; c < plan.shadows.cascades.size(); ++c) {
