@@ -18,6 +18,19 @@ void combine(Gl14Device& d, GLenum op, GLenum src0, GLenum src1, float scale) {
   gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_ALPHA);
 }
 
+void interpolate_from_texture(Gl14Device& d, GLenum src1, GLenum src2, GLenum operand2) {
+  auto& gl = d.gl;
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, src1);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, src2);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, operand2);
+  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+}
+
 void pass_previous_rgb(Gl14Device& d) {
   auto& gl = d.gl;
   gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_REPLACE);

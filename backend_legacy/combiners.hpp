@@ -12,6 +12,9 @@ namespace twinlight::legacy {
 
 // On the active unit: RGB = op(src0, src1) x scale (1, 2 or 4); alpha = the previous unit's.
 void combine(Gl14Device& d, GLenum op, GLenum src0, GLenum src1, float scale);
+// On the active unit: RGB = INTERPOLATE(texture, src1, src2 read as operand2), i.e. texture x a2 +
+// src1 x (1 - a2), unscaled; alpha is left as it was set.
+void interpolate_from_texture(Gl14Device& d, GLenum src1, GLenum src2, GLenum operand2);
 // On the active unit, already in GL_COMBINE: RGB = the previous unit's, unscaled.
 void pass_previous_rgb(Gl14Device& d);
 // Makes `unit` active with `texture` on GL_TEXTURE_2D; sphere-table texgen when asked.

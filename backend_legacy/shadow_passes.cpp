@@ -20,15 +20,7 @@ void drop_shadow_pass(Gl14Device& d, const core::FramePlan& plan, const DisplayL
   // a0 x a2 + a1 x (1 - a2): the compare where a2 = strength, white elsewhere.
   const float white_strength[4] = {1.0f, 1.0f, 1.0f, strength};
   gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, white_strength);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_CONSTANT);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_CONSTANT);
-  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA);
-  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+  interpolate_from_texture(d, GL_CONSTANT, GL_CONSTANT, GL_SRC_ALPHA);
   // The box's thickness as two eye-space clip planes (identity modelview when given).
   gl.MatrixMode(GL_MODELVIEW);
   gl.LoadIdentity();
