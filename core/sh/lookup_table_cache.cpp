@@ -52,7 +52,11 @@ const LitCube& LookupTableCache::lit_cube(const Sh9& view_sh, const glm::vec3& d
                                           const glm::vec3& radiance, float exposure, int size) {
   static_assert(sizeof(LitKey) == sizeof(Sh9) + 2 * sizeof(glm::vec3) + sizeof(float) + sizeof(int));
   return baked_for(lit_key_, lit_, LitKey{view_sh, dir, radiance, exposure, size}, bakes_, [&] {
-    return bake_lit_cube(view_sh, dir, radiance, exposure, size, cube_directions(size));
+    if (cube_basis_size_ != size) {
+      cube_basis_ = cube_basis(cube_directions(size));
+      cube_basis_size_ = size;
+    }
+    return bake_lit_cube(view_sh, dir, radiance, exposure, size, cube_directions(size), cube_basis_);
   });
 }
 

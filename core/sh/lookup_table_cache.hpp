@@ -58,6 +58,8 @@ class LookupTableCache {
   LitCube lit_;
   std::vector<glm::vec3> cube_directions_;
   int cube_directions_size_ = 0;
+  CubeBasis cube_basis_;  // of cube_basis_size_'s directions, made once a size
+  int cube_basis_size_ = 0;
   int bakes_ = 0;
 };
 

@@ -77,15 +77,20 @@ std::array<SunCube, 2> bake_sun_cube_pair(const glm::vec3& sun_dir_view, const g
   return cubes;
 }
 
-LitCube bake_lit_cube(const Sh9& view_sh, const glm::vec3& sun_dir_view, const glm::vec3& radiance,
-                      float exposure, int size, const std::vector<glm::vec3>& directions) {
+namespace {
+
+// The lit cube's texels from each texel's ambient (sh_eval's sum, by `ambient_at`).
+template <class AmbientAt>
+LitCube lit_cube_from(const glm::vec3& sun_dir_view, const glm::vec3& radiance, float exposure,
+                      int size, const std::vector<glm::vec3>& directions,
+                      const AmbientAt& ambient_at) {
   const glm::vec3 l = glm::normalize(sun_dir_view);
   const size_t texels = static_cast<size_t>(6) * size * size;
   std::vector<glm::vec3> lit(texels);
   float peak = 0.0f;
   for (size_t t = 0; t < texels; ++t) {
     const glm::vec3& n = directions[t];
-    const glm::vec3 ambient = glm::clamp(exposure * sh_eval(view_sh, n), 0.0f, 2.0f);
+    const glm::vec3 ambient = glm::clamp(exposure * ambient_at(t), 0.0f, 2.0f);
     lit[t] = ambient + exposure * radiance * std::max(0.0f, glm::dot(n, l));
     peak = std::max({peak, lit[t].r, lit[t].g, lit[t].b});
   }
@@ -107,6 +112,31 @@ LitCube bake_lit_cube(const Sh9& view_sh, const glm::vec3& sun_dir_view, const g
     }
   }
   return out;
+}
+
+}  // namespace
+
+LitCube bake_lit_cube(const Sh9& view_sh, const glm::vec3& sun_dir_view, const glm::vec3& radiance,
+                      float exposure, int size, const std::vector<glm::vec3>& directions) {
+  return lit_cube_from(sun_dir_view, radiance, exposure, size, directions,
+                       [&](size_t t) { return sh_eval(view_sh, directions[t]); });
+}
+
+CubeBasis cube_basis(const std::vector<glm::vec3>& directions) {
+  CubeBasis basis(directions.size());
+  for (size_t t = 0; t < directions.size(); ++t) basis[t] = sh_basis(directions[t]);
+  return basis;
+}
+
+LitCube bake_lit_cube(const Sh9& view_sh, const glm::vec3& sun_dir_view, const glm::vec3& radiance,
+                      float exposure, int size, const std::vector<glm::vec3>& directions,
+                      const CubeBasis& basis) {
+  // sh_eval's sum in its order, so the bytes are bake_lit_cube's without the basis.
+  return lit_cube_from(sun_dir_view, radiance, exposure, size, directions, [&](size_t t) {
+    glm::vec3 sum(0.0f);
+    for (int i = 0; i < 9; ++i) sum += view_sh[i] * basis[t][i];
+    return sum;
+  });
 }
 
 int sun_combiner_scale(const glm::vec3& radiance, float exposure) {

@@ -54,6 +54,14 @@ struct LitCube {
 };
 LitCube bake_lit_cube(const Sh9& view_sh, const glm::vec3& sun_dir_view, const glm::vec3& radiance,
                       float exposure, int size, const std::vector<glm::vec3>& directions);
+// The SH basis (sh_basis) at each of `directions`: what a lit cube evaluates every texel with.
+using CubeBasis = std::vector<std::array<float, 9>>;
+CubeBasis cube_basis(const std::vector<glm::vec3>& directions);
+// The same cube from the basis of its directions (cube_basis): the same bytes, without
+// evaluating the basis again, as a view that turns every frame bakes it every frame.
+LitCube bake_lit_cube(const Sh9& view_sh, const glm::vec3& sun_dir_view, const glm::vec3& radiance,
+                      float exposure, int size, const std::vector<glm::vec3>& directions,
+                      const CubeBasis& basis);
 
 // The smallest of GL_RGB_SCALE's 1, 2, 4 that holds exposure * (the sun's largest channel), so
 // the 8-bit table keeps as many of its steps as the sun needs; 4 when nothing does (clipped).
