@@ -4,6 +4,19 @@
 #include <utility>
 
 namespace twinlight::core {
+namespace {
+
+// cull_small_perspective's test, with the largest member's radius at the box's nearest point:
+// whether `batch` would span at least `min_px` pixels (`ppu`: pixels a unit at distance 1).
+bool spans_enough(const StaticBatch& batch, const glm::vec3& eye, float ppu, float min_px) {
+  const Bounds& box = batch.geometry.bounds;
+  const glm::vec3 near_point = glm::clamp(eye, box.min, box.max);
+  const float d2 = glm::dot(near_point - eye, near_point - eye);
+  const float r = batch.member_radius, k = 2.0f * ppu * r;
+  return k * k >= min_px * min_px * d2 || d2 <= r * r;
+}
+
+}  // namespace
 
 std::vector<int> batches_in_clip(const StaticBatches& batches, const std::vector<int>& list,
                                  const glm::mat4& clip_from_world) {
@@ -27,16 +40,11 @@ LegacyBatchPlan plan_legacy_batches(const Scene& scene, std::shared_ptr<const St
   const size_t in_frustum = cull_boxes(s.bounds, f, keep.data());
   const float ppu =
       float(view.height) / (2.0f * std::tan(glm::radians(view.camera->fov_y_deg) * 0.5f));
-  // cull_small_perspective's test, with the largest member's radius at the box's nearest point.
   size_t big = 0;
   const glm::vec3 eye = view.camera->position;
   for (size_t b = 0; b < n; ++b) {
     if (!keep[b]) continue;
-    const Bounds& box = s.batches[b].geometry.bounds;
-    const glm::vec3 near_point = glm::clamp(eye, box.min, box.max);
-    const float d2 = glm::dot(near_point - eye, near_point - eye);
-    const float r = s.batches[b].member_radius, k = 2.0f * ppu * r;
-    keep[b] = uint8_t(k * k >= view.min_px * view.min_px * d2 || d2 <= r * r);
+    keep[b] = uint8_t(spans_enough(s.batches[b], eye, ppu, view.min_px));
     big += keep[b];
   }
   p.main_removed_frustum = int(n - in_frustum);
@@ -64,15 +72,9 @@ LegacyBatchPlan plan_legacy_batches(const Scene& scene, std::shared_ptr<const St
     // the map's texels would keep.
     for (size_t b = 0; b < n; ++b) {
       if (!keep[b]) continue;
-      if (view.sun_min_px > 0.0f) {
-        const Bounds& box = s.batches[b].geometry.bounds;
-        const glm::vec3 near_point = glm::clamp(eye, box.min, box.max);
-        const float d2 = glm::dot(near_point - eye, near_point - eye);
-        const float r = s.batches[b].member_radius, k = 2.0f * ppu * r;
-        if (!(k * k >= view.sun_min_px * view.sun_min_px * d2 || d2 <= r * r)) {
-          ++p.sun_map_removed_contribution;
-          continue;
-        }
+      if (view.sun_min_px > 0.0f && !spans_enough(s.batches[b], eye, ppu, view.sun_min_px)) {
+        ++p.sun_map_removed_contribution;
+        continue;
       }
       p.sun_map.push_back(int(b));
     }
