@@ -90,7 +90,7 @@ void DrawStream::upload(const core::FramePlan& plan, bool multi_draw, GLuint vao
 }
 
 void DrawStream::fill(const core::FramePlan& plan, const MeshCache& meshes,
-                      const std::vector<int>& slots) {
+                      std::span<const int> slots) {
   command_scratch_.clear();
   for (int i : slots) {
     const GpuMesh& m = meshes.at(plan.draws[i].mesh);
@@ -139,7 +139,7 @@ void DrawStream::draw_rest_staged() {
 }
 
 void DrawStream::draw(const core::FramePlan& plan, const MeshCache& meshes,
-                      const std::vector<int>& slots) {
+                      std::span<const int> slots) {
   if (slots.empty()) return;
   fill(plan, meshes, slots);
   upload_commands(commands_);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "backend_modern/gl_device.hpp"
@@ -47,7 +48,7 @@ class DrawStream {
   void upload(const core::FramePlan& plan, bool multi_draw, GLuint vao);
   // One call drawing `slots` (indices into plan.draws), in that order. The arena VAO and the
   // program must be bound.
-  void draw(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
+  void draw(const core::FramePlan& plan, const MeshCache& meshes, std::span<const int> slots);
   // The main pass's commands, written ahead of it so that a compute pass may cull them in place
   // (HizCulling): stage() uploads a command per slot, draw_staged() draws a range of them.
   // `copies`: copies of the list, each culled by the compute pass by its own rule.
@@ -76,7 +77,7 @@ class DrawStream {
   StagedCopies copies_;
   std::vector<DrawData> data_scratch_;
   std::vector<Command> command_scratch_;
-  void fill(const core::FramePlan& plan, const MeshCache& meshes, const std::vector<int>& slots);
+  void fill(const core::FramePlan& plan, const MeshCache& meshes, std::span<const int> slots);
   void upload_commands(GLuint buffer);  // command_scratch_, into a new store of `buffer`
   void draw_commands(GLuint buffer, size_t first, size_t count);
 };

@@ -1,5 +1,8 @@
 #include "backend_modern/shadow_cascade_pass.hpp"
 
+#include <span>
+#include <utility>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "backend_modern/program.hpp"
@@ -75,27 +78,38 @@ void ShadowCascadePass::draw(const core::FramePlan& plan, const MeshCache& meshe
   for (size_t c = 0; c < s.cascades.size(); ++c) {
     PassTimer t(d_, frame, core::shadow_cascade_pass(int(c)), time_passes);
     const core::ShadowCascadePlan& k = s.cascades[c];
-    // Both faces: open meshes cast too; the bias is the receiver's.
-    d_.begin_pass({.framebuffer = fbo_[c],
-                   .width = s.resolution,
-                   .height = s.resolution,
-                   .depth_test = true,
-                   .cull = GL_NONE,
-                   .depth_clamp = !vertex_clamp});
+    // Solids by their front faces (the same depth), then the rest by both: open meshes cast
+    // from either side, and the bias is the receiver's.
+    const std::span<const int> casters(k.casters);
+    const size_t one_sided = size_t(k.front_faces_only);
+    const auto begin = [&](GLenum cull) {
+      d_.begin_pass({.framebuffer = fbo_[c],
+                     .width = s.resolution,
+                     .height = s.resolution,
+                     .depth_test = true,
+                     .cull = cull,
+                     .depth_clamp = !vertex_clamp});
+    };
+    begin(GL_BACK);
     gl.ClearNamedFramebufferfv(fbo_[c], GL_DEPTH, 0, &one);
     gl.ProgramUniformMatrix4fv(prog, kProjection, 1, GL_FALSE, glm::value_ptr(k.view_projection));
-    if (multi) {
-      stream.draw(plan, meshes, k.casters);
-      continue;
-    }
-    for (int i : k.casters) {
-      const core::DrawItem& d = plan.draws[i];
-      gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model));
-      gl.ProgramUniform1i(prog, kDepthMode,
-                          d.shadow_cookie ? kCookie
-                          : vertex_clamp  ? kVertexClamp
-                                          : kPlain);
-      meshes.draw(d.mesh);
+    for (const auto& [part, cull] : {std::pair{casters.first(one_sided), GLenum(GL_BACK)},
+                                     std::pair{casters.subspan(one_sided), GLenum(GL_NONE)}}) {
+      if (part.empty()) continue;
+      if (cull == GL_NONE) begin(GL_NONE);
+      if (multi) {
+        stream.draw(plan, meshes, part);
+        continue;
+      }
+      for (int i : part) {
+        const core::DrawItem& d = plan.draws[i];
+        gl.ProgramUniformMatrix4fv(prog, kModelView, 1, GL_FALSE, glm::value_ptr(d.model));
+        gl.ProgramUniform1i(prog, kDepthMode,
+                            d.shadow_cookie ? kCookie
+                            : vertex_clamp  ? kVertexClamp
+                                            : kPlain);
+        meshes.draw(d.mesh);
+      }
     }
   }
   gl.BindVertexArray(0);

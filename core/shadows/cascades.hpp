@@ -67,6 +67,10 @@ struct ShadowSettings {
   bool alternate = true;
   float alternation_margin = 0.5f;
   float camera_cut_distance = 4.0f;  // metres: a camera jump beyond this refreshes every cascade
+  // Casters that bound solids (core/base/closed_mesh.hpp) are drawn by their front faces alone:
+  // the same depth for half the triangles (ShadowCascadePlan::front_faces_only). false: every
+  // caster by both faces, the frame to compare with.
+  bool solids_by_front_faces = true;
 };
 
 // Fills in the zeros from the scene's settings (then 3 cascades, 512 texels) and clamps.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "core/base/closed_mesh.hpp"
 #include "core/base/culling.hpp"
 #include "core/base/draw_item.hpp"
 #include "core/shadows/shadow_caster_cache.hpp"
@@ -105,6 +106,16 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
   const std::vector<float> splits = practical_splits(range.x, range.y, s.cascades, s.split_lambda);
   const glm::mat4 inv_view = glm::inverse(view);
   const int draw_count = int(scene.objects.size());
+  // Casters that may be drawn by their front faces alone: closed meshes, placed without a mirror
+  // (which would turn their winding). Under the per-vertex clamp a face's depth is interpolated
+  // from clamped corners, which need not keep the front face the nearer: both faces there.
+  std::shared_ptr<const std::vector<uint8_t>> closed;
+  if (s.solids_by_front_faces && s.pancake == Pancake::kDepthClamp)
+    closed = cached_closed_meshes(scene);
+  auto front_faces_suffice = [&](int o) {
+    const Object& object = scene.objects[size_t(o)];
+    return (*closed)[size_t(object.mesh)] && glm::determinant(glm::mat3(object.world)) > 0.0f;
+  };
 
   if (cache) {
     cache->begin_frame(level_id(scene), camera.position, s.cascades, s.alternate,
@@ -152,6 +163,10 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
     cp.casters.reserve(objects.size());
     for (int o : objects) {
       if (o < draw_count) cp.casters.push_back(o);
+    }
+    if (closed) {
+      const auto rest = std::stable_partition(cp.casters.begin(), cp.casters.end(), front_faces_suffice);
+      cp.front_faces_only = int(rest - cp.casters.begin());
     }
     cp.drawn = int(cp.casters.size());
     if (!due) cp.removed_alternation = int(scene.objects.size()) - cp.drawn;

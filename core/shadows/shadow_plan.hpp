@@ -36,6 +36,10 @@ struct ShadowCascadePlan {
   // receiver-plane bias, and the static bias used where a pixel quad straddles two cascades.
   float bias_min = 0.0f, bias_max = 0.0f, static_bias = 0.0f;
   std::vector<int> casters;  // indices into FramePlan::draws
+  // The first front_faces_only casters bound solids (core/base/closed_mesh.hpp), placed without a
+  // mirror: drawn with their back faces culled, the same depth for half the triangles. The rest,
+  // open meshes among them, cast with both faces.
+  int front_faces_only = 0;
   bool culled_this_frame = true;
   int drawn = 0, removed_frustum = 0, removed_contribution = 0, removed_alternation = 0;
   int stale_handles = 0;  // cached handles that no longer validated (deleted objects)
