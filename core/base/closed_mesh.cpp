@@ -25,11 +25,12 @@ struct CellHash {
 };
 
 // One id per distinct position: a vertex joins one already seen within `weld` on every axis.
+// Cells are counted from `origin` (the mesh's box corner), so they stay within 1 / kWeld a side.
 class Welder {
  public:
-  explicit Welder(float weld) : weld_(weld) {}
+  Welder(const glm::vec3& origin, float weld) : origin_(origin), weld_(weld) {}
   uint32_t id(const glm::vec3& p) {
-    const glm::ivec3 c(glm::round(p / weld_));
+    const glm::ivec3 c(glm::round((p - origin_) / weld_));
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
@@ -45,6 +46,7 @@ class Welder {
   std::vector<glm::vec3> where;  // each id's position
 
  private:
+  glm::vec3 origin_;
   float weld_;
   std::unordered_map<glm::ivec3, std::vector<uint32_t>, CellHash> cells_;
 };
@@ -57,10 +59,17 @@ uint32_t find(std::vector<uint32_t>& parent, uint32_t v) {
 }  // namespace
 
 bool closed_outward(const Mesh& mesh) {
-  const glm::vec3 extent = mesh.bounds.max - mesh.bounds.min;
+  // The box from the positions themselves: a stale Mesh::bounds must not put one outside it.
+  Bounds box{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  for (const glm::vec3& p : mesh.positions) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+    box.min = glm::min(box.min, p);
+    box.max = glm::max(box.max, p);
+  }
+  const glm::vec3 extent = box.max - box.min;
   const float size = std::max({extent.x, extent.y, extent.z});
   if (!(size > 0.0f) || !std::isfinite(size)) return false;
-  Welder welder(kWeld * size);
+  Welder welder(box.min, kWeld * size);
   std::vector<uint32_t> id(mesh.positions.size());
   for (size_t v = 0; v < mesh.positions.size(); ++v) id[v] = welder.id(mesh.positions[v]);
   const std::vector<glm::vec3>& where = welder.where;

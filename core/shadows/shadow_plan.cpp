@@ -116,6 +116,7 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
     const Object& object = scene.objects[size_t(o)];
     return (*closed)[size_t(object.mesh)] && glm::determinant(glm::mat3(object.world)) > 0.0f;
   };
+  std::vector<int> rest;  // a cascade's casters drawn by both faces, after the solids
 
   if (cache) {
     cache->begin_frame(level_id(scene), camera.position, s.cascades, s.alternate,
@@ -161,13 +162,13 @@ ShadowPlan plan_shadows(const Scene& scene, const Camera& camera, float aspect,
       cp.culled_this_frame = false;
     }
     cp.casters.reserve(objects.size());
+    rest.clear();
     for (int o : objects) {
-      if (o < draw_count) cp.casters.push_back(o);
+      if (o >= draw_count) continue;
+      (!closed || front_faces_suffice(o) ? cp.casters : rest).push_back(o);
     }
-    if (closed) {
-      const auto rest = std::stable_partition(cp.casters.begin(), cp.casters.end(), front_faces_suffice);
-      cp.front_faces_only = int(rest - cp.casters.begin());
-    }
+    cp.front_faces_only = closed ? int(cp.casters.size()) : 0;
+    cp.casters.insert(cp.casters.end(), rest.begin(), rest.end());
     cp.drawn = int(cp.casters.size());
     if (!due) cp.removed_alternation = int(scene.objects.size()) - cp.drawn;
     plan.cascades.push_back(std::move(cp));

@@ -41,6 +41,9 @@ TEST(ClosedMesh, boxes_spheres_and_cylinders_bound_solids_across_their_seams) {
   append_mesh(two, make_box({0.5f, 3, 0.5f}), glm::translate(glm::mat4(1.0f), {0.3f, 0, 0}));
   compute_bounds(two);
   EXPECT_TRUE(closed_outward(two)) << "two overlapping solids are still a solid's boundary";
+  Mesh far;
+  append_mesh(far, make_box({1, 1, 1}), glm::translate(glm::mat4(1.0f), {1e6f, -3e6f, 2e6f}));
+  EXPECT_TRUE(closed_outward(far)) << "far from its origin, welded in cells of its own size";
 }
 
 TEST(ClosedMesh, open_inside_out_hollow_and_broken_meshes_are_not_closed) {
