@@ -51,7 +51,7 @@ void compile_both(Gl14Device& d, GLuint base, size_t count, const MeshAt& mesh_a
 
 DisplayLists::~DisplayLists() {
   if (count_) d_.gl.DeleteLists(base_, 2 * count_);
-  if (batch_count_) d_.gl.DeleteLists(batch_base_, 2 * batch_count_);
+  if (batch_count_) d_.gl.DeleteLists(batch_base_, batch_count_ + depth_batch_count_);
 }
 
 void DisplayLists::sync(const std::vector<core::Mesh>& meshes, uint64_t revision) {
@@ -67,13 +67,18 @@ void DisplayLists::sync(const std::vector<core::Mesh>& meshes, uint64_t revision
 void DisplayLists::sync_batches(const std::shared_ptr<const core::StaticBatches>& batches) {
   if (batches == batches_) return;
   auto& gl = d_.gl;
-  if (batch_count_) gl.DeleteLists(batch_base_, 2 * batch_count_);
+  if (batch_count_) gl.DeleteLists(batch_base_, batch_count_ + depth_batch_count_);
   batches_ = batches;
   batch_count_ = batches ? GLsizei(batches->batches.size()) : 0;
-  batch_base_ = batch_count_ ? gl.GenLists(2 * batch_count_) : 0;
+  depth_batch_count_ = batches ? GLsizei(batches->depth_batches.size()) : 0;
+  batch_base_ = batch_count_ ? gl.GenLists(batch_count_ + depth_batch_count_) : 0;
   if (batch_count_) {
-    compile_both(d_, batch_base_, batches->batches.size(),
-                 [&](size_t i) -> const core::Mesh& { return batches->batches[i].geometry; });
+    compile(d_, batch_base_, batches->batches.size(),
+            [&](size_t i) -> const core::Mesh& { return batches->batches[i].geometry; },
+            Attributes::kAll);
+    compile(d_, batch_base_ + GLuint(batch_count_), batches->depth_batches.size(),
+            [&](size_t i) -> const core::Mesh& { return batches->depth_batches[i].geometry; },
+            Attributes::kPositions);
   }
 }
 

@@ -110,9 +110,9 @@ void ShadowMaps::render_sun(const core::FramePlan& plan, const DisplayLists& lis
         }
         if (!plan.legacy_batches.batches) return;
         // A tile draws the batches that reach it (core culls; the tiling is this backend's).
-        for (int b : core::batches_in_clip(*plan.legacy_batches.batches, plan.legacy_batches.sun_map,
-                                           tile_clip_from_world))
-          draw(lists.batch_depth_list(b), glm::mat4(1.0f));
+        for (int b : core::depth_batches_in_clip(*plan.legacy_batches.batches,
+                                                 plan.legacy_batches.sun_map, tile_clip_from_world))
+          draw(lists.depth_batch_list(b), glm::mat4(1.0f));
       },
       fb_w, fb_h, GL_FRONT, s.polygon_offset_factor, s.polygon_offset_units);
 }

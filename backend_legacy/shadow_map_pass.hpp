@@ -4,7 +4,7 @@
 // a map larger than the framebuffer is rendered in square tiles, each through a tile matrix in
 // front of the plan's projection. Two maps:
 //   sun:  the one map core fits to the view (core/shadows/legacy_shadow_fit.hpp), every object that
-//         keeps its own list and the batches core kept for it (plan.legacy_batches.sun_map), front
+//         keeps its own list and the depth batches core kept for it (plan.legacy_batches.sun_map), front
 //         faces culled and a slope-scaled polygon offset (the depth bias of this path);
 //   drop: the main character alone seen straight down through its drop-shadow box
 //         (core/shadows/drop_shadow.hpp); it is no receiver of its own (shadow_passes.hpp).

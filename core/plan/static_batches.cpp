@@ -15,6 +15,11 @@ namespace {
 // so culling gains little from small cells and the draw count is what matters.
 constexpr float kAutoCellsPerSide = 4.0f;
 constexpr float kMinAutoCell = 32.0f;  // metres: below this a cell holds too little to merge
+// Depth batches: members are classed by radius in octaves, and each class is grouped in cells
+// kCellsPerRadius times its largest radius a side, within [cell_size / 8, cell_size]. The
+// contribution rule's reach grows with the radius, so a class's cells stay a small part of it.
+constexpr float kCellsPerRadius = 16.0f;
+constexpr float kFinestCell = 1.0f / 8.0f;  // of cell_size
 
 Bounds unite(const Bounds& a, const Bounds& b) {
   return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
@@ -31,6 +36,49 @@ void append_placed(Mesh& out, const Mesh& m, const glm::mat4& world, bool uvs) {
     if (uvs) out.uvs.push_back(m.uvs[v]);
   }
   for (uint32_t i : m.indices) out.indices.push_back(base + i);
+}
+
+float radius_of(const Bounds& b) { return 0.5f * glm::length(b.max - b.min); }
+
+// out.depth_batches from the batched objects (out.batch_of_object), in the order of their first
+// members.
+void build_depth_batches(const Scene& scene, const std::vector<Bounds>& world, glm::vec3 origin,
+                         StaticBatches& out) {
+  using Key = std::tuple<int, int, int>;  // radius octave, cell x, cell z
+  std::map<Key, std::vector<int>> groups;
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    if (out.batch_of_object[i] < 0) continue;
+    const float r = std::max(radius_of(world[i]), 1e-6f);
+    const int octave = int(std::floor(std::log2(r)));
+    const float side = std::clamp(kCellsPerRadius * std::exp2(float(octave + 1)),
+                                  kFinestCell * out.cell_size, out.cell_size);
+    const glm::vec3 c = world[i].center();
+    groups[{octave, int(std::floor((c.x - origin.x) / side)), int(std::floor((c.z - origin.z) / side))}]
+        .push_back(int(i));
+  }
+  std::vector<std::pair<const Key*, const std::vector<int>*>> kept;
+  for (const auto& [key, members] : groups) kept.emplace_back(&key, &members);
+  std::sort(kept.begin(), kept.end(),
+            [](const auto& a, const auto& b) { return a.second->front() < b.second->front(); });
+  for (const auto& [key, group] : kept) {
+    DepthBatch& d = out.depth_batches.emplace_back();
+    d.octave = std::get<0>(*key);
+    d.cell = {std::get<1>(*key), std::get<2>(*key)};
+    d.objects = *group;
+    d.geometry.name = "depth batch";
+    d.geometry.bounds = world[size_t(group->front())];
+    for (int i : *group) {
+      const Object& o = scene.objects[size_t(i)];
+      const Mesh& m = scene.meshes[o.mesh];
+      const uint32_t base = uint32_t(d.geometry.positions.size());
+      for (const glm::vec3& p : m.positions)
+        d.geometry.positions.push_back(glm::vec3(o.world * glm::vec4(p, 1.0f)));
+      for (uint32_t k : m.indices) d.geometry.indices.push_back(base + k);
+      d.geometry.bounds = unite(d.geometry.bounds, world[size_t(i)]);
+      d.member_radius = std::max(d.member_radius, radius_of(world[size_t(i)]));
+    }
+    out.depth_bounds.push(d.geometry.bounds);
+  }
 }
 
 }  // namespace
@@ -93,6 +141,7 @@ StaticBatches build_static_batches(const Scene& scene, const StaticBatchSettings
     }
     out.bounds.push(b.geometry.bounds);
   }
+  build_depth_batches(scene, world, extent.min, out);
   return out;
 }
 

@@ -134,10 +134,51 @@ TEST(StaticBatches, frames_cull_whole_batches_and_can_turn_batching_off) {
   EXPECT_TRUE(off.legacy_batches.own_list(0));
 }
 
-// The talk's contribution rule on the sun map: a batch is dropped exactly when its largest member,
+// The sun map's depth batches hold every batched object once, placed as the material batches place
+// it (the same positions, so the same depths), in octaves of radius and cells that grow with it.
+TEST(StaticBatches, depth_batches_hold_every_batched_object_once_by_size_and_cell) {
+  const core::Scene town = core::make_town_scene(16).value();
+  const core::StaticBatches s = core::build_static_batches(town, {});
+  ASSERT_FALSE(s.depth_batches.empty());
+  EXPECT_EQ(s.depth_bounds.size(), s.depth_batches.size());
+  std::vector<int> seen(town.objects.size(), 0);
+  size_t triangles = 0, batch_triangles = 0;
+  for (const core::StaticBatch& b : s.batches) batch_triangles += b.geometry.indices.size() / 3;
+  for (const core::DepthBatch& d : s.depth_batches) {
+    EXPECT_TRUE(d.geometry.normals.empty()) << "positions only";
+    size_t vertices = 0;
+    float largest = 0.0f;
+    for (int i : d.objects) {
+      ++seen[size_t(i)];
+      const core::Object& o = town.objects[size_t(i)];
+      const core::Mesh& m = town.meshes[size_t(o.mesh)];
+      const core::Bounds w = core::transform_bounds(m.bounds, o.world);
+      const float r = 0.5f * glm::length(w.max - w.min);
+      EXPECT_EQ(int(std::floor(std::log2(r))), d.octave) << i;
+      largest = std::max(largest, r);
+      // Every vertex placed exactly as the member's material batch places it.
+      const core::StaticBatch& b = s.batches[size_t(s.batch_of_object[size_t(i)])];
+      size_t at = 0;
+      for (int j : b.objects) {
+        if (j == i) break;
+        at += town.meshes[size_t(town.objects[size_t(j)].mesh)].positions.size();
+      }
+      for (size_t v = 0; v < m.positions.size(); ++v)
+        ASSERT_EQ(d.geometry.positions[vertices + v], b.geometry.positions[at + v]) << i;
+      vertices += m.positions.size();
+    }
+    EXPECT_EQ(d.member_radius, largest);
+    EXPECT_EQ(d.geometry.positions.size(), vertices);
+    triangles += d.geometry.indices.size() / 3;
+  }
+  for (size_t i = 0; i < town.objects.size(); ++i) EXPECT_EQ(seen[i], s.batched(int(i)) ? 1 : 0) << i;
+  EXPECT_EQ(triangles, batch_triangles);
+}
+
+// The talk's contribution rule on the sun map: a depth batch is dropped exactly when its largest member,
 // at the batch box's nearest point to the camera, spans fewer main-view pixels than the first
 // cascade's threshold (5 px of a 720-line frame), and never with the threshold at 0.
-TEST(StaticBatches, the_sun_map_leaves_out_batches_whose_largest_member_spans_too_few_pixels) {
+TEST(StaticBatches, the_sun_map_leaves_out_depth_batches_whose_largest_member_spans_too_few_pixels) {
   const core::Scene town = core::make_town_scene(400).value();
   core::PlanSettings ps;
   ps.target = core::PlanTarget::kLegacy;
@@ -153,7 +194,7 @@ TEST(StaticBatches, the_sun_map_leaves_out_batches_whose_largest_member_spans_to
   const float min_px = 5.0f * float(ps.height) / core::kContributionLines;
   size_t kept = 0;
   for (int k : b.sun_map) {
-    const core::StaticBatch& batch = b.batches->batches[size_t(k)];
+    const core::DepthBatch& batch = b.batches->depth_batches[size_t(k)];
     const glm::vec3 p = glm::clamp(eye, batch.geometry.bounds.min, batch.geometry.bounds.max);
     const float px = 2.0f * ppu * batch.member_radius / glm::length(p - eye);
     const bool in = std::find(a.sun_map.begin(), a.sun_map.end(), k) != a.sun_map.end();
