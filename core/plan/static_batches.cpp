@@ -25,17 +25,33 @@ Bounds unite(const Bounds& a, const Bounds& b) {
   return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
 }
 
-// The member's mesh through its world matrix, appended to `out` (normals by the inverse
-// transpose; GL_NORMALIZE renormalises them after the view, as it does for a list drawn alone).
+// The member's positions and triangles through its world matrix, appended to `out`: one
+// expression for the material batches and the depth batches, so both hold the same depths.
+void append_placed_positions(Mesh& out, const Mesh& m, const glm::mat4& world) {
+  const uint32_t base = uint32_t(out.positions.size());
+  for (const glm::vec3& p : m.positions) out.positions.push_back(glm::vec3(world * glm::vec4(p, 1.0f)));
+  for (uint32_t i : m.indices) out.indices.push_back(base + i);
+}
+
+// The same with normals by the inverse transpose (GL_NORMALIZE renormalises them after the view,
+// as it does for a list drawn alone) and the uvs where asked.
 void append_placed(Mesh& out, const Mesh& m, const glm::mat4& world, bool uvs) {
   const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
-  const uint32_t base = uint32_t(out.positions.size());
-  for (size_t v = 0; v < m.positions.size(); ++v) {
-    out.positions.push_back(glm::vec3(world * glm::vec4(m.positions[v], 1.0f)));
-    out.normals.push_back(normal_matrix * m.normals[v]);
-    if (uvs) out.uvs.push_back(m.uvs[v]);
-  }
-  for (uint32_t i : m.indices) out.indices.push_back(base + i);
+  append_placed_positions(out, m, world);
+  for (const glm::vec3& n : m.normals) out.normals.push_back(normal_matrix * n);
+  if (uvs) out.uvs.insert(out.uvs.end(), m.uvs.begin(), m.uvs.end());
+}
+
+// The groups of at least `min_members`, in the order of their first members.
+template <class Key>
+std::vector<std::pair<const Key*, const std::vector<int>*>> by_first_member(
+    const std::map<Key, std::vector<int>>& groups, size_t min_members) {
+  std::vector<std::pair<const Key*, const std::vector<int>*>> kept;
+  for (const auto& [key, members] : groups)
+    if (members.size() >= min_members) kept.emplace_back(&key, &members);
+  std::sort(kept.begin(), kept.end(),
+            [](const auto& a, const auto& b) { return a.second->front() < b.second->front(); });
+  return kept;
 }
 
 float radius_of(const Bounds& b) { return 0.5f * glm::length(b.max - b.min); }
@@ -56,11 +72,7 @@ void build_depth_batches(const Scene& scene, const std::vector<Bounds>& world, g
     groups[{octave, int(std::floor((c.x - origin.x) / side)), int(std::floor((c.z - origin.z) / side))}]
         .push_back(int(i));
   }
-  std::vector<std::pair<const Key*, const std::vector<int>*>> kept;
-  for (const auto& [key, members] : groups) kept.emplace_back(&key, &members);
-  std::sort(kept.begin(), kept.end(),
-            [](const auto& a, const auto& b) { return a.second->front() < b.second->front(); });
-  for (const auto& [key, group] : kept) {
+  for (const auto& [key, group] : by_first_member(groups, 1)) {
     DepthBatch& d = out.depth_batches.emplace_back();
     d.octave = std::get<0>(*key);
     d.cell = {std::get<1>(*key), std::get<2>(*key)};
@@ -69,11 +81,7 @@ void build_depth_batches(const Scene& scene, const std::vector<Bounds>& world, g
     d.geometry.bounds = world[size_t(group->front())];
     for (int i : *group) {
       const Object& o = scene.objects[size_t(i)];
-      const Mesh& m = scene.meshes[o.mesh];
-      const uint32_t base = uint32_t(d.geometry.positions.size());
-      for (const glm::vec3& p : m.positions)
-        d.geometry.positions.push_back(glm::vec3(o.world * glm::vec4(p, 1.0f)));
-      for (uint32_t k : m.indices) d.geometry.indices.push_back(base + k);
+      append_placed_positions(d.geometry, scene.meshes[o.mesh], o.world);
       d.geometry.bounds = unite(d.geometry.bounds, world[size_t(i)]);
       d.member_radius = std::max(d.member_radius, radius_of(world[size_t(i)]));
     }
@@ -115,14 +123,9 @@ StaticBatches build_static_batches(const Scene& scene, const StaticBatchSettings
     groups[{cx, cz, o.material, uvs}].push_back(int(i));
   }
   // In the order of their first members: a batch is drawn where its first member would be, so
-  // the draw order (what occludes what first) stays near the unbatched one.
-  std::vector<std::pair<const Key*, const std::vector<int>*>> kept;
-  for (const auto& [key, members] : groups) {
-    if (members.size() >= 2) kept.emplace_back(&key, &members);  // one alone keeps its own list
-  }
-  std::sort(kept.begin(), kept.end(),
-            [](const auto& a, const auto& b) { return a.second->front() < b.second->front(); });
-  for (const auto& [key, group] : kept) {
+  // the draw order (what occludes what first) stays near the unbatched one. One alone keeps its
+  // own list.
+  for (const auto& [key, group] : by_first_member(groups, 2)) {
     const std::vector<int>& members = *group;
     StaticBatch& b = out.batches.emplace_back();
     b.cell = {std::get<0>(*key), std::get<1>(*key)};
@@ -135,8 +138,7 @@ StaticBatches build_static_batches(const Scene& scene, const StaticBatchSettings
       const Object& o = scene.objects[size_t(i)];
       append_placed(b.geometry, scene.meshes[o.mesh], o.world, b.uvs);
       b.geometry.bounds = unite(b.geometry.bounds, world[size_t(i)]);
-      b.member_radius =
-          std::max(b.member_radius, 0.5f * glm::length(world[size_t(i)].max - world[size_t(i)].min));
+      b.member_radius = std::max(b.member_radius, radius_of(world[size_t(i)]));
       out.batch_of_object[size_t(i)] = int(out.batches.size() - 1);
     }
     out.bounds.push(b.geometry.bounds);

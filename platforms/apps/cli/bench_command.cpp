@@ -120,7 +120,7 @@ int run_bench(const BenchOptions& o) {
         for (const core::StaticBatch& b : lb.batches->batches) members += b.objects.size();
         counters["legacy_batched_objects"].push_back(double(members));
         counters["legacy_batches_main"].push_back(double(lb.main.size()));
-        // The sun map draws depth batches (core::DepthBatch): of these many, this many.
+        // The sun map draws depth batches (core::DepthBatch): how many there are, then how many it drew.
         counters["legacy_depth_batches"].push_back(double(lb.batches->depth_batches.size()));
         counters["legacy_batches_sun_map"].push_back(double(lb.sun_map.size()));
         counters["legacy_sun_map_removed_contribution"].push_back(
