@@ -1,6 +1,7 @@
 #include "core/base/closed_mesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <mutex>
@@ -79,14 +80,15 @@ bool closed_outward(const Mesh& mesh) {
   edges.reserve(mesh.indices.size());
   std::vector<uint32_t> parent(where.size());
   std::iota(parent.begin(), parent.end(), 0u);
-  size_t triangles = 0;
+  std::vector<std::array<uint32_t, 3>> triangles;  // by welded ids, the degenerate left out
+  triangles.reserve(mesh.indices.size() / 3);
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     if (mesh.indices[t] >= id.size() || mesh.indices[t + 1] >= id.size() ||
         mesh.indices[t + 2] >= id.size())
       return false;
     const uint32_t v[3] = {id[mesh.indices[t]], id[mesh.indices[t + 1]], id[mesh.indices[t + 2]]};
     if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;
-    ++triangles;
+    triangles.push_back({v[0], v[1], v[2]});
     for (int e = 0; e < 3; ++e) {
       const uint32_t a = v[e], b = v[(e + 1) % 3];
       if (a < b) {
@@ -97,14 +99,12 @@ bool closed_outward(const Mesh& mesh) {
       parent[find(parent, a)] = find(parent, b);
     }
   }
-  if (triangles == 0) return false;
+  if (triangles.empty()) return false;
   for (const auto& [edge, balance] : edges)
     if (balance != 0) return false;
   // Six times each connected part's signed volume (the divergence theorem over its triangles).
   std::unordered_map<uint32_t, double> volume;
-  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const uint32_t v[3] = {id[mesh.indices[t]], id[mesh.indices[t + 1]], id[mesh.indices[t + 2]]};
-    if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;
+  for (const std::array<uint32_t, 3>& v : triangles) {
     const glm::dvec3 p0(where[v[0]]), p1(where[v[1]]), p2(where[v[2]]);
     volume[find(parent, v[0])] += glm::dot(p0, glm::cross(p1, p2));
   }
